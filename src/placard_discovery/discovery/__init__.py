@@ -1,0 +1,1 @@
+"""Placard discovery strategies (IFE, WD, FE), viewpoint selection and the semantic map."""

@@ -1,0 +1,52 @@
+"""Conversions between core objects and this package's ROS messages."""
+
+from __future__ import annotations
+
+import numpy as np
+import rospy
+from geometry_msgs.msg import PoseStamped
+from std_msgs.msg import Header
+
+from placard_discovery.discovery.semantic_map import Observation, RegisteredPlacard, quaternion_from_normal
+from placard_discovery.msg import Placard
+
+# Rotation taking the placard frame's z (its normal) back out of a quaternion.
+def _normal_from_quaternion(q) -> np.ndarray:
+    x, y, z, w = q.x, q.y, q.z, q.w
+    return np.array([2 * (x * z + w * y), 2 * (y * z - w * x), 1 - 2 * (x * x + y * y)])
+
+
+def pose_stamped(position, normal, frame_id: str, stamp) -> PoseStamped:
+    """PoseStamped of a placard at ``position`` facing ``normal``."""
+    msg = PoseStamped(header=Header(frame_id=frame_id, stamp=stamp))
+    msg.pose.position.x, msg.pose.position.y, msg.pose.position.z = (float(v) for v in position)
+    q = quaternion_from_normal(normal)
+    (msg.pose.orientation.x, msg.pose.orientation.y, msg.pose.orientation.z,
+     msg.pose.orientation.w) = (float(v) for v in q)
+    return msg
+
+
+def placard_to_msg(p: RegisteredPlacard, frame_id: str = "map") -> Placard:
+    """Placard message of a registered placard."""
+    return Placard(
+        id=p.id, text=p.text, text_confidence=p.text_confidence,
+        pose=pose_stamped(p.position, p.normal, frame_id, rospy.Time.from_sec(p.last_seen)),
+        width=p.width, height=p.height, n_observations=len(p.observations),
+        first_seen=rospy.Time.from_sec(p.first_seen), last_seen=rospy.Time.from_sec(p.last_seen))
+
+
+def observation_from_msg(msg: Placard) -> Observation:
+    """Observation carried by a Placard message (one reading; pose in its header's frame)."""
+    pos = msg.pose.pose.position
+    return Observation(text=msg.text, confidence=msg.text_confidence,
+                       position=[pos.x, pos.y, pos.z],
+                       normal=_normal_from_quaternion(msg.pose.pose.orientation),
+                       stamp=msg.pose.header.stamp.to_sec() or msg.last_seen.to_sec())
+
+
+def observation_to_msg(o: Observation, frame_id: str = "map") -> Placard:
+    """Placard message of a single observation (n_observations = 1)."""
+    t = rospy.Time.from_sec(o.stamp)
+    return Placard(text=o.text, text_confidence=o.confidence,
+                   pose=pose_stamped(o.position, o.normal, frame_id, t),
+                   width=0.151, height=0.051, n_observations=1, first_seen=t, last_seen=t)

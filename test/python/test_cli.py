@@ -1,0 +1,36 @@
+"""The placard-discovery command: help, groups, exit codes."""
+
+import subprocess
+import sys
+
+import pytest
+
+from placard_discovery import cli
+
+
+def run(*args):
+    return subprocess.run([sys.executable, "-m", "placard_discovery.cli", *args],
+                          capture_output=True, text=True, timeout=120)
+
+
+def test_help_lists_every_group():
+    r = run("--help")
+    assert r.returncode == 0
+    for group in ("world", "sim", "bench", "train", "run", "evaluate"):
+        assert group in r.stdout
+
+
+def test_unknown_group_is_a_usage_error():
+    r = run("no-such-group")
+    assert r.returncode == 2 and "invalid choice" in r.stderr
+
+
+def test_usage_error_exit_status(monkeypatch, capsys):
+    def boom(args):
+        raise cli.UsageError("world file: field 'walls' is missing")
+
+    parser = cli.build_parser()
+    monkeypatch.setattr(cli, "build_parser", lambda group=None: parser)
+    parser.set_defaults(func=boom)
+    assert cli.main([]) == 2
+    assert "field 'walls'" in capsys.readouterr().err
