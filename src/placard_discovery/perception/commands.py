@@ -1,0 +1,37 @@
+"""``placard-discovery train detector|segmenter``.
+
+Each model's training lives in its own module with ``add_arguments(parser)`` and
+``main(args) -> int``; it is imported only when its command runs (torch is heavy).
+"""
+
+from __future__ import annotations
+
+import importlib
+
+# command -> (module, help)
+MODELS = {
+    "detector": ("placard_discovery.perception.detector_training",
+                 "train the YOLOv2-style placard detector -> models/detector.pt"),
+    "segmenter": ("placard_discovery.perception.segmenter_training",
+                  "train the FCN placard segmenter -> models/segmenter.pt"),
+}
+
+
+def register(subparsers) -> None:
+    for name, (module_name, help_text) in MODELS.items():
+        p = subparsers.add_parser(name, help=help_text, description=help_text)
+        try:
+            module = importlib.import_module(module_name)
+        except ModuleNotFoundError as e:
+            if e.name != module_name:
+                raise
+            p.set_defaults(func=lambda args, n=name: _missing(n))
+            continue
+        module.add_arguments(p)
+        p.set_defaults(func=module.main)
+
+
+def _missing(name: str) -> int:
+    import sys
+    print(f"placard-discovery train {name}: not available in this version yet", file=sys.stderr)
+    return 2
