@@ -1,0 +1,152 @@
+"""GetWaypoint of Interruptable Frontier Exploration (the paper, Algorithm 2).
+
+From a passive detection -- the detector's box in an RGB frame and the depth frame taken
+with it -- choose a viewpoint from which to scan the placard:
+
+1. keep the depth pixels inside the box (``Filter(depth, box)``),
+2. back-project them into a cloud in ``map`` (``GetPointCloud``),
+3. fit a plane to the cloud, robust to the wall edges and background that a loose box
+   lets in (RANSAC, then a least-squares refit on the inliers), and turn its normal
+   towards the camera (``FitToPlane``),
+4. try positions ``centre + dist * normal`` for dist from ``min_dist_m`` to ``max_dist_m``
+   in steps of ``0.1 * (max - min)`` and return the first one that is free on the
+   costmap, facing ``-normal``.
+
+The variable distance is what lets IFE look past a low obstacle in front of the wall.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from typing import Optional, Sequence, Tuple
+
+import numpy as np
+
+
+@dataclass
+class PlaneFit:
+    """A plane fitted to a placard's cloud, in ``map``."""
+
+    centre: np.ndarray     # (3,) [m], median of the inliers
+    normal: np.ndarray     # (3,) unit, pointing towards the camera
+    inlier_ratio: float    # share of the cloud within the RANSAC threshold
+    n_points: int
+
+
+@dataclass
+class Viewpoint:
+    """A pose to scan a placard from (map frame, REP 103)."""
+
+    x: float               # [m]
+    y: float               # [m]
+    yaw: float             # [rad], facing the placard (-normal)
+    dist_m: float          # distance from the placard's centre along its normal [m]
+    plane: PlaneFit
+
+    @property
+    def placard_xy(self) -> Tuple[float, float]:
+        return float(self.plane.centre[0]), float(self.plane.centre[1])
+
+
+def box_cloud(depth: np.ndarray, box: Sequence[float], K: np.ndarray, T_map_camera: np.ndarray,
+              shrink: float = 0.15, stride: int = 1, min_depth_m: float = 0.3,
+              max_depth_m: float = 6.0) -> np.ndarray:
+    """Points of ``depth`` inside ``box`` = (x_min, y_min, x_max, y_max) [px], in ``map``.
+
+    The box is shrunk by ``shrink`` of its size on every side: a detector box is a little
+    loose and its border pixels often fall on the wall beside or behind the placard.
+    Invalid depth (NaN, inf, <= 0, outside [min, max]) is dropped. Returns (N, 3).
+    """
+    h, w = depth.shape[:2]
+    x0, y0, x1, y1 = (float(v) for v in box)
+    dx, dy = (x1 - x0) * shrink, (y1 - y0) * shrink
+    u0, u1 = max(int(math.floor(x0 + dx)), 0), min(int(math.ceil(x1 - dx)), w)
+    v0, v1 = max(int(math.floor(y0 + dy)), 0), min(int(math.ceil(y1 - dy)), h)
+    if u1 <= u0 or v1 <= v0:
+        return np.zeros((0, 3))
+    vs, us = np.mgrid[v0:v1:stride, u0:u1:stride]
+    z = depth[v0:v1:stride, u0:u1:stride].astype(float)
+    ok = np.isfinite(z) & (z >= min_depth_m) & (z <= max_depth_m)
+    if not ok.any():
+        return np.zeros((0, 3))
+    z, us, vs = z[ok], us[ok].astype(float), vs[ok].astype(float)
+    fx, fy, cx, cy = K[0, 0], K[1, 1], K[0, 2], K[1, 2]
+    p_camera = np.stack([(us - cx) * z / fx, (vs - cy) * z / fy, z, np.ones_like(z)])
+    return (T_map_camera @ p_camera)[:3].T
+
+
+def fit_plane(cloud: np.ndarray, camera_xyz: Sequence[float], threshold_m: float = 0.02,
+              iterations: int = 100, rng: Optional[np.random.Generator] = None
+              ) -> Optional[PlaneFit]:
+    """RANSAC plane through ``cloud`` (N, 3), refitted by least squares (SVD) on its
+    inliers; the normal points towards ``camera_xyz``. None for fewer than 10 points or
+    a degenerate cloud."""
+    n = len(cloud)
+    if n < 10:
+        return None
+    rng = rng or np.random.default_rng(0)
+    best_inliers, best_count = None, 0
+    for _ in range(iterations):
+        a, b, c = cloud[rng.choice(n, 3, replace=False)]
+        normal = np.cross(b - a, c - a)
+        norm = np.linalg.norm(normal)
+        if norm < 1e-9:
+            continue
+        normal /= norm
+        inliers = np.abs((cloud - a) @ normal) < threshold_m
+        count = int(inliers.sum())
+        if count > best_count:
+            best_inliers, best_count = inliers, count
+            if count > 0.95 * n:
+                break
+    if best_inliers is None or best_count < 3:
+        return None
+    pts = cloud[best_inliers]
+    centroid = pts.mean(axis=0)
+    _, s, vt = np.linalg.svd(pts - centroid, full_matrices=False)
+    if s[1] < 1e-6:  # collinear points: no plane
+        return None
+    normal = vt[2] / np.linalg.norm(vt[2])
+    if float(np.dot(normal, np.asarray(camera_xyz, dtype=float) - centroid)) < 0:
+        normal = -normal
+    return PlaneFit(centre=np.median(pts, axis=0), normal=normal,
+                    inlier_ratio=best_count / n, n_points=n)
+
+
+def candidate_distances(min_dist_m: float, max_dist_m: float) -> np.ndarray:
+    """The paper's viewing distances: min, min + 0.1 (max - min), ... up to max."""
+    step = 0.1 * (max_dist_m - min_dist_m)
+    if step <= 0:
+        return np.array([min_dist_m])
+    return min_dist_m + step * np.arange(11)
+
+
+def choose_viewpoint(plane: PlaneFit, is_free, min_dist_m: float = 0.8,
+                     max_dist_m: float = 1.6) -> Optional[Viewpoint]:
+    """The first viewpoint along the placard's (horizontal) normal, nearest first, for
+    which ``is_free(x, y)`` holds; None when none is."""
+    n_xy = plane.normal[:2]
+    norm = float(np.linalg.norm(n_xy))
+    if norm < 0.5:  # a plane facing up or down is a floor or ceiling, not a placard
+        return None
+    n_xy = n_xy / norm
+    yaw = math.atan2(-n_xy[1], -n_xy[0])
+    for dist in candidate_distances(min_dist_m, max_dist_m):
+        x, y = plane.centre[:2] + dist * n_xy
+        if is_free(float(x), float(y)):
+            return Viewpoint(x=float(x), y=float(y), yaw=yaw, dist_m=float(dist), plane=plane)
+    return None
+
+
+def get_waypoint(depth: np.ndarray, box: Sequence[float], K: np.ndarray,
+                 T_map_camera: np.ndarray, is_free, min_dist_m: float = 0.8,
+                 max_dist_m: float = 1.6, min_inlier_ratio: float = 0.5
+                 ) -> Optional[Viewpoint]:
+    """Algorithm 2's GetWaypoint: detection box + depth -> a free viewpoint facing the
+    placard, or None (no valid depth in the box, no plane, or no free viewpoint)."""
+    cloud = box_cloud(depth, box, K, T_map_camera)
+    plane = fit_plane(cloud, T_map_camera[:3, 3])
+    if plane is None or plane.inlier_ratio < min_inlier_ratio:
+        return None
+    return choose_viewpoint(plane, is_free, min_dist_m, max_dist_m)

@@ -1,0 +1,140 @@
+"""GetWaypoints of Wall-Scanning Discovery (the paper, Algorithm 1; after Case et al.).
+
+On the final costmap of a full exploration:
+
+1. ``Preprocess``: threshold the costmap into a binary occupancy image,
+2. ``EdgeDetection``: Canny edges between the occupied and the open space,
+3. ``GetLineSegments``: probabilistic Hough segments over the edges,
+4. per segment, ``GetNormalVector``: the perpendicular pointing away from the occupied
+   side; the segment is shifted by ``distance`` along it into the open space,
+5. waypoints every ``spacing`` along the shifted segment (its midpoint when it is
+   shorter than ``spacing``), each facing the wall (``-normal``). The paper starts them
+   at the segment's end; here they are centred on it, which keeps the first one out of
+   the perpendicular wall at a corner.
+
+The robot then visits the nearest waypoint first, removing each after success or
+failure, and scans at each. Hough returns overlapping segments for one wall; waypoints
+closer than ``spacing / 2`` to an earlier one facing the same way are merged, which
+only spares WD duplicate stops (it is the baseline: built at its best).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from typing import List, Optional, Tuple
+
+import cv2
+import numpy as np
+
+
+@dataclass
+class WallWaypoint:
+    x: float       # [m] map
+    y: float       # [m] map
+    yaw: float     # [rad], facing the wall
+    segment: Tuple[float, float, float, float]  # the wall segment (x0, y0, x1, y1) [m]
+
+
+@dataclass
+class WallScanParams:
+    threshold: int = 65            # costmap value at or above which a cell is occupied
+    spacing_m: float = 1.0         # waypoint spacing along a wall [m]
+    distance_m: float = 1.0        # distance from the wall to scan from [m]
+    canny_low: int = 50
+    canny_high: int = 150
+    hough_threshold: int = 8       # accumulator votes
+    min_segment_m: float = 0.4     # shortest wall segment kept [m]
+    max_gap_m: float = 0.15        # gap bridged inside one segment [m]
+
+
+def preprocess(cells: np.ndarray, threshold: int) -> np.ndarray:
+    """Binary image (uint8 0/255, row = grid y): 255 where the cell is known and below
+    threshold (open space), 0 where it is occupied or unknown. Thresholding the open
+    space rather than the walls keeps Canny's edges on the wall faces: walls in a grid
+    are only a few cells thick, and the gradients of a two-cell wall's two faces cancel."""
+    return np.where((cells >= 0) & (cells < threshold), 255, 0).astype(np.uint8)
+
+
+def line_segments(cells: np.ndarray, p: WallScanParams, resolution: float) -> np.ndarray:
+    """Hough segments (K, 4) in cell coordinates (x0, y0, x1, y1) over Canny edges."""
+    edges = cv2.Canny(preprocess(cells, p.threshold), p.canny_low, p.canny_high)
+    lines = cv2.HoughLinesP(edges, rho=1, theta=math.pi / 180, threshold=p.hough_threshold,
+                            minLineLength=max(2, int(round(p.min_segment_m / resolution))),
+                            maxLineGap=max(1, int(round(p.max_gap_m / resolution))))
+    return np.zeros((0, 4)) if lines is None else lines.reshape(-1, 4).astype(float)
+
+
+def normal_towards_free(cells: np.ndarray, seg: np.ndarray, threshold: int,
+                        probe_cells: int = 2) -> Optional[np.ndarray]:
+    """GetNormalVector: unit normal (cell coordinates) of a segment pointing to its open
+    side: probed at three points of the segment, the side whose cell probe_cells away is
+    known free while the other side is occupied. None when no probe finds that (an edge
+    between open and unknown space is not a wall)."""
+    x0, y0, x1, y1 = seg
+    d = np.array([x1 - x0, y1 - y0])
+    d /= max(np.linalg.norm(d), 1e-9)
+    n = np.array([-d[1], d[0]])
+    h, w = cells.shape
+
+    def value(q):
+        q = np.round(q).astype(int)
+        return int(cells[q[1], q[0]]) if 0 <= q[0] < w and 0 <= q[1] < h else -1
+
+    free = {1: 0, -1: 0}
+    for t in (0.25, 0.5, 0.75):
+        base = np.array([x0, y0]) + t * np.array([x1 - x0, y1 - y0])
+        for sign in (1, -1):
+            open_side = 0 <= value(base + sign * probe_cells * n) < threshold
+            wall_side = any(value(base - sign * k * n) >= threshold for k in (1, 2))
+            free[sign] += open_side and wall_side
+    if free[1] == free[-1] == 0:
+        return None
+    return n if free[1] >= free[-1] else -n
+
+
+def get_waypoints(cells: np.ndarray, resolution: float, origin_xy: Tuple[float, float],
+                  params: WallScanParams = WallScanParams()) -> List[WallWaypoint]:
+    """Algorithm 1's GetWaypoints on a costmap (rows = y) -> waypoints in ``map``."""
+    ox, oy = origin_xy
+    out: List[WallWaypoint] = []
+    for seg in line_segments(cells, params, resolution):
+        n = normal_towards_free(cells, seg, params.threshold)
+        if n is None:
+            continue
+        # to metres (cell centres), then shift into the open space
+        a = np.array([ox + (seg[0] + 0.5) * resolution, oy + (seg[1] + 0.5) * resolution])
+        b = np.array([ox + (seg[2] + 0.5) * resolution, oy + (seg[3] + 0.5) * resolution])
+        a_s, b_s = a + params.distance_m * n, b + params.distance_m * n
+        length = float(np.linalg.norm(b_s - a_s))
+        yaw = math.atan2(-n[1], -n[0])
+        if length < params.spacing_m:
+            points = [(a_s + b_s) / 2]
+        else:
+            # n = floor(length / spacing) waypoints, spacing apart; centred on the segment
+            # rather than starting at its end, where the shifted segment meets the
+            # perpendicular wall of a corner
+            u = (b_s - a_s) / length
+            count = int(length // params.spacing_m)
+            first = (length - (count - 1) * params.spacing_m) / 2
+            points = [a_s + (first + i * params.spacing_m) * u for i in range(count)]
+        seg_m = (float(a[0]), float(a[1]), float(b[0]), float(b[1]))
+        out += [WallWaypoint(float(p[0]), float(p[1]), yaw, seg_m) for p in points]
+    return merge_duplicates(out, params.spacing_m / 2)
+
+
+def merge_duplicates(waypoints: List[WallWaypoint], radius_m: float,
+                     max_yaw_diff: float = math.radians(30)) -> List[WallWaypoint]:
+    """Drop waypoints within radius_m of a kept one facing within max_yaw_diff of it."""
+    kept: List[WallWaypoint] = []
+    for w in waypoints:
+        if not any(math.hypot(w.x - k.x, w.y - k.y) < radius_m
+                   and abs(math.remainder(w.yaw - k.yaw, 2 * math.pi)) < max_yaw_diff for k in kept):
+            kept.append(w)
+    return kept
+
+
+def nearest(waypoints: List[WallWaypoint], x: float, y: float) -> int:
+    """Index of the waypoint nearest to (x, y) (straight-line distance, as the paper's
+    GetClosest)."""
+    return int(np.argmin([math.hypot(w.x - x, w.y - y) for w in waypoints]))

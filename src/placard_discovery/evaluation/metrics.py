@@ -1,0 +1,86 @@
+"""The paper's placard metrics (Table 2): TPR, E[FP], P(err | TP), E[dx | TP].
+
+A registered placard is a true positive when it lies within ``match_radius_m`` (0.5 m)
+of a ground-truth placard; each ground-truth placard matches at most one registered
+placard, chosen by an optimal assignment on distance (so that two registrations near
+one placard count one TP and one FP, whatever their order). Distances are 3-D.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import Dict, List, Sequence, Tuple
+
+import numpy as np
+from scipy.optimize import linear_sum_assignment
+
+
+@dataclass
+class PlacardMatch:
+    registered: int       # index into the registered list
+    ground_truth: int     # index into the ground-truth list
+    distance_m: float
+    text_ok: bool
+
+
+@dataclass
+class PlacardScores:
+    n_gt: int
+    n_registered: int
+    matches: List[PlacardMatch] = field(default_factory=list)
+
+    @property
+    def tp(self) -> int:
+        return len(self.matches)
+
+    @property
+    def fp(self) -> int:
+        return self.n_registered - self.tp
+
+    @property
+    def fn(self) -> int:
+        return self.n_gt - self.tp
+
+    @property
+    def tpr(self) -> float:
+        return self.tp / self.n_gt if self.n_gt else 0.0
+
+    @property
+    def read_err(self) -> float:
+        """P(err | TP): share of true positives whose text is not exactly right."""
+        return sum(not m.text_ok for m in self.matches) / self.tp if self.tp else 0.0
+
+    @property
+    def loc_err_m(self) -> float:
+        """E[dx | TP]: mean position error of the true positives [m]."""
+        return float(np.mean([m.distance_m for m in self.matches])) if self.tp else 0.0
+
+    def as_dict(self) -> Dict[str, float]:
+        return {"n_gt": self.n_gt, "n_registered": self.n_registered, "tp": self.tp,
+                "fp": self.fp, "fn": self.fn, "tpr": round(self.tpr, 4),
+                "read_err": round(self.read_err, 4), "loc_err_m": round(self.loc_err_m, 4)}
+
+
+def normalize_text(text: str) -> str:
+    return text.strip().upper()
+
+
+def score_placards(registered: Sequence[Tuple[Sequence[float], str]],
+                   ground_truth: Sequence[Tuple[Sequence[float], str]],
+                   match_radius_m: float = 0.5) -> PlacardScores:
+    """Match registered (position, text) pairs to ground-truth (position, text) pairs."""
+    scores = PlacardScores(n_gt=len(ground_truth), n_registered=len(registered))
+    if not registered or not ground_truth:
+        return scores
+    R = np.array([np.asarray(p, dtype=float) for p, _ in registered])
+    G = np.array([np.asarray(p, dtype=float) for p, _ in ground_truth])
+    D = np.linalg.norm(R[:, None, :] - G[None, :, :], axis=2)
+    # Pairs beyond the radius must never be chosen: give them a cost above any real match.
+    cost = np.where(D <= match_radius_m, D, 1e6)
+    rows, cols = linear_sum_assignment(cost)
+    for r, c in zip(rows, cols):
+        if D[r, c] <= match_radius_m:
+            scores.matches.append(PlacardMatch(
+                registered=int(r), ground_truth=int(c), distance_m=float(D[r, c]),
+                text_ok=normalize_text(registered[r][1]) == normalize_text(ground_truth[c][1])))
+    return scores

@@ -1,0 +1,61 @@
+"""IFE's GetWaypoint: box depth -> cloud -> robust plane -> first free viewpoint."""
+
+import math
+
+import numpy as np
+import pytest
+
+from placard_discovery.discovery.viewpoint import (
+    box_cloud, candidate_distances, fit_plane, get_waypoint)
+
+W, H = 640, 480
+K = np.array([[525.0, 0, 319.5], [0, 525.0, 239.5], [0, 0, 1]])
+
+
+def camera_facing_wall(cam_xy, wall_x):
+    """Camera at cam_xy, height 1.25 m, looking along +x at a wall x = wall_x."""
+    T = np.eye(4)
+    # optical frame: z forward (= map +x), x right (= map -y), y down (= map -z)
+    T[:3, :3] = np.array([[0, 0, 1], [-1, 0, 0], [0, -1, 0]], dtype=float)
+    T[:3, 3] = [cam_xy[0], cam_xy[1], 1.25]
+    v, u = np.mgrid[0:H, 0:W]
+    ray_x = (u - K[0, 2]) / K[0, 0]  # optical x per unit z
+    depth = np.full((H, W), wall_x - cam_xy[0], dtype=np.float32)
+    return T, depth, ray_x
+
+
+def test_plane_of_a_wall_and_normal_towards_camera():
+    T, depth, _ = camera_facing_wall((0.0, 0.0), 2.0)
+    rng = np.random.default_rng(1)
+    depth += rng.normal(0, 0.005, depth.shape).astype(np.float32)
+    depth[200:220, 300:330] = np.nan          # invalid pixels are dropped
+    depth[240:250, 300:340] = 0.9             # an outlier blob in front of the wall
+    cloud = box_cloud(depth, (280, 180, 360, 280), K, T)
+    assert cloud.shape[1] == 3 and len(cloud) > 1000
+    plane = fit_plane(cloud, T[:3, 3])
+    assert plane.normal == pytest.approx([-1, 0, 0], abs=0.02)
+    assert plane.centre[0] == pytest.approx(2.0, abs=0.01)
+    assert plane.inlier_ratio > 0.8
+
+
+def test_first_free_distance_is_chosen():
+    T, depth, _ = camera_facing_wall((0.0, 1.0), 3.0)
+    # a low obstacle occupies x in [2.15, 2.65]: viewpoints 0.5-0.8 m from the wall are blocked
+    is_free = lambda x, y: not (2.15 <= x <= 2.65)
+    vp = get_waypoint(depth, (300, 200, 340, 260), K, T, is_free, min_dist_m=0.5, max_dist_m=1.5)
+    assert vp is not None
+    assert vp.dist_m == pytest.approx(0.9)
+    assert vp.x == pytest.approx(3.0 - 0.9, abs=0.02) and vp.y == pytest.approx(1.0, abs=0.02)
+    assert math.cos(vp.yaw) == pytest.approx(1.0, abs=1e-3)   # facing +x, the wall
+
+
+def test_no_viewpoint_when_nothing_is_free_or_no_depth():
+    T, depth, _ = camera_facing_wall((0.0, 0.0), 2.0)
+    assert get_waypoint(depth, (300, 200, 340, 260), K, T, lambda x, y: False) is None
+    depth[:] = np.nan
+    assert get_waypoint(depth, (300, 200, 340, 260), K, T, lambda x, y: True) is None
+
+
+def test_candidate_distances_follow_the_paper():
+    d = candidate_distances(1.0, 2.0)
+    assert d[0] == 1.0 and d[-1] == pytest.approx(2.0) and len(d) == 11

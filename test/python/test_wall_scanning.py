@@ -1,0 +1,49 @@
+"""WD's GetWaypoints on a hand-made costmap."""
+
+import math
+
+import numpy as np
+
+from placard_discovery.discovery.wall_scanning import WallScanParams, get_waypoints, nearest
+
+
+def room(w=120, h=80):
+    """A 6 x 4 m room at 0.05 m: wall ring two cells thick, free inside, unknown outside."""
+    cells = np.full((h, w), -1, dtype=np.int8)
+    cells[10:70, 10:110] = 100
+    cells[12:68, 12:108] = 0
+    return cells
+
+
+def test_waypoints_line_every_wall_inside_the_room_facing_it():
+    cells = room()
+    wps = get_waypoints(cells, 0.05, (0.0, 0.0), WallScanParams(spacing_m=1.0, distance_m=0.8))
+    assert len(wps) >= 10
+    inner = (0.6, 0.6, 5.4, 3.4)  # inner wall faces [m]
+    for w in wps:
+        # inside the room, 0.8 m from the inner face of the wall it scans, facing it
+        assert inner[0] < w.x < inner[2] and inner[1] < w.y < inner[3]
+        x0, y0, x1, y1 = w.segment
+        d = np.array([x1 - x0, y1 - y0]) / np.hypot(x1 - x0, y1 - y0)
+        off = np.array([w.x - x0, w.y - y0])
+        dist = abs(off[0] * d[1] - off[1] * d[0])
+        assert abs(dist - 0.8) < 0.1, (w, dist)
+        facing = np.array([math.cos(w.yaw), math.sin(w.yaw)])
+        assert abs(facing @ d) < 1e-6 and facing @ off < 0   # perpendicular, towards the wall
+        assert min(w.x - inner[0], inner[2] - w.x, w.y - inner[1], inner[3] - w.y) > 0.7
+    faces = {round(math.degrees(w.yaw)) % 360 for w in wps}
+    assert faces == {0, 90, 180, 270}
+    # none duplicated
+    for i, a in enumerate(wps):
+        for b in wps[i + 1:]:
+            assert math.hypot(a.x - b.x, a.y - b.y) > 0.3 or abs(a.yaw - b.yaw) > 0.5
+    assert 0 <= nearest(wps, 1.0, 1.0) < len(wps)
+
+
+def test_short_segment_gets_its_midpoint():
+    cells = np.zeros((60, 60), dtype=np.int8)
+    cells[30:32, 20:32] = 100      # a 0.6 m wall stub, shorter than the spacing
+    wps = get_waypoints(cells, 0.05, (0.0, 0.0),
+                        WallScanParams(spacing_m=1.0, distance_m=0.5, min_segment_m=0.3))
+    assert wps
+    assert all(abs(w.x - 1.3) < 0.2 for w in wps)
