@@ -1,0 +1,108 @@
+"""``placard-discovery world ...``: import, generate, check and draw worlds."""
+
+from __future__ import annotations
+
+import argparse
+from pathlib import Path
+
+from placard_discovery.cli import UsageError
+
+
+def register(subparsers) -> None:
+    p = subparsers.add_parser("import", help="build a world from a map_server map and a doors.yaml")
+    p.add_argument("--map", required=True, metavar="M.yaml", help="map_server map YAML")
+    p.add_argument("--doors", required=True, metavar="D.yaml", help="door list (utexas_gdc format)")
+    p.add_argument("--out", required=True, metavar="worlds/NAME.yaml", help="world file to write")
+    p.add_argument("--name", help="world name (default: the --out file's stem)")
+    p.add_argument("--keep-doors", action="store_true",
+                   help="keep door openings as mapped (default: clear them)")
+    p.add_argument("--license", metavar="FILE", help="licence notice to embed (text file)")
+    p.add_argument("--seed", type=int, default=0, help="seed for the distractors (default: 0)")
+    p.set_defaults(func=_import)
+
+    p = subparsers.add_parser("generate", help="generate a seeded procedural office world")
+    p.add_argument("--out", required=True, metavar="worlds/NAME.yaml")
+    p.add_argument("--name")
+    p.add_argument("--seed", type=int, default=0)
+    p.add_argument("--width", type=float, default=20.0, help="building width along x [m] (default: 20)")
+    p.add_argument("--height", type=float, default=15.0, help="building depth along y [m] (default: 15)")
+    p.add_argument("--corridor", type=float, default=2.0, help="corridor width [m] (default: 2)")
+    p.add_argument("--floor", type=int, default=2, help="floor number of the room texts (default: 2)")
+    p.set_defaults(func=_generate)
+
+    p = subparsers.add_parser("check", help="load and validate a world; print a summary")
+    p.add_argument("world", help="world name (worlds/NAME.yaml) or path")
+    p.set_defaults(func=_check)
+
+    p = subparsers.add_parser("show", help="draw a world: walls, doors, placards, distractors")
+    p.add_argument("world", help="world name or path")
+    p.add_argument("--out", required=True, metavar="map.png")
+    p.add_argument("--scale", type=float, default=2.0, help="pixels per grid cell (default: 2)")
+    p.add_argument("--crop", type=float, nargs=4, metavar=("X0", "Y0", "X1", "Y1"),
+                   help="map region to draw [m]")
+    p.set_defaults(func=_show)
+
+
+def _load(name):
+    from placard_discovery.world.io import WorldError, load_world
+    try:
+        return load_world(name)
+    except WorldError as e:
+        raise UsageError(str(e)) from None
+
+
+def _import(args) -> int:
+    from placard_discovery.world.io import WorldError, save_world
+    from placard_discovery.world.map_import import import_map
+    lic = ""
+    if args.license:
+        try:
+            lic = Path(args.license).read_text(encoding="utf-8")
+        except OSError as e:
+            raise UsageError(f"--license: {e}") from None
+    out = Path(args.out)
+    try:
+        world = import_map(args.map, args.doors, args.name or out.stem, keep_doors=args.keep_doors,
+                           seed=args.seed, license_text=lic)
+    except WorldError as e:
+        raise UsageError(str(e)) from None
+    save_world(world, out)
+    print(f"{out}: {len(world.doors)} doors, {len(world.placards)} placards, "
+          f"{len(world.distractors)} distractors, grid {world.grid.shape[1]}x{world.grid.shape[0]}")
+    return 0
+
+
+def _generate(args) -> int:
+    from placard_discovery.world.io import save_world
+    from placard_discovery.world.procedural import generate_office
+    out = Path(args.out)
+    try:
+        world = generate_office(args.name or out.stem, seed=args.seed, width_m=args.width,
+                                height_m=args.height, corridor_m=args.corridor, floor=args.floor)
+    except ValueError as e:
+        raise UsageError(str(e)) from None
+    save_world(world, out)
+    print(f"{out}: {len(world.placards)} placards, {len(world.distractors)} distractors")
+    return 0
+
+
+def _check(args) -> int:
+    w = _load(args.world)
+    x0, y0, x1, y1 = w.extent
+    print(f"{w.name}: {w.grid.shape[1]}x{w.grid.shape[0]} cells of {w.resolution} m "
+          f"({x1 - x0:.1f} x {y1 - y0:.1f} m), wall height {w.wall_height} m, "
+          f"{len(w.doors)} doors, {len(w.placards)} placards, {len(w.distractors)} distractors, "
+          f"start {tuple(round(v, 2) for v in w.start)}")
+    return 0
+
+
+def _show(args) -> int:
+    import cv2
+    from placard_discovery.world.draw import draw_world
+    w = _load(args.world)
+    img = draw_world(w, scale=args.scale, crop=tuple(args.crop) if args.crop else None)
+    Path(args.out).parent.mkdir(parents=True, exist_ok=True)
+    if not cv2.imwrite(args.out, img):
+        raise UsageError(f"--out: cannot write {args.out}")
+    print(args.out)
+    return 0
