@@ -1,0 +1,314 @@
+#include "placard_discovery/octomap_mapper.hpp"
+
+#include <octomap/OcTree.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+namespace placard_discovery {
+
+namespace {
+
+void require(bool ok, const char* what) {
+  if (!ok) throw std::invalid_argument(std::string("OctoMapper: ") + what);
+}
+
+bool finite(double v) { return std::isfinite(v); }
+
+bool isProbability(double p) { return finite(p) && p > 0.0 && p < 1.0; }
+
+}  // namespace
+
+void OctoMapperParams::validate() const {
+  require(finite(resolution) && resolution > 0.0, "resolution must be > 0");
+  require(finite(max_range) && max_range > 0.0, "max_range must be > 0");
+  require(finite(min_range) && min_range >= 0.0 && min_range < max_range,
+          "min_range must lie in [0, max_range)");
+  require(isProbability(hit) && hit > 0.5, "sensor_model/hit must lie in (0.5, 1)");
+  require(isProbability(miss) && miss < 0.5, "sensor_model/miss must lie in (0, 0.5)");
+  require(isProbability(clamp_min) && isProbability(clamp_max) && clamp_min < 0.5 &&
+              clamp_max > 0.5,
+          "sensor_model/min must lie in (0, 0.5) and sensor_model/max in (0.5, 1)");
+  require(finite(occupancy_min_z) && finite(occupancy_max_z) &&
+              occupancy_max_z >= occupancy_min_z,
+          "occupancy_max_z must be >= occupancy_min_z");
+  require(std::floor(occupancy_max_z / resolution - 0.5) >=
+              std::ceil(occupancy_min_z / resolution - 0.5),
+          "[occupancy_min_z, occupancy_max_z] holds no voxel centre");
+  require(pixel_stride >= 1, "pixel_stride must be >= 1");
+  require(finite(bound_min_x) && finite(bound_min_y) && finite(bound_max_x) &&
+              finite(bound_max_y),
+          "bounds must be finite");
+  require(finite(grow_margin) && grow_margin >= 0.0, "grow_margin must be >= 0");
+}
+
+OctoMapper::OctoMapper(const OctoMapperParams& params) : params_(params) {
+  params_.validate();
+  tree_ = std::make_unique<octomap::OcTree>(params_.resolution);
+  tree_->setProbHit(params_.hit);
+  tree_->setProbMiss(params_.miss);
+  tree_->setClampingThresMin(params_.clamp_min);
+  tree_->setClampingThresMax(params_.clamp_max);
+  tree_->enableChangeDetection(true);
+  // Voxel keys whose centre lies in the band: centre z = (k - max_val + 0.5) * resolution.
+  const int max_val = int(tree_->coordToKey(0.0));
+  key_z_min_ = int(std::ceil(params_.occupancy_min_z / params_.resolution - 0.5)) + max_val;
+  key_z_max_ = int(std::floor(params_.occupancy_max_z / params_.resolution - 0.5)) + max_val;
+  reset();
+}
+
+OctoMapper::~OctoMapper() = default;
+
+void OctoMapper::reset() {
+  tree_->clear();
+  tree_->resetChangeDetection();
+  grid_ = Grid2D(0, 0, params_.resolution, 0.0, 0.0);
+  known_count_.clear();
+  occupied_count_.clear();
+  key_x0_ = key_y0_ = 0;
+  if (params_.bounded()) initBoundedGrid();
+}
+
+void OctoMapper::initBoundedGrid() {
+  const octomap::key_type kx0 = tree_->coordToKey(params_.bound_min_x);
+  const octomap::key_type ky0 = tree_->coordToKey(params_.bound_min_y);
+  const octomap::key_type kx1 = tree_->coordToKey(params_.bound_max_x - 1e-9);
+  const octomap::key_type ky1 = tree_->coordToKey(params_.bound_max_y - 1e-9);
+  key_x0_ = kx0;
+  key_y0_ = ky0;
+  const double res = params_.resolution;
+  const int max_val = int(tree_->coordToKey(0.0));
+  grid_ = Grid2D(int(kx1) - kx0 + 1, int(ky1) - ky0 + 1, res, (key_x0_ - max_val) * res,
+                 (key_y0_ - max_val) * res);
+  known_count_.assign(grid_.data.size(), 0);
+  occupied_count_.assign(grid_.data.size(), 0);
+}
+
+void OctoMapper::ensureGridCovers(int kx0, int ky0, int kx1, int ky1, InsertResult& r) {
+  if (params_.bounded()) return;  // fixed grid: voxels outside are not projected
+  const int w = grid_.width, h = grid_.height;
+  if (w > 0 && kx0 >= key_x0_ && ky0 >= key_y0_ && kx1 < key_x0_ + w && ky1 < key_y0_ + h)
+    return;
+  const int margin = int(std::ceil(params_.grow_margin / params_.resolution));
+  int nx0 = kx0 - margin, ny0 = ky0 - margin, nx1 = kx1 + margin, ny1 = ky1 + margin;
+  if (w > 0) {
+    nx0 = std::min(nx0, key_x0_);
+    ny0 = std::min(ny0, key_y0_);
+    nx1 = std::max(nx1, key_x0_ + w - 1);
+    ny1 = std::max(ny1, key_y0_ + h - 1);
+  }
+  nx0 = std::max(nx0, 0);
+  ny0 = std::max(ny0, 0);
+  const int key_limit = 2 * int(tree_->coordToKey(0.0)) - 1;
+  nx1 = std::min(nx1, key_limit);
+  ny1 = std::min(ny1, key_limit);
+  const double res = params_.resolution;
+  const int max_val = int(tree_->coordToKey(0.0));
+  Grid2D g(nx1 - nx0 + 1, ny1 - ny0 + 1, res, (nx0 - max_val) * res, (ny0 - max_val) * res);
+  std::vector<int32_t> known(g.data.size(), 0), occupied(g.data.size(), 0);
+  const int dx = key_x0_ - nx0, dy = key_y0_ - ny0;
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      const long src = grid_.index(x, y), dst = g.index(x + dx, y + dy);
+      g.data[dst] = grid_.data[src];
+      known[dst] = known_count_[src];
+      occupied[dst] = occupied_count_[src];
+    }
+  grid_ = std::move(g);
+  known_count_ = std::move(known);
+  occupied_count_ = std::move(occupied);
+  key_x0_ = nx0;
+  key_y0_ = ny0;
+  r.resized = true;
+}
+
+InsertResult OctoMapper::insertDepth(const float* depth, int width, int height, long row_stride,
+                                     const PinholeIntrinsics& K,
+                                     const Eigen::Isometry3d& T_map_camera) {
+  require(depth != nullptr && width > 0 && height > 0, "empty depth image");
+  require(row_stride >= width, "row stride shorter than the image width");
+  require(finite(K.fx) && finite(K.fy) && K.fx > 0.0 && K.fy > 0.0 && finite(K.cx) &&
+              finite(K.cy),
+          "camera intrinsics must have finite fx, fy > 0 and finite cx, cy");
+  const Eigen::Matrix3d R = T_map_camera.linear();
+  const Eigen::Vector3d t = T_map_camera.translation();
+  require(R.allFinite() && t.allFinite(), "camera pose is not finite");
+  require((R * R.transpose() - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff() < 1e-3 &&
+              R.determinant() > 0.0,
+          "camera pose rotation is not a rotation");
+
+  const int stride = params_.pixel_stride;
+  const double max_range = params_.max_range, min_range = params_.min_range;
+  const double no_return_range = max_range + 2.0 * params_.resolution;  // cut to max_range
+  octomap::Pointcloud cloud;
+  cloud.reserve(size_t((width + stride - 1) / stride) * size_t((height + stride - 1) / stride));
+  long hits = 0, free_rays = 0, dropped = 0;
+  for (int v = stride / 2; v < height; v += stride) {
+    const float* row = depth + long(v) * row_stride;
+    const double ry = (v - K.cy) / K.fy;
+    for (int u = stride / 2; u < width; u += stride) {
+      const double rx = (u - K.cx) / K.fx;
+      const float d = row[u];
+      const double ray_norm = std::sqrt(rx * rx + ry * ry + 1.0);  // range per metre of depth
+      double scale;  // metres of depth along the pixel ray
+      if (std::isfinite(d) && d > 0.0f) {
+        const double range = d * ray_norm;
+        if (range < min_range) {
+          ++dropped;
+          continue;
+        }
+        if (range > max_range) {
+          if (!params_.no_return_clears) {
+            ++dropped;
+            continue;
+          }
+          ++free_rays;
+        } else {
+          ++hits;
+        }
+        scale = d;
+      } else if (params_.no_return_clears &&
+                 ((std::isinf(d) && d > 0) || (std::isnan(d) && params_.nan_is_no_return))) {
+        ++free_rays;
+        scale = no_return_range / ray_norm;
+      } else {
+        ++dropped;
+        continue;
+      }
+      const Eigen::Vector3d p_map = R * Eigen::Vector3d(rx * scale, ry * scale, scale) + t;
+      cloud.push_back(float(p_map.x()), float(p_map.y()), float(p_map.z()));
+    }
+  }
+  InsertResult r = integrate(&cloud, t);
+  r.points_hit = hits;
+  r.rays_free = free_rays;
+  r.points_dropped = dropped;
+  return r;
+}
+
+InsertResult OctoMapper::insertPoints(const std::vector<Eigen::Vector3d>& p_map,
+                                      const Eigen::Vector3d& origin_map) {
+  require(origin_map.allFinite(), "sensor origin is not finite");
+  octomap::Pointcloud cloud;
+  cloud.reserve(p_map.size());
+  long hits = 0, free_rays = 0, dropped = 0;
+  for (const auto& p : p_map) {
+    const double range = (p - origin_map).norm();
+    if (!p.allFinite() || range < params_.min_range || range == 0.0) {
+      ++dropped;
+      continue;
+    }
+    if (range > params_.max_range) ++free_rays; else ++hits;
+    cloud.push_back(float(p.x()), float(p.y()), float(p.z()));
+  }
+  InsertResult r = integrate(&cloud, origin_map);
+  r.points_hit = hits;
+  r.rays_free = free_rays;
+  r.points_dropped = dropped;
+  return r;
+}
+
+InsertResult OctoMapper::integrate(const void* cloud_ptr, const Eigen::Vector3d& origin_map) {
+  const auto& cloud = *static_cast<const octomap::Pointcloud*>(cloud_ptr);
+  InsertResult r;
+  tree_->resetChangeDetection();
+  if (cloud.size() == 0) return r;
+  tree_->insertPointCloud(cloud,
+                          octomap::point3d(float(origin_map.x()), float(origin_map.y()),
+                                           float(origin_map.z())),
+                          params_.max_range, /*lazy_eval=*/false, params_.discretize);
+  r.voxels_changed = long(tree_->numChangesDetected());
+
+  // The changed leaves of the band, and their key box (the grid may have to grow first).
+  struct Change {
+    octomap::OcTreeKey key;
+    bool created;
+  };
+  std::vector<Change> band;
+  band.reserve(tree_->numChangesDetected());
+  int kx0 = std::numeric_limits<int>::max(), ky0 = kx0, kx1 = -1, ky1 = -1;
+  for (auto it = tree_->changedKeysBegin(); it != tree_->changedKeysEnd(); ++it) {
+    const octomap::OcTreeKey& k = it->first;
+    if (int(k[2]) < key_z_min_ || int(k[2]) > key_z_max_) continue;
+    band.push_back({k, it->second});
+    kx0 = std::min(kx0, int(k[0]));
+    kx1 = std::max(kx1, int(k[0]));
+    ky0 = std::min(ky0, int(k[1]));
+    ky1 = std::max(ky1, int(k[1]));
+  }
+  tree_->resetChangeDetection();
+  if (band.empty()) return r;
+  ensureGridCovers(kx0, ky0, kx1, ky1, r);
+
+  std::vector<long> touched;
+  touched.reserve(band.size());
+  for (const Change& c : band) {
+    const int x = int(c.key[0]) - key_x0_, y = int(c.key[1]) - key_y0_;
+    if (!grid_.inBounds(x, y)) continue;
+    const octomap::OcTreeNode* node = tree_->search(c.key);
+    if (node == nullptr) continue;  // cannot happen for a key just updated
+    const bool occupied = tree_->isNodeOccupied(node);
+    const long i = grid_.index(x, y);
+    if (c.created) {
+      ++known_count_[i];
+      if (occupied) ++occupied_count_[i];
+    } else {
+      occupied_count_[i] += occupied ? 1 : -1;  // a flip between free and occupied
+    }
+    touched.push_back(i);
+  }
+  for (long i : touched) {
+    const int8_t value =
+        occupied_count_[i] > 0 ? kOccupied : (known_count_[i] > 0 ? kFree : kUnknown);
+    if (grid_.data[i] == value) continue;
+    grid_.data[i] = value;
+    const int x = int(i % grid_.width), y = int(i / grid_.width);
+    r.changed = r.changed.merged(CellBox{x, y, x, y});
+  }
+  return r;
+}
+
+Grid2D OctoMapper::projectFull() const {
+  Grid2D g(grid_.width, grid_.height, grid_.resolution, grid_.origin_x, grid_.origin_y, kUnknown);
+  if (g.data.empty()) return g;
+  const octomap::OcTreeKey kmin(key_x0_, key_y0_, key_z_min_);
+  const octomap::OcTreeKey kmax(key_x0_ + g.width - 1, key_y0_ + g.height - 1, key_z_max_);
+  const unsigned depth_max = tree_->getTreeDepth();
+  for (auto it = tree_->begin_leafs_bbx(kmin, kmax), end = tree_->end_leafs_bbx(); it != end; ++it) {
+    const unsigned diff = depth_max - it.getDepth();
+    const octomap::OcTreeKey k = it.getKey();
+    const int n = 1 << diff;
+    // The leaf's span of lowest-level keys, clipped to the band and the grid.
+    const int z0 = (int(k[2]) >> diff) << diff;
+    if (z0 + n - 1 < key_z_min_ || z0 > key_z_max_) continue;
+    const int x0 = std::max(((int(k[0]) >> diff) << diff) - key_x0_, 0);
+    const int y0 = std::max(((int(k[1]) >> diff) << diff) - key_y0_, 0);
+    const int x1 = std::min(((int(k[0]) >> diff) << diff) + n - 1 - key_x0_, g.width - 1);
+    const int y1 = std::min(((int(k[1]) >> diff) << diff) + n - 1 - key_y0_, g.height - 1);
+    const bool occupied = tree_->isNodeOccupied(*it);
+    for (int y = y0; y <= y1; ++y)
+      for (int x = x0; x <= x1; ++x) {
+        int8_t& c = g.at(x, y);
+        if (occupied)
+          c = kOccupied;
+        else if (c == kUnknown)
+          c = kFree;
+      }
+  }
+  return g;
+}
+
+size_t OctoMapper::numLeaves() const { return tree_->getNumLeafNodes(); }
+
+double OctoMapper::occupancyAt(double x, double y, double z) const {
+  const octomap::OcTreeNode* node = tree_->search(x, y, z);
+  return node == nullptr ? -1.0 : node->getOccupancy();
+}
+
+bool OctoMapper::writeBinary(const std::string& path) const {
+  return tree_->writeBinaryConst(path);
+}
+
+}  // namespace placard_discovery

@@ -1,0 +1,248 @@
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+
+#include "placard_discovery/octomap_mapper.hpp"
+
+using namespace placard_discovery;
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+constexpr int kW = 640, kH = 480;
+
+// A Kinect-like camera: 640 x 480, 58 deg horizontal field of view.
+PinholeIntrinsics kinect() {
+  PinholeIntrinsics K;
+  K.fx = K.fy = (kW / 2.0) / std::tan(29.0 * kPi / 180.0);
+  K.cx = (kW - 1) / 2.0;
+  K.cy = (kH - 1) / 2.0;
+  return K;
+}
+
+// Optical frame (z forward, x right, y down) at (x, y, z) looking along yaw [rad].
+Eigen::Isometry3d cameraPose(double x, double y, double z, double yaw) {
+  Eigen::Matrix3d R;
+  R.col(2) = Eigen::Vector3d(std::cos(yaw), std::sin(yaw), 0);   // forward
+  R.col(0) = Eigen::Vector3d(std::sin(yaw), -std::cos(yaw), 0);  // right
+  R.col(1) = Eigen::Vector3d(0, 0, -1);                          // down
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  T.linear() = R;
+  T.translation() = Eigen::Vector3d(x, y, z);
+  return T;
+}
+
+// Depth image of a closed box room [-ax, ax] x [-ay, ay] x [0, height] by ray casting.
+std::vector<float> boxRoomDepth(const Eigen::Isometry3d& T, double ax, double ay, double height) {
+  const PinholeIntrinsics K = kinect();
+  std::vector<float> depth(size_t(kW) * kH);
+  const Eigen::Vector3d o = T.translation();
+  for (int v = 0; v < kH; ++v)
+    for (int u = 0; u < kW; ++u) {
+      const Eigen::Vector3d d = T.linear() * Eigen::Vector3d((u - K.cx) / K.fx, (v - K.cy) / K.fy, 1.0);
+      double t = std::numeric_limits<double>::infinity();
+      auto plane = [&](double pos, double dir, double origin) {
+        if (std::abs(dir) < 1e-12) return;
+        const double s = (pos - origin) / dir;
+        if (s > 0) t = std::min(t, s);
+      };
+      plane(d.x() > 0 ? ax : -ax, d.x(), o.x());
+      plane(d.y() > 0 ? ay : -ay, d.y(), o.y());
+      plane(d.z() > 0 ? height : 0.0, d.z(), o.z());
+      depth[size_t(v) * kW + u] = float(t);  // depth = t: the ray has unit optical z
+    }
+  return depth;
+}
+
+struct Tally {
+  long n = 0, occupied = 0, free = 0, unknown = 0;
+};
+
+}  // namespace
+
+TEST(OctoMapper, BoxRoomWallsInteriorOutside) {
+  OctoMapper mapper;  // defaults: 0.05 m, 4.5 m, stride 6, band [0.10, 1.50] m
+  const double ax = 2.02, ay = 1.53;  // walls inside voxels, not on their faces
+  for (int i = 0; i < 8; ++i) {
+    const Eigen::Isometry3d T = cameraPose(0.2, -0.1, 0.5, i * kPi / 4);
+    const auto depth = boxRoomDepth(T, ax, ay, 2.5);
+    const Grid2D before = mapper.grid();
+    const InsertResult r = mapper.insertDepth(depth.data(), kW, kH, kW, kinect(), T);
+    EXPECT_GT(r.points_hit, 5000);
+    EXPECT_EQ(r.points_dropped, 0);
+    const Grid2D full = mapper.projectFull();
+    ASSERT_EQ(full.data, mapper.grid().data) << "frame " << i;
+    if (!r.resized) {
+      const CellBox diff = changedBox(before, mapper.grid());
+      EXPECT_EQ(r.changed.merged(diff), r.changed) << "changed box misses a change, frame " << i;
+    }
+  }
+  const Grid2D& g = mapper.grid();
+  Tally wall, inside, outside;
+  for (int y = 0; y < g.height; ++y)
+    for (int x = 0; x < g.width; ++x) {
+      double mx, my;
+      g.cellToWorld(x, y, mx, my);
+      const double dx = std::abs(mx) - ax, dy = std::abs(my) - ay;
+      const double out = std::max(dx, dy);  // signed distance outside the room's box [m]
+      Tally* t = nullptr;
+      if (std::abs(out) < 0.025) t = &wall;  // the cell the wall plane runs through
+      else if (out < -0.15) t = &inside;
+      else if (out > 0.10) t = &outside;
+      if (!t) continue;
+      ++t->n;
+      const int8_t c = g.at(x, y);
+      (c == kOccupied ? t->occupied : c == kFree ? t->free : t->unknown)++;
+    }
+  ASSERT_GT(wall.n, 200);
+  EXPECT_GE(double(wall.occupied) / wall.n, 0.95) << wall.occupied << "/" << wall.n;
+  EXPECT_GE(double(inside.free) / inside.n, 0.99) << inside.free << "/" << inside.n;
+  EXPECT_EQ(inside.occupied, 0);
+  EXPECT_EQ(outside.free + outside.occupied, 0);
+}
+
+TEST(OctoMapper, ChangedBoxAndGrowth) {
+  OctoMapper mapper;
+  EXPECT_EQ(mapper.grid().width, 0);
+  const Eigen::Isometry3d T = cameraPose(0, 0, 0.5, 0);
+  const auto depth = boxRoomDepth(T, 2.0, 1.5, 2.5);
+  InsertResult r = mapper.insertDepth(depth.data(), kW, kH, kW, kinect(), T);
+  EXPECT_TRUE(r.resized);
+  EXPECT_FALSE(r.changed.empty());
+  // The same frame again changes (almost) nothing: no resize, a small or empty box.
+  r = mapper.insertDepth(depth.data(), kW, kH, kW, kinect(), T);
+  EXPECT_FALSE(r.resized);
+  EXPECT_EQ(mapper.projectFull().data, mapper.grid().data);
+  // Far away: the grid grows and keeps what it had.
+  const Grid2D before = mapper.grid();
+  const Eigen::Isometry3d T2 = cameraPose(30, 0, 0.5, 0);
+  const auto depth2 = boxRoomDepth(Eigen::Isometry3d(Eigen::Translation3d(-30, 0, 0)) * T2, 2.0, 1.5, 2.5);
+  r = mapper.insertDepth(depth2.data(), kW, kH, kW, kinect(), T2);
+  EXPECT_TRUE(r.resized);
+  EXPECT_GT(mapper.grid().width, before.width + 500);
+  EXPECT_EQ(mapper.projectFull().data, mapper.grid().data);
+  double mx, my;
+  long kept = 0, total = 0;
+  for (int y = 0; y < before.height; ++y)
+    for (int x = 0; x < before.width; ++x) {
+      before.cellToWorld(x, y, mx, my);
+      int nx, ny;
+      ASSERT_TRUE(mapper.grid().worldToCell(mx, my, nx, ny));
+      ++total;
+      kept += mapper.grid().at(nx, ny) == before.at(x, y);
+    }
+  EXPECT_EQ(kept, total);
+  mapper.reset();
+  EXPECT_EQ(mapper.grid().width, 0);
+  EXPECT_EQ(mapper.numLeaves(), 0u);
+}
+
+TEST(OctoMapper, BoundedGridKeepsItsSize) {
+  OctoMapperParams p;
+  p.bound_min_x = -1.0;
+  p.bound_min_y = -1.0;
+  p.bound_max_x = 1.0;
+  p.bound_max_y = 1.0;
+  OctoMapper mapper(p);
+  ASSERT_EQ(mapper.grid().width, 40);
+  ASSERT_EQ(mapper.grid().height, 40);
+  EXPECT_NEAR(mapper.grid().origin_x, -1.0, 1e-9);
+  const Eigen::Isometry3d T = cameraPose(0, 0, 0.5, 0);
+  const auto depth = boxRoomDepth(T, 2.0, 1.5, 2.5);
+  const InsertResult r = mapper.insertDepth(depth.data(), kW, kH, kW, kinect(), T);
+  EXPECT_FALSE(r.resized);
+  EXPECT_EQ(mapper.grid().width, 40);
+  EXPECT_EQ(mapper.projectFull().data, mapper.grid().data);
+  EXPECT_EQ(mapper.grid().at(39, 20), kFree);  // 1 m ahead, inside the bound
+}
+
+TEST(OctoMapper, BadPixelsAreDroppedNotInserted) {
+  OctoMapper mapper;
+  const Eigen::Isometry3d T = cameraPose(0, 0, 0.5, 0);
+  std::vector<float> depth(size_t(kW) * kH, std::numeric_limits<float>::quiet_NaN());
+  // Only NaN, -inf, zero and negative values: nothing to insert.
+  for (size_t i = 0; i < depth.size(); i += 4) depth[i] = 0.0f;
+  for (size_t i = 1; i < depth.size(); i += 4) depth[i] = -1.0f;
+  for (size_t i = 2; i < depth.size(); i += 4) depth[i] = -std::numeric_limits<float>::infinity();
+  InsertResult r = mapper.insertDepth(depth.data(), kW, kH, kW, kinect(), T);
+  EXPECT_EQ(r.points_hit + r.rays_free, 0);
+  EXPECT_GT(r.points_dropped, 0);
+  EXPECT_EQ(mapper.numLeaves(), 0u);
+  EXPECT_TRUE(r.changed.empty());
+  // +inf: no return within range, free up to max_range and nothing occupied.
+  std::fill(depth.begin(), depth.end(), std::numeric_limits<float>::infinity());
+  r = mapper.insertDepth(depth.data(), kW, kH, kW, kinect(), T);
+  EXPECT_GT(r.rays_free, 0);
+  const Grid2D& g = mapper.grid();
+  long occupied = 0, free = 0;
+  for (int8_t c : g.data) { occupied += c == kOccupied; free += c == kFree; }
+  EXPECT_EQ(occupied, 0);
+  EXPECT_GT(free, 1000);
+  int x, y;
+  ASSERT_TRUE(g.worldToCell(4.3, 0.0, x, y));
+  EXPECT_EQ(g.at(x, y), kFree);
+  EXPECT_FALSE(g.worldToCell(4.8, 0.0, x, y) && g.at(x, y) != kUnknown);
+}
+
+TEST(OctoMapper, BadFramesThrowAndLeaveTheMapAlone) {
+  OctoMapper mapper;
+  const Eigen::Isometry3d T = cameraPose(0, 0, 0.5, 0);
+  const auto depth = boxRoomDepth(T, 2.0, 1.5, 2.5);
+  mapper.insertDepth(depth.data(), kW, kH, kW, kinect(), T);
+  const Grid2D before = mapper.grid();
+  const size_t leaves = mapper.numLeaves();
+  PinholeIntrinsics bad = kinect();
+  bad.fx = 0;
+  EXPECT_THROW(mapper.insertDepth(depth.data(), kW, kH, kW, bad, T), std::invalid_argument);
+  bad = kinect();
+  bad.cy = std::nan("");
+  EXPECT_THROW(mapper.insertDepth(depth.data(), kW, kH, kW, bad, T), std::invalid_argument);
+  Eigen::Isometry3d Tbad = T;
+  Tbad.translation().x() = std::nan("");
+  EXPECT_THROW(mapper.insertDepth(depth.data(), kW, kH, kW, kinect(), Tbad), std::invalid_argument);
+  Tbad = T;
+  Tbad.linear() *= 2.0;
+  EXPECT_THROW(mapper.insertDepth(depth.data(), kW, kH, kW, kinect(), Tbad), std::invalid_argument);
+  EXPECT_THROW(mapper.insertDepth(depth.data(), kW, kH, kW - 1, kinect(), T), std::invalid_argument);
+  EXPECT_THROW(mapper.insertDepth(nullptr, kW, kH, kW, kinect(), T), std::invalid_argument);
+  EXPECT_THROW(mapper.insertDepth(depth.data(), 0, kH, kW, kinect(), T), std::invalid_argument);
+  EXPECT_EQ(mapper.grid().data, before.data);
+  EXPECT_EQ(mapper.numLeaves(), leaves);
+}
+
+TEST(OctoMapper, RejectsBadParameters) {
+  OctoMapperParams p;
+  p.resolution = 0;
+  EXPECT_THROW(OctoMapper{p}, std::invalid_argument);
+  p = OctoMapperParams();
+  p.hit = 0.4;
+  EXPECT_THROW(OctoMapper{p}, std::invalid_argument);
+  p = OctoMapperParams();
+  p.occupancy_min_z = 1.0;
+  p.occupancy_max_z = 0.5;
+  EXPECT_THROW(OctoMapper{p}, std::invalid_argument);
+  p = OctoMapperParams();
+  p.pixel_stride = 0;
+  EXPECT_THROW(OctoMapper{p}, std::invalid_argument);
+  p = OctoMapperParams();
+  p.max_range = std::nan("");
+  EXPECT_THROW(OctoMapper{p}, std::invalid_argument);
+}
+
+TEST(OctoMapper, InsertTiming) {
+  OctoMapper mapper;
+  std::vector<double> ms;
+  for (int i = 0; i < 8; ++i) {
+    const Eigen::Isometry3d T = cameraPose(0.0, 0.0, 0.5, i * kPi / 4);
+    const auto depth = boxRoomDepth(T, 3.0, 2.5, 2.5);
+    const auto t0 = std::chrono::steady_clock::now();
+    mapper.insertDepth(depth.data(), kW, kH, kW, kinect(), T);
+    ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+  }
+  std::sort(ms.begin(), ms.end());
+  std::printf("insert 640x480 stride %d: median %.1f ms\n", mapper.params().pixel_stride, ms[4]);
+  EXPECT_LT(ms[4], 500.0);  // a sanity bound only; the bench measures the figure
+}

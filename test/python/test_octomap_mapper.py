@@ -1,0 +1,114 @@
+"""The OctoMap mapper binding: placard_discovery._core.OctoMapper."""
+
+import numpy as np
+import pytest
+
+from placard_discovery import _core
+
+W, H = 640, 480
+FX = (W / 2) / np.tan(np.radians(29.0))
+K = np.array([[FX, 0, (W - 1) / 2], [0, FX, (H - 1) / 2], [0, 0, 1]])
+
+
+def camera_pose(x, y, z, yaw):
+    """4x4 T_map_camera of an optical frame (z forward, x right, y down) looking along yaw."""
+    T = np.eye(4)
+    T[:3, 2] = (np.cos(yaw), np.sin(yaw), 0)
+    T[:3, 0] = (np.sin(yaw), -np.cos(yaw), 0)
+    T[:3, 1] = (0, 0, -1)
+    T[:3, 3] = (x, y, z)
+    return T
+
+
+def box_room_depth(T, ax, ay, height):
+    """Depth [m] of a closed box room [-ax, ax] x [-ay, ay] x [0, height] by ray casting."""
+    u, v = np.meshgrid(np.arange(W), np.arange(H))
+    rays = np.stack([(u - K[0, 2]) / K[0, 0], (v - K[1, 2]) / K[1, 1], np.ones_like(u, float)], -1)
+    d = rays @ T[:3, :3].T
+    o = T[:3, 3]
+    with np.errstate(divide="ignore", invalid="ignore"):
+        tx = (np.where(d[..., 0] > 0, ax, -ax) - o[0]) / d[..., 0]
+        ty = (np.where(d[..., 1] > 0, ay, -ay) - o[1]) / d[..., 1]
+        tz = (np.where(d[..., 2] > 0, height, 0.0) - o[2]) / d[..., 2]
+    t = np.stack([tx, ty, tz], -1)
+    t[~(t > 0)] = np.inf
+    return t.min(-1).astype(np.float32)
+
+
+def test_box_room_is_mapped_and_incremental_equals_full():
+    mapper = _core.OctoMapper()
+    for i in range(8):
+        T = camera_pose(0.1, 0.0, 0.5, i * np.pi / 4)
+        r = mapper.insert_depth(box_room_depth(T, 2.02, 1.53, 2.5), K, T)
+        assert r.points_hit > 5000
+        assert np.array_equal(mapper.project_full().to_array(), mapper.grid_array())
+    g = mapper.grid()
+    cells = g.to_array()
+    assert g.resolution == pytest.approx(0.05)
+    cx, cy = g.world_to_cell(0.0, 0.0)
+    assert cells[cy, cx] == 0                         # interior free
+    wx, wy = g.world_to_cell(2.02, 0.0)
+    assert cells[wy, wx] == 100                       # the east wall
+    ox, oy = g.world_to_cell(2.5, 0.0)
+    assert cells[oy, ox] == -1                        # behind the wall: unknown
+    assert mapper.occupancy_at(2.02, 0.0, 1.0) > 0.5
+    assert mapper.occupancy_at(0.5, 0.0, 1.0) < 0.5
+    assert mapper.occupancy_at(10.0, 0.0, 1.0) == -1
+
+
+def test_params_and_intrinsics_forms():
+    p = _core.OctoMapperParams()
+    assert (p.resolution, p.max_range, p.hit, p.miss, p.clamp_min, p.clamp_max) == \
+        pytest.approx((0.05, 4.5, 0.7, 0.4, 0.12, 0.97))
+    p.pixel_stride = 8
+    p.bound_min_x, p.bound_min_y, p.bound_max_x, p.bound_max_y = -3, -3, 3, 3
+    mapper = _core.OctoMapper(p)
+    assert (mapper.grid().width, mapper.grid().height) == (120, 120)
+    T = camera_pose(0, 0, 0.5, 0)
+    depth = box_room_depth(T, 2.02, 1.53, 2.5)
+    r1 = mapper.insert_depth(depth, K.ravel(), T)                             # CameraInfo.K
+    r2 = mapper.insert_depth(depth, (K[0, 0], K[1, 1], K[0, 2], K[1, 2]), T)  # fx, fy, cx, cy
+    assert r1.points_hit == r2.points_hit and not r1.resized
+    p.hit = 0.3
+    with pytest.raises(ValueError):
+        _core.OctoMapper(p)
+
+
+def test_bad_input_raises_or_is_dropped_without_touching_the_map():
+    mapper = _core.OctoMapper()
+    T = camera_pose(0, 0, 0.5, 0)
+    mapper.insert_depth(box_room_depth(T, 2.02, 1.53, 2.5), K, T)
+    before = mapper.grid_array()
+    leaves = mapper.num_leaves()
+    depth = np.full((H, W), np.nan, np.float32)
+    depth[::2, ::3] = 0.0
+    depth[1::2, ::3] = -2.0
+    depth[::2, 1::3] = -np.inf
+    r = mapper.insert_depth(depth, K, T)
+    assert r.points_hit == 0 and r.rays_free == 0 and r.points_dropped > 0
+    assert r.changed.empty()
+    bad_pose = T.copy()
+    bad_pose[0, 3] = np.nan
+    for args in [(depth, np.zeros((3, 3)), T), (depth, K, bad_pose), (depth, K[:2], T),
+                 (depth[0], K, T), (depth, K, T * 2)]:
+        with pytest.raises(ValueError):
+            mapper.insert_depth(*args)
+    assert np.array_equal(mapper.grid_array(), before)
+    assert mapper.num_leaves() == leaves
+    mapper.reset()
+    assert mapper.num_leaves() == 0 and mapper.grid().width == 0
+
+
+def test_insert_points_and_write_binary(tmp_path):
+    mapper = _core.OctoMapper()
+    ys = np.linspace(-1, 1, 41)
+    zs = np.linspace(0.2, 1.2, 21)
+    pts = np.array([(2.02, y, z) for y in ys for z in zs])
+    r = mapper.insert_points(pts, np.array([0.0, 0.0, 0.5]))
+    assert r.points_hit == len(pts)
+    g = mapper.grid()
+    x, y = g.world_to_cell(2.02, 0.0)
+    assert g.to_array()[y, x] == 100
+    path = tmp_path / "map.bt"
+    assert mapper.write_binary(str(path))
+    assert path.stat().st_size > 100
