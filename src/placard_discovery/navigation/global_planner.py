@@ -1,0 +1,88 @@
+"""Global planner: cost-aware 8-connected A* on the inflated costmap, then line-of-sight
+shortcutting (Hart, Nilsson & Raphael 1968; post-smoothing as in Botea et al. 2004).
+
+The search runs in the C++ core (``_core.plan_path``, ``_core.shortcut_path``,
+include/placard_discovery/grid_planner.hpp); this module converts between map metres
+and cells. Costmap values: -1 unknown, 0 free, 1..98 cost, 99 inscribed, 100 lethal
+(``_core.inflate``). Unknown space is not traversable unless ``allow_unknown``.
+"""
+
+from __future__ import annotations
+
+import math
+import time
+from dataclasses import dataclass, field
+from typing import Optional, Tuple
+
+import numpy as np
+
+from placard_discovery import _core
+
+
+@dataclass
+class Plan:
+    """A planned path in the map frame, or why there is none."""
+
+    found: bool
+    poses_map: np.ndarray = field(default_factory=lambda: np.zeros((0, 2)))  # (N, 2) [m]
+    cells: np.ndarray = field(default_factory=lambda: np.zeros((0, 2), np.int32))  # (N, 2) (x, y)
+    length_m: float = 0.0
+    plan_ms: float = 0.0
+    expanded: int = 0
+    reason: str = ""
+
+
+class GlobalPlanner:
+    """A* + shortcutting in map coordinates.
+
+    lethal_cost: costmap values >= this are never traversed (99: inscribed and lethal);
+    cost_weight: a step into a cell of cost c costs length * (1 + cost_weight * c / 98);
+    allow_unknown: traverse unknown cells (at unknown_cost); shortcut: smooth the path.
+    """
+
+    def __init__(self, cost_weight: float = 3.0, allow_unknown: bool = False, lethal_cost: int = 99,
+                 unknown_cost: int = 50, shortcut: bool = True, start_escape_m: float = 0.5):
+        self.options = _core.PlannerOptions(
+            lethal_cost=int(lethal_cost), allow_unknown=bool(allow_unknown),
+            unknown_cost=int(unknown_cost), cost_weight=float(cost_weight))
+        self.shortcut = shortcut
+        self.start_escape_m = start_escape_m
+
+    def plan(self, costmap: "_core.Grid2D", start_xy: Tuple[float, float],
+             goal_xy: Tuple[float, float]) -> Plan:
+        """Plan from start_xy to goal_xy (map frame [m]) on costmap."""
+        t0 = time.perf_counter()
+        self.options.start_escape_cells = max(1, int(math.ceil(self.start_escape_m / costmap.resolution)))
+        start = costmap.world_to_cell(float(start_xy[0]), float(start_xy[1]))
+        goal = costmap.world_to_cell(float(goal_xy[0]), float(goal_xy[1]))
+        if start is None:
+            return Plan(False, reason="start outside the costmap", plan_ms=_ms(t0))
+        if goal is None:
+            return Plan(False, reason="goal outside the costmap", plan_ms=_ms(t0))
+        result = _core.plan_path(costmap, start, goal, self.options)
+        if not result.found:
+            return Plan(False, reason=result.reason, expanded=result.expanded, plan_ms=_ms(t0))
+        cells = result.cells
+        if self.shortcut:
+            cells = _core.shortcut_path(costmap, cells, self.options)
+        poses = cells_to_map(costmap, cells)
+        # The exact start and goal points replace the centres of their cells.
+        poses[0] = start_xy[:2]
+        poses[-1] = goal_xy[:2]
+        length = float(np.sum(np.linalg.norm(np.diff(poses, axis=0), axis=1))) if len(poses) > 1 else 0.0
+        return Plan(True, poses, cells, length, _ms(t0), result.expanded)
+
+    def path_clear(self, costmap: "_core.Grid2D", cells: np.ndarray) -> bool:
+        """True when the polyline of cells is still traversable in costmap."""
+        return bool(_core.path_clear(costmap, np.ascontiguousarray(cells, dtype=np.int32), self.options))
+
+
+def cells_to_map(costmap: "_core.Grid2D", cells: np.ndarray) -> np.ndarray:
+    """(N, 2) cells (x, y) -> (N, 2) map coordinates of their centres [m]."""
+    cells = np.asarray(cells, dtype=float).reshape(-1, 2)
+    return np.column_stack([costmap.origin_x + (cells[:, 0] + 0.5) * costmap.resolution,
+                            costmap.origin_y + (cells[:, 1] + 0.5) * costmap.resolution])
+
+
+def _ms(t0: float) -> float:
+    return (time.perf_counter() - t0) * 1000.0

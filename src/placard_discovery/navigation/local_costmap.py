@@ -1,0 +1,94 @@
+"""Obstacle look-ups around the robot on the inflated costmap: clearance to the nearest
+lethal cell and a swept-disc collision check of a predicted motion (unicycle arcs)."""
+
+from __future__ import annotations
+
+import math
+from typing import Tuple
+
+import numpy as np
+
+
+def integrate_unicycle(pose: Tuple[float, float, float], v: float, w: float, dt: float):
+    """Exact unicycle motion over dt [s] at (v [m/s], w [rad/s]): the new (x, y, yaw)."""
+    x, y, th = pose
+    if abs(w) < 1e-9:
+        return x + v * dt * math.cos(th), y + v * dt * math.sin(th), th
+    th2 = th + w * dt
+    r = v / w
+    return x + r * (math.sin(th2) - math.sin(th)), y - r * (math.cos(th2) - math.cos(th)), th2
+
+
+class LocalCostmap:
+    """A view of a costmap as an (H, W) int8 array with its geometry.
+
+    lethal_value: cells >= this are obstacles for the clearance (100: only obstacles, not
+    the inscribed zone); unknown_is_obstacle: count unknown (-1) cells as obstacles too.
+    """
+
+    def __init__(self, cells: np.ndarray, resolution: float, origin_x: float, origin_y: float,
+                 lethal_value: int = 100, unknown_is_obstacle: bool = False):
+        self.cells = cells
+        self.resolution = float(resolution)
+        self.origin_x = float(origin_x)
+        self.origin_y = float(origin_y)
+        self.lethal_value = lethal_value
+        self.unknown_is_obstacle = unknown_is_obstacle
+
+    @classmethod
+    def from_grid(cls, grid, **kwargs) -> "LocalCostmap":
+        return cls(grid.to_array(), grid.resolution, grid.origin_x, grid.origin_y, **kwargs)
+
+    def cell_of(self, x: float, y: float):
+        """(col, row) of a map point, or None outside."""
+        c = int(math.floor((x - self.origin_x) / self.resolution))
+        r = int(math.floor((y - self.origin_y) / self.resolution))
+        h, w = self.cells.shape
+        return (c, r) if 0 <= c < w and 0 <= r < h else None
+
+    def value_at(self, x: float, y: float) -> int:
+        """The cost at a map point; 100 outside the grid."""
+        cr = self.cell_of(x, y)
+        return 100 if cr is None else int(self.cells[cr[1], cr[0]])
+
+    def obstacles_near(self, x: float, y: float, radius_m: float) -> np.ndarray:
+        """(K, 2) map centres of the obstacle cells within a square of half-size radius_m;
+        cells outside the grid count as obstacles along the border."""
+        res = self.resolution
+        h, w = self.cells.shape
+        c0 = int(math.floor((x - radius_m - self.origin_x) / res))
+        c1 = int(math.floor((x + radius_m - self.origin_x) / res))
+        r0 = int(math.floor((y - radius_m - self.origin_y) / res))
+        r1 = int(math.floor((y + radius_m - self.origin_y) / res))
+        cc0, cc1, rr0, rr1 = max(c0, 0), min(c1, w - 1), max(r0, 0), min(r1, h - 1)
+        pts = []
+        if cc0 <= cc1 and rr0 <= rr1:
+            win = self.cells[rr0:rr1 + 1, cc0:cc1 + 1]
+            mask = win >= self.lethal_value
+            if self.unknown_is_obstacle:
+                mask |= win < 0
+            rows, cols = np.nonzero(mask)
+            pts.append(np.column_stack([self.origin_x + (cols + cc0 + 0.5) * res,
+                                        self.origin_y + (rows + rr0 + 0.5) * res]))
+        # The outside of the grid is solid: the nearest outside cell centres on each side.
+        if c0 < 0 or c1 >= w or r0 < 0 or r1 >= h:
+            border = []
+            if c0 < 0:
+                border.append((self.origin_x - 0.5 * res, y))
+            if c1 >= w:
+                border.append((self.origin_x + (w + 0.5) * res, y))
+            if r0 < 0:
+                border.append((x, self.origin_y - 0.5 * res))
+            if r1 >= h:
+                border.append((x, self.origin_y + (h + 0.5) * res))
+            pts.append(np.asarray(border, dtype=float))
+        return np.concatenate(pts) if pts else np.zeros((0, 2))
+
+    @staticmethod
+    def clearance(points_xy: np.ndarray, obstacles: np.ndarray) -> np.ndarray:
+        """Distance [m] from each point to the nearest obstacle cell centre (inf if none)."""
+        points_xy = np.atleast_2d(points_xy)
+        if len(obstacles) == 0:
+            return np.full(len(points_xy), np.inf)
+        d2 = ((points_xy[:, None, :] - obstacles[None, :, :]) ** 2).sum(axis=2)
+        return np.sqrt(d2.min(axis=1))

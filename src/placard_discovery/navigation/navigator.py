@@ -1,0 +1,241 @@
+"""The Navigator: drive to a pose on a costmap (the "DriveToPose" of DESIGN; move_base's
+contract, Marder-Eppstein et al., "The Office Marathon", ICRA 2010).
+
+ROS-free and stepped by its caller: ``set_goal`` plans at once (an unreachable goal is
+ABORTED at once, with the planner's reason); each control tick ``step(t, pose, costmap)``
+returns a ``NavCommand`` (v, w, status). While ACTIVE it
+
+- replans when the costmap changed under the remaining path, when the robot strays more
+  than ``max_deviation_m`` from it, or when the controller finds every motion blocked;
+- follows the path with regulated pure pursuit (regulated_pure_pursuit.py);
+- watches progress: no progress for ``progress_timeout_s`` -> one recovery (back off
+  ``recovery_backoff_m`` if the space behind is free, then turn in place towards the path
+  and replan); no progress again -> ABORTED.
+
+It always ends SUCCEEDED or ABORTED with a reason (or PREEMPTED on ``cancel``), never hangs.
+"""
+
+from __future__ import annotations
+
+import enum
+import math
+from dataclasses import dataclass, field
+from typing import List, Optional, Tuple
+
+import numpy as np
+
+from placard_discovery.navigation.global_planner import GlobalPlanner, Plan
+from placard_discovery.navigation.local_costmap import LocalCostmap
+from placard_discovery.navigation.regulated_pure_pursuit import (ControllerParams, RegulatedPurePursuit,
+                                                                 wrap_angle)
+
+
+class NavStatus(enum.Enum):
+    IDLE = 0
+    ACTIVE = 1
+    SUCCEEDED = 2
+    ABORTED = 3
+    PREEMPTED = 4
+
+
+@dataclass
+class NavCommand:
+    v: float                 # [m/s]
+    w: float                 # [rad/s]
+    status: NavStatus
+    reason: str = ""
+
+
+@dataclass
+class NavigatorParams:
+    controller: ControllerParams = field(default_factory=ControllerParams)
+    cost_weight: float = 3.0            # planner: step cost 1 + w * cost / 98
+    allow_unknown: bool = False         # plan through unknown cells
+    max_deviation_m: float = 0.5        # replan when this far from the path
+    progress_timeout_s: float = 10.0    # [s] without progress -> recovery, then failure
+    progress_min_m: float = 0.1         # progress: remaining path shorter by this much
+    progress_min_rad: float = 0.1       # ... or, in the final rotation, yaw error smaller by this
+    recovery_backoff_m: float = 0.2     # back-off distance of the recovery [m]
+    recovery_backoff_vel: float = 0.1   # [m/s]
+    recovery_timeout_s: float = 6.0     # the recovery gives up after this long
+    blocked_replan_period_s: float = 1.0  # replan at most this often while blocked
+    unknown_is_obstacle: bool = False   # unknown cells count in the collision check
+
+
+class Navigator:
+    """Plan, follow, replan, recover; one goal at a time."""
+
+    def __init__(self, params: Optional[NavigatorParams] = None):
+        self.params = params or NavigatorParams()
+        self.planner = GlobalPlanner(cost_weight=self.params.cost_weight,
+                                     allow_unknown=self.params.allow_unknown)
+        self.controller = RegulatedPurePursuit(self.params.controller)
+        self.status = NavStatus.IDLE
+        self.reason = ""
+        self.goal: Optional[Tuple[float, float, float]] = None
+        self.plan: Optional[Plan] = None
+        self.plan_ms: List[float] = []       # duration of every plan of this goal [ms]
+        self.replans = 0
+        self.recoveries = 0
+        self._grid = None
+        self._local: Optional[LocalCostmap] = None
+        self._last_cmd = (0.0, 0.0)
+        self._last_t: Optional[float] = None
+
+    # -- goals --------------------------------------------------------------------------
+    def set_goal(self, goal: Tuple[float, float, float], pose: Tuple[float, float, float],
+                 costmap, t: float) -> NavStatus:
+        """Start driving to goal (x, y, yaw in the costmap frame) from pose; plans at once.
+        Replaces any current goal. Returns ACTIVE, or ABORTED when there is no path."""
+        self.goal = (float(goal[0]), float(goal[1]), float(goal[2]))
+        self.plan_ms = []
+        self.replans = 0
+        self.recoveries = 0
+        self.status = NavStatus.ACTIVE
+        self.reason = ""
+        self._recovery = None
+        self._blocked_since: Optional[float] = None
+        self._last_blocked_replan = -math.inf
+        self._use_costmap(costmap)
+        if not all(math.isfinite(v) for v in self.goal):
+            return self._abort("goal is not finite")
+        if not self._replan(pose, "new goal"):
+            return self.status
+        self._progress_t = t
+        self._best_remaining = math.inf
+        self._best_yaw_err = math.inf
+        return self.status
+
+    def cancel(self) -> None:
+        """Stop pursuing the goal (PREEMPTED)."""
+        if self.status == NavStatus.ACTIVE:
+            self.status = NavStatus.PREEMPTED
+            self.reason = "cancelled"
+
+    # -- control tick -------------------------------------------------------------------
+    def step(self, t: float, pose: Tuple[float, float, float], costmap=None,
+             v_now: Optional[float] = None, w_now: Optional[float] = None) -> NavCommand:
+        """One control tick at time t [s]: pose (x, y, yaw) of base_link in the costmap frame,
+        the current costmap (a new object when the map changed), the measured velocity
+        (default: the last command)."""
+        if self.status != NavStatus.ACTIVE:
+            return NavCommand(0.0, 0.0, self.status, self.reason)
+        dt = 0.1 if self._last_t is None else float(np.clip(t - self._last_t, 1e-3, 0.5))
+        self._last_t = t
+        if v_now is None or w_now is None:
+            v_now, w_now = self._last_cmd
+        p = self.params
+
+        if costmap is not None and costmap is not self._grid:
+            self._use_costmap(costmap)
+            if not self._remaining_path_clear():
+                if not self._replan(pose, "the map changed under the path"):
+                    return self._command(0.0, 0.0)
+
+        if self._recovery is not None:
+            return self._command(*self._recover(t, pose, dt, v_now, w_now))
+
+        out = self.controller.compute(pose, self._local, dt, v_now, w_now)
+        if out.done:
+            self.status = NavStatus.SUCCEEDED
+            self.reason = "goal reached"
+            return self._command(0.0, 0.0)
+        if not out.rotating_to_goal and out.deviation_m > p.max_deviation_m:
+            if not self._replan(pose, f"{out.deviation_m:.2f} m off the path"):
+                return self._command(0.0, 0.0)
+            out = self.controller.compute(pose, self._local, dt, v_now, w_now)
+        if out.blocked and t - self._last_blocked_replan >= p.blocked_replan_period_s:
+            self._last_blocked_replan = t
+            if not self._replan(pose, "the next motion would collide"):
+                return self._command(0.0, 0.0)
+
+        # Progress: the path left shrinks, or in the final rotation the yaw error does.
+        if out.rotating_to_goal:
+            yaw_err = abs(wrap_angle(self.goal[2] - pose[2]))
+            if yaw_err < self._best_yaw_err - p.progress_min_rad:
+                self._best_yaw_err = yaw_err
+                self._progress_t = t
+        elif out.remaining_m < self._best_remaining - p.progress_min_m:
+            self._best_remaining = out.remaining_m
+            self._progress_t = t
+        if t - self._progress_t > p.progress_timeout_s:
+            if self.recoveries >= 1:
+                self._abort(f"no progress for {p.progress_timeout_s:.0f} s after one recovery")
+                return self._command(0.0, 0.0)
+            self.recoveries += 1
+            self._recovery = {"t0": t, "start": pose[:2], "phase": "backoff"}
+            return self._command(*self._recover(t, pose, dt, v_now, w_now))
+        return self._command(out.v, out.w)
+
+    # -- internals ----------------------------------------------------------------------
+    def _command(self, v: float, w: float) -> NavCommand:
+        self._last_cmd = (v, w)
+        return NavCommand(v, w, self.status, self.reason)
+
+    def _abort(self, reason: str) -> NavStatus:
+        self.status = NavStatus.ABORTED
+        self.reason = reason
+        self._last_cmd = (0.0, 0.0)
+        return self.status
+
+    def _use_costmap(self, costmap) -> None:
+        self._grid = costmap
+        self._local = LocalCostmap.from_grid(costmap, unknown_is_obstacle=self.params.unknown_is_obstacle)
+
+    def _replan(self, pose, why: str) -> bool:
+        plan = self.planner.plan(self._grid, pose[:2], self.goal[:2])
+        self.plan_ms.append(plan.plan_ms)
+        if not plan.found:
+            self._abort(f"no path to the goal ({plan.reason}); planning because: {why}")
+            return False
+        if self.plan is not None and why != "new goal":
+            self.replans += 1
+        self.plan = plan
+        self.controller.set_path(plan.poses_map, self.goal[2])
+        # A new path is no progress by itself: the best remaining length restarts at the new
+        # path's, and the progress clock keeps running.
+        self._best_remaining = plan.length_m
+        return True
+
+    def _remaining_path_clear(self) -> bool:
+        """The path from the robot's closest path point to the goal is still traversable."""
+        if self.plan is None:
+            return False
+        ctrl = self.controller
+        remaining_m = ctrl._remaining[ctrl._idx]
+        seg = np.linalg.norm(np.diff(self.plan.poses_map, axis=0), axis=1)
+        left = np.concatenate([np.cumsum(seg[::-1])[::-1], [0.0]])
+        # Vertices strictly ahead of the closest path point, preceded by that point's cell.
+        ahead = self.plan.cells[left < remaining_m - 1e-9]
+        here = self._grid.world_to_cell(*ctrl.path[ctrl._idx])
+        if here is None:
+            return False
+        cells = np.vstack([np.asarray(here, np.int32).reshape(1, 2), ahead])
+        return self.planner.path_clear(self._grid, cells)
+
+    def _recover(self, t, pose, dt, v_now, w_now):
+        """Back off (if the space behind is free), then turn towards the path and replan."""
+        p = self.params
+        rec = self._recovery
+        ctrl = self.controller
+        if rec["phase"] == "backoff":
+            moved = math.hypot(pose[0] - rec["start"][0], pose[1] - rec["start"][1])
+            obstacles = self._local.obstacles_near(pose[0], pose[1], 1.0)
+            clearance = float(LocalCostmap.clearance(np.array(pose[:2]), obstacles)[0])
+            v = -p.recovery_backoff_vel
+            if (moved < p.recovery_backoff_m and t - rec["t0"] < p.recovery_timeout_s
+                    and ctrl._motion_free(pose, v, 0.0, obstacles, clearance)):
+                return v, 0.0
+            rec["phase"] = "turn"
+            if not self._replan(pose, "recovery"):
+                return 0.0, 0.0
+        # Turn in place towards the path's first lookahead point, then resume.
+        ahead = ctrl.lookahead_point(0, ctrl.p.max_lookahead_m)
+        err = wrap_angle(math.atan2(ahead[1] - pose[1], ahead[0] - pose[0]) - pose[2])
+        if abs(err) > 0.2 and t - rec["t0"] < p.recovery_timeout_s + 4.0:
+            return 0.0, ctrl._rotation(err, w_now, dt)
+        self._recovery = None
+        self._progress_t = t
+        self._best_remaining = math.inf
+        self._best_yaw_err = math.inf
+        return 0.0, 0.0

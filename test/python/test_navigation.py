@@ -1,0 +1,189 @@
+"""Navigation: the planner in map metres, the regulated pure pursuit controller's limits and
+tolerances, and the Navigator's replanning, recovery, failure and cancel, driven in closed
+loop with a kinematic unicycle on hand-made costmaps."""
+
+import math
+
+import numpy as np
+import pytest
+
+from placard_discovery import _core
+from placard_discovery.navigation import (ControllerParams, GlobalPlanner, Navigator, NavigatorParams,
+                                          NavStatus)
+from placard_discovery.navigation.local_costmap import LocalCostmap, integrate_unicycle
+from placard_discovery.navigation.regulated_pure_pursuit import RegulatedPurePursuit
+
+RES = 0.05
+
+
+def room_grid(w_m=6.0, h_m=4.0):
+    """A walled room, free inside: int8 (H, W), 100 on the one-cell border."""
+    g = np.zeros((int(h_m / RES), int(w_m / RES)), np.int8)
+    g[0, :] = g[-1, :] = g[:, 0] = g[:, -1] = 100
+    return g
+
+
+def costmap_of(grid):
+    params = _core.InflationParams(inscribed_radius=0.30, inflation_radius=0.9, cost_scaling_factor=5.0)
+    return _core.inflate(_core.Grid2D(grid, RES, 0.0, 0.0), params)
+
+
+def drive(nav, costmap, start, goal, dt=0.1, max_t=120.0, frozen=False, on_tick=None):
+    """Closed loop with a unicycle (acceleration limits 1 m/s^2, 3 rad/s^2); returns the
+    final status, pose, time and every command."""
+    pose, vel, t = tuple(start), (0.0, 0.0), 0.0
+    status = nav.set_goal(goal, pose, costmap, t)
+    cmds = []
+    while status == NavStatus.ACTIVE and t < max_t:
+        if on_tick is not None:
+            costmap = on_tick(t, costmap)
+        cmd = nav.step(t, pose, costmap, *vel)
+        status = cmd.status
+        cmds.append((cmd.v, cmd.w))
+        v = float(np.clip(cmd.v, vel[0] - 1.0 * dt, vel[0] + 1.0 * dt))
+        w = float(np.clip(cmd.w, vel[1] - 3.0 * dt, vel[1] + 3.0 * dt))
+        if not frozen:
+            pose = integrate_unicycle(pose, v, w, dt)
+            vel = (v, w)
+        t += dt
+    return status, pose, t, np.asarray(cmds).reshape(-1, 2)
+
+
+def yaw_err(a, b):
+    return abs(math.atan2(math.sin(a - b), math.cos(a - b)))
+
+
+def test_planner_known_shortest_path_in_metres():
+    costmap = costmap_of(room_grid())
+    plan = GlobalPlanner(cost_weight=0.0).plan(costmap, (1.0, 2.0), (5.0, 2.0))
+    assert plan.found
+    # A free straight line: shortcutting leaves the two end points, length exactly 4 m.
+    assert len(plan.poses_map) == 2
+    assert plan.length_m == pytest.approx(4.0, abs=1e-6)
+    assert plan.plan_ms >= 0.0
+
+
+def test_planner_no_path_and_bad_goals():
+    grid = room_grid()
+    grid[:, 60] = 100  # a full wall across the room at x = 3 m
+    costmap = costmap_of(grid)
+    planner = GlobalPlanner()
+    plan = planner.plan(costmap, (1.0, 2.0), (5.0, 2.0))
+    assert not plan.found and "no path" in plan.reason
+    assert planner.plan(costmap, (1.0, 2.0), (3.02, 2.0)).reason == "goal in an obstacle"
+    assert planner.plan(costmap, (1.0, 2.0), (3.2, 2.0)).reason == "goal too close to an obstacle"
+    assert planner.plan(costmap, (1.0, 2.0), (50.0, 2.0)).reason == "goal outside the costmap"
+
+
+@pytest.mark.parametrize("start,goal", [
+    ((1.0, 1.0, 0.0), (5.0, 3.0, math.pi / 2)),
+    ((5.0, 3.0, math.pi), (1.0, 1.2, -2.5)),
+    ((3.0, 2.0, 1.0), (3.5, 2.1, -1.0)),     # short hop, large final turn
+    ((1.0, 2.0, 0.0), (1.0, 2.0, 3.0)),      # rotation only
+])
+def test_controller_reaches_goal_within_tolerances_and_limits(start, goal):
+    costmap = costmap_of(room_grid())
+    nav = Navigator()
+    status, pose, t, cmds = drive(nav, costmap, start, goal)
+    assert status == NavStatus.SUCCEEDED, nav.reason
+    assert math.hypot(pose[0] - goal[0], pose[1] - goal[1]) <= 0.10
+    assert yaw_err(pose[2], goal[2]) <= 0.10
+    assert np.all(np.abs(cmds[:, 0]) <= 0.5 + 1e-9)
+    assert np.all(np.abs(cmds[:, 1]) <= 1.0 + 1e-9)
+
+
+def test_controller_tolerances_are_parameters():
+    costmap = costmap_of(room_grid())
+    loose = NavigatorParams(controller=ControllerParams(xy_goal_tolerance_m=0.4, yaw_goal_tolerance_rad=0.6))
+    status, pose, t_loose, _ = drive(Navigator(loose), costmap, (1.0, 2.0, 0.0), (4.0, 2.0, 2.0))
+    assert status == NavStatus.SUCCEEDED
+    assert math.hypot(pose[0] - 4.0, pose[1] - 2.0) <= 0.4
+    assert yaw_err(pose[2], 2.0) <= 0.6
+    status, pose, t_tight, _ = drive(Navigator(), costmap, (1.0, 2.0, 0.0), (4.0, 2.0, 2.0))
+    assert status == NavStatus.SUCCEEDED
+    assert math.hypot(pose[0] - 4.0, pose[1] - 2.0) <= 0.10
+    # The tight goal is not declared reached early: it takes longer than the loose one.
+    assert t_tight > t_loose
+
+
+def test_unreachable_goal_fails_at_once():
+    grid = room_grid()
+    grid[:, 60] = 100
+    nav = Navigator()
+    status = nav.set_goal((5.0, 2.0, 0.0), (1.0, 2.0, 0.0), costmap_of(grid), 0.0)
+    assert status == NavStatus.ABORTED
+    assert "no path" in nav.reason
+    cmd = nav.step(0.1, (1.0, 2.0, 0.0), None)
+    assert (cmd.v, cmd.w, cmd.status) == (0.0, 0.0, NavStatus.ABORTED)
+
+
+def test_replans_when_the_map_changes_under_the_path():
+    # Two routes round a central block; the short one closes while the robot drives.
+    grid = room_grid(8.0, 6.0)
+    grid[40:80, 60:100] = 100         # block at x 3..5 m, y 2..4 m
+    open_costmap = costmap_of(grid)
+    closed = grid.copy()
+    closed[0:40, 75:80] = 100          # shut the lower route (y < 2 m) at x = 3.75 m
+    closed_costmap = costmap_of(closed)
+    nav = Navigator()
+
+    def close_at_2s(t, costmap):
+        return closed_costmap if t >= 2.0 else costmap
+
+    status, pose, t, _ = drive(nav, open_costmap, (1.0, 1.0, 0.0), (7.0, 1.0, 0.0), on_tick=close_at_2s)
+    assert status == NavStatus.SUCCEEDED, nav.reason
+    assert nav.replans >= 1
+    assert nav.plan.poses_map[:, 1].max() > 4.0   # the final plan goes round the top
+
+
+def test_map_change_leaving_no_path_aborts_with_a_reason():
+    grid = room_grid()
+    costmap = costmap_of(grid)
+    walled = grid.copy()
+    walled[:, 70] = 100
+    walled_costmap = costmap_of(walled)
+    nav = Navigator()
+    status, _, t, _ = drive(nav, costmap, (1.0, 2.0, 0.0), (5.0, 2.0, 0.0),
+                            on_tick=lambda t, c: walled_costmap if t >= 1.0 else c)
+    assert status == NavStatus.ABORTED
+    assert "no path" in nav.reason and "map changed" in nav.reason
+    assert t < 1.5
+
+
+def test_no_progress_gives_one_recovery_then_fails():
+    # A robot that does not move: after progress_timeout, one recovery, then ABORTED.
+    params = NavigatorParams(progress_timeout_s=2.0)
+    nav = Navigator(params)
+    status, _, t, _ = drive(nav, costmap_of(room_grid()), (1.0, 2.0, 0.0), (5.0, 2.0, 0.0), frozen=True)
+    assert status == NavStatus.ABORTED
+    assert nav.recoveries == 1
+    assert "no progress" in nav.reason
+    assert t < 20.0
+
+
+def test_cancel_preempts():
+    nav = Navigator()
+    costmap = costmap_of(room_grid())
+    assert nav.set_goal((5.0, 2.0, 0.0), (1.0, 2.0, 0.0), costmap, 0.0) == NavStatus.ACTIVE
+    nav.step(0.0, (1.0, 2.0, 0.0), costmap)
+    nav.cancel()
+    cmd = nav.step(0.1, (1.0, 2.0, 0.0), costmap)
+    assert cmd.status == NavStatus.PREEMPTED and (cmd.v, cmd.w) == (0.0, 0.0)
+
+
+def test_collision_check_stops_the_robot_before_a_new_obstacle():
+    # The path runs straight through where an obstacle appears 0.35 m ahead of the robot:
+    # the controller must not drive into it.
+    grid = room_grid()
+    costmap = costmap_of(grid)
+    ctrl = RegulatedPurePursuit()
+    ctrl.set_path(np.array([[1.0, 2.0], [5.0, 2.0]]), 0.0)
+    free = LocalCostmap.from_grid(costmap)
+    out = ctrl.compute((1.0, 2.0, 0.0), free, 0.1, 0.5, 0.0)
+    assert out.v > 0.3 and not out.blocked
+    blocked_grid = grid.copy()
+    blocked_grid[30:50, 27:29] = 100   # a wall across the path at x = 1.35..1.45 m
+    blocked = LocalCostmap.from_grid(costmap_of(blocked_grid))
+    ctrl.set_path(np.array([[1.0, 2.0], [5.0, 2.0]]), 0.0)
+    out = ctrl.compute((1.0, 2.0, 0.0), blocked, 0.1, 0.5, 0.0)
+    assert out.blocked and out.v == 0.0
