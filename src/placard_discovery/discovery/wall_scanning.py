@@ -138,3 +138,64 @@ def nearest(waypoints: List[WallWaypoint], x: float, y: float) -> int:
     """Index of the waypoint nearest to (x, y) (straight-line distance, as the paper's
     GetClosest)."""
     return int(np.argmin([math.hypot(w.x - x, w.y - y) for w in waypoints]))
+
+
+class WallScanningDiscovery:
+    """The WD strategy (Algorithm 1, WallScanningDiscovery): explore fully without
+    interrupts, then visit the GetWaypoints of the final costmap nearest first, removing
+    each after success or failure, and at each reached one run ScanImage (the passive
+    detector, then the active scan when it finds something)."""
+
+    name = "wd"
+
+    def __init__(self, port, params: WallScanParams = None):
+        self.port = port
+        self.params = params or WallScanParams()
+        self.state = "exploring"          # exploring | scanning | done
+        self.waypoints: List[WallWaypoint] = []
+        self.n_waypoints = 0
+        self.n_reached = 0
+        self.n_scans = 0
+        self.n_interrupts = 0             # WD never interrupts exploration
+        self.scan_times: List[float] = []
+        self._current: Optional[WallWaypoint] = None
+
+    @property
+    def finished(self) -> bool:
+        return self.state == "done"
+
+    def tick(self) -> None:
+        if self.state == "exploring" and self.port.exploration_done():
+            c = self.port.costmap()
+            self.waypoints = get_waypoints(c.cells, c.resolution, c.origin, self.params)
+            self.n_waypoints = len(self.waypoints)
+            self.port.log(f"wd: exploration done; {self.n_waypoints} wall waypoints")
+            self.state = "scanning"
+            self._next()
+
+    def on_detections(self, frame, detections) -> None:
+        """Passive detections are not used by WD."""
+
+    def on_drive_result(self, success: bool, reason: str = "") -> None:
+        if self.state != "scanning" or self._current is None:
+            return
+        if success:
+            self.n_reached += 1
+            if self.port.detect():
+                observations = self.port.scan()
+                self.n_scans += 1
+                self.scan_times.append(self.port.now())
+                if observations:
+                    self.port.register(observations)
+        self.waypoints.remove(self._current)
+        self._current = None
+        self._next()
+
+    def _next(self) -> None:
+        if not self.waypoints:
+            self.state = "done"
+            self.port.log(f"wd: done; reached {self.n_reached} of {self.n_waypoints} waypoints")
+            return
+        x, y, _ = self.port.robot_pose()
+        self._current = self.waypoints[nearest(self.waypoints, x, y)]
+        self.port.drive_to(self._current.x, self._current.y, self._current.yaw)

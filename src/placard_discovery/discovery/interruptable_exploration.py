@@ -1,0 +1,148 @@
+"""Interruptable Frontier Exploration, IFE (the paper, Sec. "IFE Discovery", Algorithm 2).
+
+Frontier exploration runs; every camera frame goes through the passive detector. When a
+placard is detected, exploration is interrupted, a viewpoint in front of the placard is
+chosen from the depth inside the detection box (GetWaypoint, :mod:`.viewpoint`), the
+robot drives there facing the placard, the active scan reads and localizes it, the
+observations go into the semantic map, and exploration resumes.
+
+Beyond the paper, so that the robot does not loop on one placard:
+
+- a detection whose plane lies within ``revisit_radius_m`` of a registered placard does
+  not interrupt again;
+- nor does one near a placard already attempted ``max_attempts`` times (a failed drive or
+  an unreadable scan may be retried once from a later, different view);
+- detections farther than ``max_range_m`` (depth too noisy to fit a plane) wait until the
+  robot is closer.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+from typing import List, Optional
+
+import numpy as np
+
+from placard_discovery.discovery.port import Detection, DiscoveryPort, Frame
+from placard_discovery.discovery.viewpoint import Viewpoint, box_cloud, choose_viewpoint, fit_plane
+
+
+@dataclass
+class IFEParams:
+    min_dist_m: float = 0.8          # nearest viewing distance tried [m]
+    max_dist_m: float = 1.6          # farthest viewing distance tried [m]
+    revisit_radius_m: float = 0.6    # detections this close to a known placard are ignored [m]
+    max_attempts: int = 2            # interrupts per placard at most
+    max_range_m: float = 4.0         # detections farther than this wait [m]
+    min_inlier_ratio: float = 0.5    # plane fit quality needed to trust the box's depth
+
+
+@dataclass
+class Attempt:
+    """A placard the strategy interrupted for (or could find no viewpoint for)."""
+
+    position: np.ndarray             # plane centre, map [m]
+    count: int = 0
+    registered: bool = False
+
+
+class InterruptableFrontierExploration:
+    """The IFE strategy; see the module docstring. Drive it with on_detections,
+    on_drive_result and tick (port.py)."""
+
+    name = "ife"
+
+    def __init__(self, port: DiscoveryPort, params: Optional[IFEParams] = None):
+        self.port = port
+        self.params = params or IFEParams()
+        self.state = "exploring"         # exploring | approaching | done
+        self.attempts: List[Attempt] = []
+        self.n_interrupts = 0
+        self.n_scans = 0
+        self.scan_times: List[float] = []  # [s] at each active scan
+        self._target: Optional[Attempt] = None
+        self._viewpoint: Optional[Viewpoint] = None
+
+    @property
+    def finished(self) -> bool:
+        return self.state == "done"
+
+    # -- events ---------------------------------------------------------------------------
+    def tick(self) -> None:
+        if self.state == "exploring" and self.port.exploration_done():
+            self.state = "done"
+            self.port.log(f"ife: exploration done; {self.n_interrupts} interrupts, "
+                          f"{len(self.port.registered_positions())} placards registered")
+
+    def on_detections(self, frame: Frame, detections: List[Detection]) -> None:
+        if self.state != "exploring" or not detections:
+            return
+        p = self.params
+        camera_xyz = frame.T_map_camera[:3, 3]
+        registered = self.port.registered_positions()
+        for det in sorted(detections, key=lambda d: -d.score):
+            plane = fit_plane(box_cloud(frame.depth, det.box, frame.K, frame.T_map_camera),
+                              camera_xyz)
+            if plane is None or plane.inlier_ratio < p.min_inlier_ratio:
+                continue
+            if np.linalg.norm(plane.centre - camera_xyz) > p.max_range_m:
+                continue
+            if any(np.linalg.norm(plane.centre - r) < p.revisit_radius_m for r in registered):
+                continue
+            attempt = self._attempt_near(plane.centre)
+            if attempt is not None and (attempt.registered or attempt.count >= p.max_attempts):
+                continue
+            if attempt is None:
+                attempt = Attempt(position=plane.centre.copy())
+                self.attempts.append(attempt)
+            attempt.count += 1
+            viewpoint = choose_viewpoint(plane, self.port.is_free, p.min_dist_m, p.max_dist_m)
+            if viewpoint is None:
+                self.port.log(f"ife: no free viewpoint for the placard at "
+                              f"({plane.centre[0]:.2f}, {plane.centre[1]:.2f})")
+                continue
+            self._interrupt(attempt, viewpoint)
+            return
+
+    def on_drive_result(self, success: bool, reason: str = "") -> None:
+        if self.state != "approaching":
+            return
+        target = self._target
+        if success:
+            observations = self.port.scan()
+            self.n_scans += 1
+            self.scan_times.append(self.port.now())
+            if observations:
+                self.port.register(observations)
+            near = [o for o in observations
+                    if np.linalg.norm(o.position - target.position) < self.params.revisit_radius_m]
+            target.registered = bool(near)
+            self.port.log(f"ife: scanned: {[o.text for o in observations]}"
+                          + ("" if near else " (not the placard that interrupted)"))
+        else:
+            self.port.log(f"ife: viewpoint not reached ({reason})")
+        self._target = self._viewpoint = None
+        self.state = "exploring"
+        self.port.resume_exploration()
+
+    # -- internals ------------------------------------------------------------------------
+    def _attempt_near(self, position: np.ndarray) -> Optional[Attempt]:
+        best, best_d = None, self.params.revisit_radius_m
+        for a in self.attempts:
+            d = float(np.linalg.norm(a.position - position))
+            if d < best_d:
+                best, best_d = a, d
+        return best
+
+    def _interrupt(self, attempt: Attempt, viewpoint: Viewpoint) -> None:
+        x, y = viewpoint.placard_xy
+        reason = f"placard at ({x:.2f}, {y:.2f})"
+        if not self.port.interrupt_exploration(reason):
+            return  # exploration already done: nothing to interrupt
+        self.n_interrupts += 1
+        self._target, self._viewpoint = attempt, viewpoint
+        self.state = "approaching"
+        self.port.log(f"ife: interrupt #{self.n_interrupts}: {reason}, viewpoint "
+                      f"({viewpoint.x:.2f}, {viewpoint.y:.2f}) at {viewpoint.dist_m:.2f} m")
+        self.port.drive_to(viewpoint.x, viewpoint.y, viewpoint.yaw)

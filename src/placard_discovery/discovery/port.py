@@ -1,0 +1,91 @@
+"""What a discovery strategy (IFE, WD, FE) needs from the robot, as one small interface.
+
+The strategies are written against :class:`DiscoveryPort` only, so that the same objects
+run in both drivers of DESIGN.md:
+
+- the in-process lock-step runner (:mod:`placard_discovery.discovery.runner`), where the
+  port calls the explorer, navigator, scanner and semantic map objects directly;
+- the ``discovery`` ROS node, where the port is the explorer's ``~interrupt`` /
+  ``~resume`` services, the ``move_base`` action, the scanner's ``~scan`` service and the
+  ``/placards/observations`` topic.
+
+Events flow the other way: the driver calls the strategy's ``on_detections`` for each
+camera frame with its passive detections, ``on_drive_result`` when a drive it asked for
+ends, and ``tick`` at the control rate.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import List, Optional, Protocol, Sequence, Tuple
+
+import numpy as np
+
+from placard_discovery.discovery.semantic_map import Observation
+
+
+@dataclass
+class Frame:
+    """One synchronized RGB-D frame, as the strategies see it."""
+
+    stamp: float                # [s]
+    rgb: np.ndarray             # (H, W, 3) uint8, rgb8
+    depth: np.ndarray           # (H, W) float32 [m], NaN invalid (REP 118)
+    K: np.ndarray               # (3, 3) intrinsics of the optical frame
+    T_map_camera: np.ndarray    # (4, 4) pose of the optical frame in map
+
+
+@dataclass
+class Detection:
+    """A passive detection: box (x_min, y_min, x_max, y_max) [px] and score."""
+
+    box: Tuple[float, float, float, float]
+    score: float
+
+
+class DiscoveryPort(Protocol):
+    def now(self) -> float:
+        """Current time [s]."""
+
+    def robot_pose(self) -> Tuple[float, float, float]:
+        """(x, y, yaw) of base_link in map."""
+
+    def is_free(self, x: float, y: float) -> bool:
+        """True when the robot may stand at (x, y) on the current costmap."""
+
+    def costmap(self):
+        """The current costmap: an object with ``cells`` ((H, W) int8), ``resolution``
+        and ``origin`` ((x, y) [m])."""
+
+    def interrupt_exploration(self, reason: str) -> bool:
+        """Pause frontier exploration (its current goal is abandoned)."""
+
+    def resume_exploration(self) -> bool:
+        """Go on with frontier exploration."""
+
+    def exploration_done(self) -> bool:
+        """True when no reachable frontier remains."""
+
+    def drive_to(self, x: float, y: float, yaw: float) -> None:
+        """Start driving to a pose; the driver calls ``on_drive_result`` when it ends."""
+
+    def cancel_drive(self) -> None:
+        """Stop the drive this strategy started (no result is reported)."""
+
+    def scan(self, box: Optional[Sequence[float]] = None) -> List[Observation]:
+        """Active scan of the latest frame -> observations (pose in map)."""
+
+    def detect(self) -> List[Detection]:
+        """Passive detector on the latest frame (used by WD at its waypoints)."""
+
+    def latest_frame(self) -> Optional[Frame]:
+        """The latest RGB-D frame."""
+
+    def register(self, observations: List[Observation]) -> None:
+        """Put observations into the semantic map."""
+
+    def registered_positions(self) -> List[np.ndarray]:
+        """Positions of the placards registered so far (map [m])."""
+
+    def log(self, message: str) -> None:
+        """An info line for the run's log."""
