@@ -88,6 +88,7 @@ class Navigator:
         """Start driving to goal (x, y, yaw in the costmap frame) from pose; plans at once.
         Replaces any current goal. Returns ACTIVE, or ABORTED when there is no path."""
         self.goal = (float(goal[0]), float(goal[1]), float(goal[2]))
+        self.plan = None
         self.plan_ms = []
         self.replans = 0
         self.recoveries = 0
@@ -186,9 +187,10 @@ class Navigator:
         plan = self.planner.plan(self._grid, pose[:2], self.goal[:2])
         self.plan_ms.append(plan.plan_ms)
         if not plan.found:
-            self._abort(f"no path to the goal ({plan.reason}); planning because: {why}")
+            text = plan.reason if plan.reason.startswith("no path") else f"no path: {plan.reason}"
+            self._abort(text if why == "new goal" else f"{text} (replanning because {why})")
             return False
-        if self.plan is not None and why != "new goal":
+        if why != "new goal":
             self.replans += 1
         self.plan = plan
         self.controller.set_path(plan.poses_map, self.goal[2])
