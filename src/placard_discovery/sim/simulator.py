@@ -1,0 +1,454 @@
+"""The MuJoCo simulator: a kinematic differential-drive robot with a Kinect-like RGB-D
+camera in a world built by :mod:`placard_discovery.sim.mjcf`.
+
+* Robot: radius 0.25 m, |v| <= 0.5 m/s, |omega| <= 1.0 rad/s, acceleration limits;
+  a commanded motion that would bring the robot closer than its radius to a wall cell
+  of the ground-truth grid stops it and counts a collision; odometry = ground truth.
+* Camera: 640 x 480, vertical field of view 45 deg (58 deg horizontal), 1.25 m above
+  the floor on the robot, facing forward. One render pass gives RGB (rgb8) and depth
+  (float32 metres along the optical axis, REP 118: NaN outside 0.5-4.5 m) with the
+  Kinect noise sigma(z) = 0.0012 + 0.0019 (z - 0.4)^2 m (Khoshelham & Elberink 2012,
+  as the issue specifies); a second pass gives the ground-truth instance mask only
+  when asked.
+* Frames: T_map_camera is the pose of ``camera_rgb_optical_frame`` (REP 103 optical:
+  z forward, x right, y down) in ``map``; K the 3x3 pinhole intrinsics.
+* Deterministic for a seed: the appearance (materials, lights, placard style) and the
+  noise streams follow from it, and llvmpipe renders bit-identically.
+
+Headless with MUJOCO_GL=egl (set here when unset).
+"""
+
+from __future__ import annotations
+
+import math
+import os
+from dataclasses import dataclass, field
+from typing import Dict, List, Optional, Tuple
+
+import numpy as np
+
+from placard_discovery.world.model import FREE, Sign, World
+
+os.environ.setdefault("MUJOCO_GL", "egl")
+
+
+@dataclass
+class CameraConfig:
+    """Kinect-like RGB-D camera mounted on the robot."""
+    width: int = 640                # [px]
+    height: int = 480               # [px]
+    fovy_deg: float = 45.0          # vertical field of view [deg] (58 deg horizontal at 4:3)
+    z_m: float = 1.25               # height of the optical centre above the floor [m]
+    x_m: float = 0.0                # forward offset from base_link [m]
+    tilt_rad: float = 0.0           # pitch down (REP 103 positive pitch) [rad]
+    min_range_m: float = 0.5        # depth valid from ... [m]
+    max_range_m: float = 4.5        # ... to [m]
+    depth_noise: bool = True
+    rgb_noise: bool = True
+
+    def K(self, width: Optional[int] = None, height: Optional[int] = None) -> np.ndarray:
+        """3x3 intrinsics for an image of width x height (pixel centres at integers)."""
+        w, h = width or self.width, height or self.height
+        fy = (h / 2.0) / math.tan(math.radians(self.fovy_deg) / 2.0)
+        return np.array([[fy, 0.0, (w - 1) / 2.0], [0.0, fy, (h - 1) / 2.0], [0.0, 0.0, 1.0]])
+
+
+@dataclass
+class RobotConfig:
+    radius_m: float = 0.25
+    max_v: float = 0.5              # [m/s]
+    max_omega: float = 1.0          # [rad/s]
+    max_acc: float = 1.0            # [m/s^2]
+    max_alpha: float = 3.0          # [rad/s^2]
+    max_substep_m: float = 0.02     # collision checks at least every ... of travel [m]
+
+
+@dataclass
+class Frame:
+    """One RGB-D frame."""
+    rgb: np.ndarray                 # (H, W, 3) uint8, rgb8
+    depth: np.ndarray               # (H, W) float32 [m] along the optical axis, NaN invalid
+    K: np.ndarray                   # (3, 3)
+    T_map_camera: np.ndarray        # (4, 4) camera_rgb_optical_frame in map
+    stamp: float                    # simulated time [s]
+    pose: Tuple[float, float, float]  # robot (x, y, yaw) in map at the stamp
+    mask: Optional[np.ndarray] = None   # (H, W) int32 instance ids (0: nothing)
+    labels: Optional[Dict[int, dict]] = None  # instance id -> {"class", "id", "text"}
+    depth_true: Optional[np.ndarray] = field(default=None, repr=False)  # noise-free, no range limits
+
+    @property
+    def width(self) -> int:
+        return self.rgb.shape[1]
+
+    @property
+    def height(self) -> int:
+        return self.rgb.shape[0]
+
+
+def yaw_to_R(yaw: float) -> np.ndarray:
+    c, s = math.cos(yaw), math.sin(yaw)
+    return np.array([[c, -s, 0.0], [s, c, 0.0], [0.0, 0.0, 1.0]])
+
+
+# camera_link (x forward, y left, z up) -> camera_rgb_optical_frame (z forward, x right, y down)
+R_LINK_OPTICAL = np.array([[0.0, 0.0, 1.0], [-1.0, 0.0, 0.0], [0.0, -1.0, 0.0]])
+# optical -> MuJoCo camera (x right, y up, looking along -z)
+R_OPTICAL_MJCAM = np.diag([1.0, -1.0, -1.0])
+
+# instance ids of the mask for the classes that are not signs
+INSTANCE_WALL, INSTANCE_FLOOR, INSTANCE_CEILING, INSTANCE_DOOR = 1, 2, 3, 4
+FIRST_SIGN_INSTANCE = 10
+
+
+class Simulator:
+    """Kinematic diff-drive robot + RGB-D camera in a world (see module doc)."""
+
+    def __init__(self, world: World, seed: int = 0, camera: Optional[CameraConfig] = None,
+                 robot: Optional[RobotConfig] = None, start: Optional[Tuple[float, float, float]] = None,
+                 randomize: bool = True):
+        import mujoco
+        from placard_discovery.sim.appearance import Appearance, random_appearance
+        from placard_discovery.sim.mjcf import ZFAR_M, ZNEAR_M, build_mjcf
+        from placard_discovery.world.placement import clearance_m
+
+        self.world = world
+        self.seed = int(seed)
+        self.camera = camera or CameraConfig()
+        self.robot = robot or RobotConfig()
+        self.appearance = random_appearance(self.seed) if randomize else Appearance()
+        built = build_mjcf(world, self.appearance, self.camera.width, self.camera.height,
+                           self.camera.fovy_deg, seed=self.seed)
+        self._mj = mujoco
+        self.model = mujoco.MjModel.from_xml_string(built.xml, built.assets)
+        self.data = mujoco.MjData(self.model)
+        mujoco.mj_forward(self.model, self.data)
+        self._znear = ZNEAR_M * self.model.stat.extent
+        self._zfar = ZFAR_M * self.model.stat.extent
+
+        self._gl = mujoco.GLContext(self.camera.width, self.camera.height)
+        self._gl.make_current()
+        self._ctx = mujoco.MjrContext(self.model, mujoco.mjtFontScale.mjFONTSCALE_100)
+        mujoco.mjr_setBuffer(mujoco.mjtFramebuffer.mjFB_OFFSCREEN, self._ctx)
+        self._scene = mujoco.MjvScene(self.model, maxgeom=max(1000, self.model.ngeom + 100))
+        self._opt = mujoco.MjvOption()
+        self._cam = mujoco.MjvCamera()
+        self._cam.type = mujoco.mjtCamera.mjCAMERA_FIXED
+        self._cam.fixedcamid = 0
+
+        # instance ids: geom id -> instance, instance -> label
+        self.labels: Dict[int, dict] = {
+            INSTANCE_WALL: {"class": "wall", "id": "walls", "text": ""},
+            INSTANCE_FLOOR: {"class": "floor", "id": "floor", "text": ""},
+            INSTANCE_CEILING: {"class": "ceiling", "id": "ceiling", "text": ""},
+            INSTANCE_DOOR: {"class": "door", "id": "doors", "text": ""}}
+        sign_instance = {}
+        for k, s in enumerate(world.signs()):
+            inst = FIRST_SIGN_INSTANCE + k
+            cls = "placard" if k < len(world.placards) else "distractor"
+            self.labels[inst] = {"class": cls, "id": s.id, "text": s.text}
+            if cls == "distractor":
+                self.labels[inst]["kind"] = s.kind
+            sign_instance[s.id] = inst
+        self._geom_instance = np.zeros(self.model.ngeom + 1, np.int32)
+        for g in range(self.model.ngeom):
+            name = mujoco.mj_id2name(self.model, mujoco.mjtObj.mjOBJ_GEOM, g) or ""
+            cls = name.split(":")[0]
+            inst = {"walls": INSTANCE_WALL, "floor": INSTANCE_FLOOR, "ceiling": INSTANCE_CEILING,
+                    "door": INSTANCE_DOOR}.get(cls, 0)
+            if cls in ("placard", "distractor"):
+                inst = sign_instance[name.split(":", 1)[1]]
+            self._geom_instance[g] = inst
+        self._sign_by_instance = {sign_instance[s.id]: s for s in world.signs()}
+
+        self._clearance = clearance_m(world.grid, world.resolution)
+        seq = np.random.SeedSequence([self.seed, 0x51A])
+        self._rng_depth, self._rng_rgb = [np.random.default_rng(s) for s in seq.spawn(2)]
+        # Noise: i.i.d. banks of 3 frames drawn once from the seed; each frame takes a
+        # window at a random offset (cheap, and still deterministic for the seed).
+        npx = self.camera.width * self.camera.height
+        self._depth_bank = self._rng_depth.standard_normal(3 * npx, dtype=np.float32)
+        a = max(1, int(round(self.appearance.rgb_noise_std * math.sqrt(3.0))))
+        self._rgb_bank = (self._rng_rgb.integers(-a, a + 1, size=3 * 3 * npx, dtype=np.int16)
+                          if self.appearance.rgb_noise_std > 0 else None)
+        self.time = 0.0
+        self.collisions = 0
+        self._blocked = False
+        self._blocked_at = (0.0, 0.0)
+        self.v, self.omega = 0.0, 0.0
+        self._pose = np.array(start if start is not None else world.start, float)
+
+    # ------------------------------------------------------------------ state
+    @property
+    def pose(self) -> Tuple[float, float, float]:
+        """Robot (x [m], y [m], yaw [rad]) in map (= odom: odometry is ground truth)."""
+        return (float(self._pose[0]), float(self._pose[1]), float(self._pose[2]))
+
+    @property
+    def blocked(self) -> bool:
+        """True from a collision until the robot has moved 5 cm away from where it hit."""
+        return self._blocked
+
+    @property
+    def placards(self):
+        return self.world.placards
+
+    @property
+    def distractors(self):
+        return self.world.distractors
+
+    def wall_cells(self) -> np.ndarray:
+        """(N, 2) (row, col) of the ground-truth wall cells that border free space."""
+        return self.world.wall_cells()
+
+    def in_collision(self, x: float, y: float) -> bool:
+        """True when a robot centred at (x, y) would overlap a wall cell."""
+        r, c = self.world.world_to_cell(x, y)
+        h, w = self._clearance.shape
+        if not (0 <= r < h and 0 <= c < w):
+            return True
+        # clearance is measured between cell centres; the wall face is half a cell closer
+        return self._clearance[r, c] - 0.5 * self.world.resolution < self.robot.radius_m
+
+    def set_pose(self, x: float, y: float, yaw: float, check: bool = True) -> None:
+        """Teleport the robot (stops it). Raises ValueError on a colliding pose when ``check``."""
+        if check and self.in_collision(x, y):
+            raise ValueError(f"pose ({x:.2f}, {y:.2f}) collides with a wall")
+        self._pose[:] = (x, y, math.atan2(math.sin(yaw), math.cos(yaw)))
+        self.v = self.omega = 0.0
+        self._blocked = False
+
+    def T_map_base(self, pose=None) -> np.ndarray:
+        x, y, yaw = self._pose if pose is None else pose
+        T = np.eye(4)
+        T[:3, :3] = yaw_to_R(yaw)
+        T[:3, 3] = (x, y, 0.0)
+        return T
+
+    def T_base_camera_link(self) -> np.ndarray:
+        c = self.camera
+        T = np.eye(4)
+        ct, st = math.cos(c.tilt_rad), math.sin(c.tilt_rad)
+        T[:3, :3] = np.array([[ct, 0.0, st], [0.0, 1.0, 0.0], [-st, 0.0, ct]])
+        T[:3, 3] = (c.x_m, 0.0, c.z_m)
+        return T
+
+    @staticmethod
+    def T_camera_link_optical() -> np.ndarray:
+        T = np.eye(4)
+        T[:3, :3] = R_LINK_OPTICAL
+        return T
+
+    def T_map_camera(self, pose=None) -> np.ndarray:
+        """Pose of camera_rgb_optical_frame in map."""
+        return self.T_map_base(pose) @ self.T_base_camera_link() @ self.T_camera_link_optical()
+
+    # ------------------------------------------------------------------ motion
+    def step(self, dt: float, v: float = 0.0, omega: float = 0.0) -> bool:
+        """Advance the clock by ``dt`` [s] driving with commanded (v [m/s], omega [rad/s]),
+        limited in speed and acceleration. Returns False when a wall stopped the motion
+        (the robot stays at its last free pose, its speed drops to zero, and a collision
+        is counted once per contact)."""
+        if dt <= 0:
+            raise ValueError("dt must be > 0")
+        rb = self.robot
+        v_cmd = float(np.clip(v, -rb.max_v, rb.max_v)) if math.isfinite(v) else 0.0
+        w_cmd = float(np.clip(omega, -rb.max_omega, rb.max_omega)) if math.isfinite(omega) else 0.0
+        self.v += float(np.clip(v_cmd - self.v, -rb.max_acc * dt, rb.max_acc * dt))
+        self.omega += float(np.clip(w_cmd - self.omega, -rb.max_alpha * dt, rb.max_alpha * dt))
+        self.time += dt
+        n = max(1, int(math.ceil(abs(self.v) * dt / rb.max_substep_m)))
+        h = dt / n
+        x, y, th = self._pose
+        for _ in range(n):
+            if abs(self.omega) > 1e-9:
+                th2 = th + self.omega * h
+                x2 = x + self.v / self.omega * (math.sin(th2) - math.sin(th))
+                y2 = y - self.v / self.omega * (math.cos(th2) - math.cos(th))
+            else:
+                th2 = th
+                x2, y2 = x + self.v * h * math.cos(th), y + self.v * h * math.sin(th)
+            if abs(self.v) > 0 and self.in_collision(x2, y2) and \
+                    not self._escaping(x, y, x2, y2):
+                self._pose[:] = (x, y, math.atan2(math.sin(th), math.cos(th)))
+                self.v = self.omega = 0.0
+                if not self._blocked:
+                    self.collisions += 1
+                self._blocked = True
+                self._blocked_at = (x, y)
+                return False
+            x, y, th = x2, y2, th2
+        self._pose[:] = (x, y, math.atan2(math.sin(th), math.cos(th)))
+        # one contact is one collision: creeping on against the same wall does not count again
+        if self._blocked and math.hypot(x - self._blocked_at[0], y - self._blocked_at[1]) > 0.05:
+            self._blocked = False
+        return True
+
+    def _escaping(self, x, y, x2, y2) -> bool:
+        """Moving from a colliding pose to one with more clearance is allowed (so that a
+        robot teleported against a wall can back away)."""
+        if not self.in_collision(x, y):
+            return False
+        r1, c1 = self.world.world_to_cell(x, y)
+        r2, c2 = self.world.world_to_cell(x2, y2)
+        h, w = self._clearance.shape
+        if not (0 <= r2 < h and 0 <= c2 < w and 0 <= r1 < h and 0 <= c1 < w):
+            return False
+        return self._clearance[r2, c2] >= self._clearance[r1, c1]
+
+    # ------------------------------------------------------------------ rendering
+    def _render_pass(self, T_map_cam: np.ndarray, w: int, h: int, segment: bool):
+        mj = self._mj
+        R = T_map_cam[:3, :3] @ R_OPTICAL_MJCAM
+        self.data.cam_xpos[0] = T_map_cam[:3, 3]
+        self.data.cam_xmat[0] = R.reshape(-1)
+        self._scene.flags[mj.mjtRndFlag.mjRND_SEGMENT] = segment
+        self._scene.flags[mj.mjtRndFlag.mjRND_IDCOLOR] = segment
+        mj.mjv_updateScene(self.model, self.data, self._opt, None, self._cam,
+                           mj.mjtCatBit.mjCAT_ALL, self._scene)
+        rect = mj.MjrRect(0, 0, w, h)
+        mj.mjr_render(rect, self._scene, self._ctx)
+        rgb = np.empty((h, w, 3), np.uint8)
+        if segment:
+            mj.mjr_readPixels(rgb, None, rect, self._ctx)
+            return rgb[::-1], None
+        depth = np.empty((h, w), np.float32)
+        mj.mjr_readPixels(rgb, depth, rect, self._ctx)
+        return rgb[::-1], depth[::-1]  # OpenGL rows run bottom-up
+
+    def render(self, mask: bool = False, width: Optional[int] = None, height: Optional[int] = None,
+               pose: Optional[Tuple[float, float, float]] = None, noise: bool = True) -> Frame:
+        """An RGB-D frame from the robot's camera (or from robot ``pose``); the instance
+        mask too when ``mask``. ``width``/``height`` at most the configured size (same
+        field of view)."""
+        cam = self.camera
+        w, h = int(width or cam.width), int(height or cam.height)
+        if w > cam.width or h > cam.height or w < 1 or h < 1:
+            raise ValueError(f"render size {w}x{h} outside 1..{cam.width}x{cam.height}")
+        self._gl.make_current()
+        pose = self.pose if pose is None else tuple(float(v) for v in pose)
+        T = self.T_map_camera(pose)
+        rgb, zbuf = self._render_pass(T, w, h, segment=False)
+        # z-buffer (zero at the near plane) -> metres along the optical axis:
+        # z = n f / ((1 - d) (f - n) + n)
+        n, f = self._znear, self._zfar
+        depth_true = np.empty((h, w), np.float32)
+        np.multiply(zbuf, -(f - n), out=depth_true)
+        depth_true += f
+        np.divide(n * f, depth_true, out=depth_true)
+        depth = depth_true.copy()
+        if noise and cam.depth_noise:
+            sigma = depth - 0.4
+            np.square(sigma, out=sigma)
+            sigma *= 0.0019 * self.appearance.depth_noise_scale
+            sigma += 0.0012 * self.appearance.depth_noise_scale
+            sigma *= self._noise_slice(self._depth_bank, self._rng_depth, h * w).reshape(h, w)
+            depth += sigma
+        depth[(depth_true < cam.min_range_m) | (depth_true > cam.max_range_m)] = np.nan
+        if noise and cam.rgb_noise and self._rgb_bank is not None:
+            nz = self._noise_slice(self._rgb_bank, self._rng_rgb, h * w * 3).reshape(h, w, 3)
+            rgb = np.clip(rgb.astype(np.int16) + nz, 0, 255).astype(np.uint8)
+        else:
+            rgb = np.ascontiguousarray(rgb)
+        frame = Frame(rgb=rgb, depth=depth, K=cam.K(w, h), T_map_camera=T, stamp=self.time,
+                      pose=pose, depth_true=depth_true)
+        if mask:
+            frame.mask = self.render_mask(T, w, h)
+            frame.labels = {k: dict(v) for k, v in self.labels.items()}
+        return frame
+
+    @staticmethod
+    def _noise_slice(bank: np.ndarray, rng: np.random.Generator, n: int) -> np.ndarray:
+        off = int(rng.integers(0, len(bank) - n + 1))
+        return bank[off:off + n]
+
+    def render_mask(self, T_map_cam: np.ndarray, w: int, h: int) -> np.ndarray:
+        """(H, W) int32 instance ids of the ground-truth segmentation pass."""
+        seg, _ = self._render_pass(T_map_cam, w, h, segment=True)
+        seg = seg.astype(np.int32)
+        sid = seg[..., 0] + (seg[..., 1] << 8) + (seg[..., 2] << 16) - 1  # scene geom index
+        ng = self._scene.ngeom
+        objid = np.full(ng + 1, self.model.ngeom, np.int32)
+        for i in range(ng):
+            g = self._scene.geoms[i]
+            if g.objtype == self._mj.mjtObj.mjOBJ_GEOM:
+                objid[i] = g.objid
+        sid = np.where((sid >= 0) & (sid < ng), sid, ng)
+        return self._geom_instance[objid[sid]]
+
+    # ------------------------------------------------------------------ ground truth
+    def visible_signs(self, frame: Frame, min_pixels: int = 20, classes=("placard", "distractor")
+                      ) -> List[dict]:
+        """Signs seen in ``frame``: id, class, text, image corners (4, 2) [px] (top-left,
+        top-right, bottom-right, bottom-left), distance [m], angle off the normal [deg],
+        visible pixels (from the mask when the frame has one, else from the depth test of
+        a 5x5 grid of points on the sign)."""
+        T_cam_map = np.linalg.inv(frame.T_map_camera)
+        cam_pos = frame.T_map_camera[:3, 3]
+        out = []
+        counts = None
+        if frame.mask is not None:
+            counts = np.bincount(frame.mask.ravel(), minlength=FIRST_SIGN_INSTANCE + len(self.world.signs()))
+        for inst, s in self._sign_by_instance.items():
+            cls = self.labels[inst]["class"]
+            if cls not in classes:
+                continue
+            to_cam = cam_pos - s.centre
+            dist = float(np.linalg.norm(to_cam))
+            if np.dot(to_cam, s.normal) <= 0 or dist > 30.0:
+                continue
+            corners = s.corners()
+            pc = (T_cam_map[:3, :3] @ corners.T).T + T_cam_map[:3, 3]
+            if np.any(pc[:, 2] < 0.05):
+                continue
+            uv = (frame.K @ pc.T).T
+            uv = uv[:, :2] / uv[:, 2:3]
+            if counts is not None:
+                pix = int(counts[inst])
+            else:
+                pix = self._depth_test(s, frame, T_cam_map)
+            if pix < min_pixels:
+                continue
+            angle = math.degrees(math.acos(min(1.0, float(np.dot(to_cam / dist, s.normal)))))
+            out.append({"id": s.id, "class": cls, "text": s.text, "corners_px": uv.tolist(),
+                        "distance_m": dist, "angle_deg": angle, "pixels": pix,
+                        **({"kind": s.kind} if cls == "distractor" else {})})
+        return out
+
+    def _depth_test(self, s: Sign, frame: Frame, T_cam_map) -> int:
+        """Estimated visible pixels: the share of 25 points on the sign that are in the
+        image and not hidden (noise-free depth) times the sign's projected area."""
+        from placard_discovery.world.model import sign_axes
+        r, u, _ = sign_axes(s.normal)
+        g = np.linspace(-0.4, 0.4, 5)
+        pts = np.array([s.centre + r * a * s.width + u * b * s.height for a in g for b in g])
+        pc = (T_cam_map[:3, :3] @ pts.T).T + T_cam_map[:3, 3]
+        uv = (frame.K @ pc.T).T
+        uv = uv[:, :2] / uv[:, 2:3]
+        h, w = frame.depth_true.shape
+        ok = 0
+        for (x, y), z in zip(uv, pc[:, 2]):
+            xi, yi = int(round(x)), int(round(y))
+            if 0 <= xi < w and 0 <= yi < h and abs(frame.depth_true[yi, xi] - z) < 0.02 + 0.01 * z:
+                ok += 1
+        corners = s.corners()
+        cc = (T_cam_map[:3, :3] @ corners.T).T + T_cam_map[:3, 3]
+        q = (frame.K @ cc.T).T
+        q = q[:, :2] / q[:, 2:3]
+        area = 0.5 * abs(np.dot(q[:, 0], np.roll(q[:, 1], 1)) - np.dot(q[:, 1], np.roll(q[:, 0], 1)))
+        return int(area * ok / len(pts))
+
+    def close(self) -> None:
+        """Free the GL resources."""
+        if getattr(self, "_ctx", None) is not None:
+            self._gl.make_current()
+            self._ctx.free()
+            self._ctx = None
+        if getattr(self, "_gl", None) is not None:
+            self._gl.free()
+            self._gl = None
+
+    def __enter__(self):
+        return self
+
+    def __exit__(self, *exc):
+        self.close()

@@ -1,0 +1,119 @@
+"""The MuJoCo simulator: geometry of the RGB-D frames, determinism, robot motion."""
+
+import math
+
+import numpy as np
+import pytest
+
+from placard_discovery.sim import Simulator
+from placard_discovery.world import load_world
+
+
+@pytest.fixture(scope="module")
+def world():
+    return load_world("office_small")
+
+
+@pytest.fixture(scope="module")
+def sim(world):
+    s = Simulator(world, seed=1)
+    yield s
+    s.close()
+
+
+def _facing(p, dist):
+    x, y = p.centre[:2] + p.normal[:2] * dist
+    return x, y, math.atan2(-p.normal[1], -p.normal[0])
+
+
+def test_depth_is_metres_along_the_optical_axis(sim, world):
+    p = world.placards[0]
+    f = sim.render(pose=_facing(p, 1.5), noise=False)
+    assert f.rgb.shape == (480, 640, 3) and f.rgb.dtype == np.uint8
+    assert f.depth.shape == (480, 640) and f.depth.dtype == np.float32
+    # the wall plane 1.5 m in front (+ the 1 mm the placard stands proud) everywhere it is seen
+    T_cam_map = np.linalg.inv(f.T_map_camera)
+    n_cam = T_cam_map[:3, :3] @ p.normal
+    assert n_cam[2] < -0.999  # the camera looks straight at the wall
+    c = f.depth[240, 320]
+    assert abs(c - 1.5) < 0.01, c
+    # pixel of the projected placard centre carries its depth
+    pc = T_cam_map[:3, :3] @ p.centre + T_cam_map[:3, 3]
+    u, v, _ = f.K @ (pc / pc[2])
+    assert abs(f.depth[int(round(v)), int(round(u))] - pc[2]) < 0.005
+    # optical frame: z forward (= -normal), y down
+    assert np.allclose(f.T_map_camera[:3, 2], -p.normal, atol=1e-9)
+    assert f.T_map_camera[2, 1] < -0.999
+    assert abs(f.T_map_camera[2, 3] - 1.25) < 1e-9
+
+
+def test_depth_range_and_noise(sim, world):
+    p = world.placards[0]
+    near = sim.render(pose=_facing(p, 0.4))
+    assert np.isnan(near.depth[200:280, 280:360]).all()  # closer than 0.5 m: invalid
+    f = sim.render(pose=_facing(p, 1.9))
+    patch = f.depth[300:340, 300:340]
+    assert np.isfinite(patch).all()
+    sigma = 0.0012 + 0.0019 * (1.9 - 0.4) ** 2
+    assert 0.6 * sigma < patch.std() < 1.6 * sigma
+    assert abs(np.nanmean(patch) - np.nanmean(f.depth_true[300:340, 300:340])) < 0.003
+
+
+def test_mask_and_visible_placard_corners(sim, world):
+    p = world.placards[0]
+    f = sim.render(pose=_facing(p, 1.0), mask=True)
+    vis = [v for v in sim.visible_signs(f) if v["id"] == p.id]
+    assert len(vis) == 1 and vis[0]["text"] == p.text
+    corners = np.array(vis[0]["corners_px"])
+    # the mask's placard pixels fill the projected quadrilateral
+    inst = [k for k, v in f.labels.items() if v["id"] == p.id][0]
+    ys, xs = np.nonzero(f.mask == inst)
+    assert abs(xs.min() - corners[:, 0].min()) <= 2 and abs(xs.max() - corners[:, 0].max()) <= 2
+    assert abs(ys.min() - corners[:, 1].min()) <= 2 and abs(ys.max() - corners[:, 1].max()) <= 2
+    assert corners[0, 0] < corners[1, 0] and corners[0, 1] < corners[3, 1]  # TL, TR, BR, BL
+    assert {v["class"] for v in f.labels.values()} >= {"wall", "floor", "placard", "distractor"}
+
+
+def test_same_seed_same_frames_other_seed_other_look(world):
+    a, b, c = Simulator(world, seed=7), Simulator(world, seed=7), Simulator(world, seed=8)
+    try:
+        for s in (a, b, c):
+            s.step(0.5, 0.4, 0.2)
+            s.step(0.5, 0.4, 0.2)
+        fa, fb, fc = a.render(mask=True), b.render(mask=True), c.render()
+        assert a.pose == b.pose
+        assert np.array_equal(fa.rgb, fb.rgb)
+        assert np.array_equal(fa.depth, fb.depth, equal_nan=True)
+        assert np.array_equal(fa.mask, fb.mask)
+        assert not np.array_equal(fa.rgb, fc.rgb)
+        # second frames too (the noise streams advance identically)
+        assert np.array_equal(a.render().rgb, b.render().rgb)
+    finally:
+        for s in (a, b, c):
+            s.close()
+
+
+def test_drive_limits_and_collision(world):
+    s = Simulator(world, seed=0)
+    try:
+        x0, y0, _ = s.pose
+        s.set_pose(x0, y0, 0.0)
+        s.step(0.1, 5.0, 9.0)
+        assert s.v == pytest.approx(0.1) and s.omega == pytest.approx(0.3)  # acceleration limits
+        for _ in range(20):
+            s.step(0.1, 5.0, 0.0)
+        assert s.v <= 0.5 + 1e-9
+        assert s.time == pytest.approx(2.1)
+        # drive straight at the corridor wall: stops at the robot's radius, counts once
+        s.set_pose(x0, y0, math.pi / 2)
+        moved = [s.step(0.1, 0.5, 0.0) for _ in range(100)]
+        assert not all(moved) and s.collisions == 1
+        x, y, _ = s.pose
+        r, c = world.world_to_cell(x, y + 0.25 + 0.03)
+        assert s.in_collision(x, y + 0.03) and not s.in_collision(x, y)
+        # turning in place is always allowed; backing away frees the robot
+        assert s.step(0.1, 0.0, 1.0)
+        s.set_pose(x, y, -math.pi / 2)
+        assert s.step(0.5, 0.5, 0.0)
+    finally:
+        s.close()
