@@ -1,0 +1,156 @@
+"""The interruptible frontier explorer: goal choice, blacklist, done, interrupt/resume."""
+
+import math
+
+import numpy as np
+import pytest
+
+from placard_discovery.exploration.explorer import Explorer, ExplorerState
+from placard_discovery.exploration.replay import record_exploration
+
+RES = 0.1
+
+
+def corridor_map():
+    """A 60 x 20 free corridor, walls top and bottom, unknown at both ends:
+    a frontier blob at x = 0.05 + ... left end (18 cells) and at the right end."""
+    cells = np.full((20, 60), 100, np.int8)
+    cells[1:19, :] = 0
+    cells[1:19, 0] = -1
+    cells[1:19, 59] = -1
+    return cells
+
+
+def make(cells, robot_xy, **kw):
+    e = Explorer(**kw)
+    e.set_map(cells, RES, 0.0, 0.0)
+    e.set_robot(*robot_xy)
+    return e
+
+
+def test_idle_until_map_and_pose():
+    e = Explorer()
+    assert e.next_goal() is None and e.state == ExplorerState.IDLE
+    e.set_map(corridor_map(), RES, 0.0, 0.0)
+    assert e.next_goal() is None and e.state == ExplorerState.IDLE
+    e.set_robot(1.0, 1.0)
+    assert e.next_goal() is not None and e.state == ExplorerState.EXPLORING
+
+
+def test_nearest_centroid_then_blacklist_then_done():
+    e = make(corridor_map(), (1.5, 1.0))
+    g = e.next_goal()
+    # the left blob: cells x = 1 (column next to the unknown one), y = 1..18
+    assert g.centroid == pytest.approx((0.15, 1.0))
+    assert (g.x, g.y) == pytest.approx(g.centroid) and g.blob_size == 18
+    assert g.distance_m == pytest.approx(1.35)
+    assert e.status()["frontiers_left"] == 2 and e.status()["has_goal"]
+    e.on_goal_result(False)                      # unreachable: never chosen again
+    assert e.blacklist == [pytest.approx((0.15, 1.0))]
+    g = e.next_goal()
+    assert g.centroid == pytest.approx((5.85, 1.0))
+    assert math.isclose(g.yaw, 0.0, abs_tol=1e-9)
+    e.on_goal_result(False)
+    assert e.next_goal() is None
+    assert e.done and e.state == ExplorerState.DONE and e.status()["state_name"] == "done"
+    assert (e.goals_sent, e.goals_failed) == (2, 2)
+
+
+def test_blacklist_radius_and_refresh_after_success():
+    cells = corridor_map()
+    e = make(cells, (1.5, 1.0), blacklist_radius_m=0.0)
+    e.next_goal()
+    # The robot got there and saw the left end: a wall. The list is refreshed.
+    cells[1:19, 0] = 100
+    e.set_map(cells, RES, 0.0, 0.0)
+    e.on_goal_result(True)
+    assert [b.centroid for b in e.blobs] == [pytest.approx((5.85, 1.0))]
+    assert not e.blacklist
+    # A failure with radius 0 blocks only that exact goal; a neighbouring centroid is fine.
+    assert e.next_goal() is not None
+    e.on_goal_result(False)
+    assert e.next_goal() is None and e.done
+
+
+def test_small_blobs_are_pruned():
+    cells = np.full((12, 12), 100, np.int8)
+    cells[1:11, 1:11] = 0
+    cells[1:10, 11] = -1          # 9 frontier cells on the right: pruned at 10
+    e = make(cells, (0.5, 0.5))
+    assert e.next_goal() is None and e.done
+    cells[10, 11] = -1            # 10 cells
+    e.set_map(cells, RES, 0.0, 0.0)
+    assert e.next_goal().blob_size == 10 and e.state == ExplorerState.EXPLORING
+
+
+def test_interrupt_and_resume():
+    e = make(corridor_map(), (1.5, 1.0))
+    assert e.next_goal() is not None
+    assert e.interrupt("placard seen")
+    assert e.state == ExplorerState.INTERRUPTED and e.reason == "placard seen"
+    assert e.goal is None and e.next_goal() is None   # no goals while interrupted
+    e.on_goal_result(False)                           # the cancelled goal: not blacklisted
+    assert not e.blacklist
+    assert e.resume() and e.state == ExplorerState.EXPLORING and e.reason == ""
+    assert not e.resume()
+    assert e.next_goal().centroid == pytest.approx((0.15, 1.0))
+    e.on_goal_result(False)
+    e.on_goal_result(False)                           # no goal any more: ignored
+    e.next_goal()
+    e.on_goal_result(False)
+    assert e.next_goal() is None and e.done
+    assert not e.interrupt("too late")                # nothing left to interrupt
+
+
+def test_path_rule_prefers_the_blob_that_is_nearer_by_path():
+    # Two halves of a 4 m x 4 m room split by a wall (x = 2.0 m) with a door at the bottom.
+    # Robot high in the left half. Left blob: low on the left edge, 3.3 m away by line and
+    # 3.1 m by path. Right blob: high on the right edge, 2.3 m away in a straight line
+    # but some 7 m by path, down through the door and up again.
+    cells = np.full((40, 40), 100, np.int8)
+    cells[1:39, 1:39] = 0
+    cells[3:39, 20] = 100                # the wall; door at rows 1..2
+    cells[1:11, 0] = -1                  # unknown beyond the left edge, low
+    cells[28:39, 39] = -1                # unknown beyond the right edge, high
+    robot = (1.55, 3.55)
+    by_line = make(cells, robot)
+    by_path = make(cells, robot, goal_rule="path")
+    gl, gp = by_line.next_goal(), by_path.next_goal()
+    assert gl.centroid == pytest.approx((3.85, 3.35))
+    assert gl.distance_m == pytest.approx(math.hypot(3.85 - 1.55, 3.35 - 3.55))
+    assert gp.centroid == pytest.approx((0.15, 0.6))
+    assert 14 * math.sqrt(2) * RES + 11 * RES == pytest.approx(gp.distance_m, abs=1e-5)  # to its nearest cell
+    # A blob the path rule cannot reach is dropped: close the door.
+    cells[1:3, 20] = 100
+    cells[1:11, 0] = 100
+    e = make(cells, robot, goal_rule="path")
+    assert e.next_goal() is None and e.done
+
+
+def test_bad_parameters():
+    with pytest.raises(ValueError):
+        Explorer(goal_rule="random")
+    with pytest.raises(ValueError):
+        Explorer(min_blob_cells=0)
+    with pytest.raises(TypeError):
+        Explorer(min_blob_size=3)
+
+
+def test_explores_a_building_until_done():
+    # Three rooms off a corridor, doors one metre wide; unknown outside is solid.
+    gt = np.full((80, 120), 100, np.int8)
+    gt[35:45, 5:115] = 0                          # corridor
+    for x0 in (10, 50, 90):
+        gt[5:30, x0:x0 + 20] = 0                  # rooms below ...
+        gt[30:35, x0 + 5:x0 + 15] = 0             # ... with doors
+        gt[50:75, x0:x0 + 20] = 0                 # rooms above ...
+        gt[45:50, x0 + 5:x0 + 15] = 0
+    rec = record_exploration(gt, RES, (0.0, 0.0), (1.0, 4.0), max_updates=5000)
+    assert rec.finished
+    known = np.full(gt.shape, -1, np.int8)
+    for u in rec.updates:
+        h, w = u.patch.shape
+        known[u.y0:u.y0 + h, u.x0:u.x0 + w] = u.patch
+    seen_free = ((known == 0) & (gt == 0)).sum() / (gt == 0).sum()
+    assert seen_free > 0.98
+    assert not ((known == 0) & (gt != 0)).any()   # the sensor never sees through walls
