@@ -28,6 +28,8 @@ def add_arguments(parser) -> None:
     parser.add_argument("--unreachable", type=int, default=20, help="unreachable goals (default: 20)")
     parser.add_argument("--dt", type=float, default=0.1, help="control period [s] (default: 0.1)")
     parser.add_argument("--min-dist", type=float, default=3.0, help="least start-goal distance [m]")
+    parser.add_argument("--simulator", choices=("mujoco", "kinematic"), default="mujoco",
+                        help="mujoco: issue 3's Simulator (default); kinematic: a unicycle on the grid")
     parser.add_argument("--inscribed-radius", type=float, default=0.30,
                         help="costmap inscribed radius: robot radius 0.25 + padding [m]")
     parser.add_argument("--inflation-radius", type=float, default=0.9, help="[m]")
@@ -43,7 +45,7 @@ def run(args) -> dict:
     rng = np.random.default_rng(args.seed)
     world = load_world_grid(args.world)
     grid, res, origin = world["grid"], world["resolution"], world["origin"]
-    sim = make_simulator(world)
+    sim = make_simulator(world, args.simulator, args.seed)
     params = _core.InflationParams(inscribed_radius=args.inscribed_radius,
                                    inflation_radius=args.inflation_radius,
                                    cost_scaling_factor=args.cost_scaling)
@@ -154,6 +156,9 @@ def drive(sim, nav, costmap, start, goal, dt, timeout_s):
             break
         sim.step(dt, cmd.v, cmd.w)
         t += dt
+    # The robot coasts to a stop under the acceleration limits: measure after it has.
+    for _ in range(10):
+        sim.step(dt, 0.0, 0.0)
     x, y, yaw = sim.pose
     return {"start": [round(v, 3) for v in start], "goal": [round(v, 3) for v in goal],
             "status": status.name if status != NavStatus.ACTIVE else "TIMEOUT",
@@ -268,6 +273,39 @@ class KinematicSim:
         self.velocity = (v, w)
 
 
-def make_simulator(world: dict):
-    """The kinematic stand-in (see KinematicSim)."""
-    return KinematicSim(world["grid"], world["resolution"], world["origin"])
+class MujocoSim:
+    """The simulator of issue 3 (placard_discovery.sim.Simulator) behind the bench's small
+    interface: reset(pose), step(dt, v, w), pose, velocity, collisions."""
+
+    name = "placard_discovery.sim.Simulator (MuJoCo world; diff drive, ground-truth collisions)"
+
+    def __init__(self, world_obj, seed: int):
+        from placard_discovery.sim.simulator import Simulator
+        self.sim = Simulator(world_obj, seed=seed)
+
+    def reset(self, pose):
+        self.sim.set_pose(*pose)
+
+    @property
+    def pose(self):
+        return self.sim.pose
+
+    @property
+    def velocity(self):
+        return (self.sim.v, self.sim.omega)
+
+    @property
+    def collisions(self):
+        return self.sim.collisions
+
+    def step(self, dt, v, w):
+        self.sim.step(dt, v, w)
+
+
+def make_simulator(world: dict, kind: str = "mujoco", seed: int = 0):
+    """The MuJoCo simulator of issue 3 (default), or the kinematic stand-in on request."""
+    if kind == "kinematic":
+        return KinematicSim(world["grid"], world["resolution"], world["origin"])
+    if world.get("world") is None:
+        raise SystemExit(f"bench nav: no world file for {world['source']}; use --simulator kinematic")
+    return MujocoSim(world["world"], seed)

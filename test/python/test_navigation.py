@@ -187,3 +187,23 @@ def test_collision_check_stops_the_robot_before_a_new_obstacle():
     ctrl.set_path(np.array([[1.0, 2.0], [5.0, 2.0]]), 0.0)
     out = ctrl.compute((1.0, 2.0, 0.0), blocked, 0.1, 0.5, 0.0)
     assert out.blocked and out.v == 0.0
+
+
+def test_replans_when_the_robot_is_pushed_off_the_path():
+    costmap = costmap_of(room_grid(8.0, 6.0))
+    nav = Navigator()
+    pushed = {"done": False}
+    pose, vel, t = (1.0, 1.0, 0.0), (0.0, 0.0), 0.0
+    status = nav.set_goal((7.0, 1.0, 0.0), pose, costmap, t)
+    while status == NavStatus.ACTIVE and t < 60.0:
+        if t >= 3.0 and not pushed["done"]:
+            pose = (pose[0], pose[1] + 1.5, pose[2])   # shoved 1.5 m sideways
+            pushed["done"] = True
+        cmd = nav.step(t, pose, costmap, *vel)
+        status = cmd.status
+        pose = integrate_unicycle(pose, cmd.v, cmd.w, 0.1)
+        vel = (cmd.v, cmd.w)
+        t += 0.1
+    assert status == NavStatus.SUCCEEDED, nav.reason
+    assert nav.replans >= 1
+    assert math.hypot(pose[0] - 7.0, pose[1] - 1.0) <= 0.10
