@@ -130,6 +130,7 @@ def run(args) -> dict:
         "unreachable_fail_s_median": round(float(np.median([u["fail_s"] for u in unreachable])), 4),
         "unreachable_trials": len(unreachable),
         "unreachable_all_aborted": all(u["status"] == "ABORTED" for u in unreachable),
+        "unreachable_kinds": {k: sum(u["kind"] == k for u in unreachable) for k in ("wall", "closed_room")},
         "unreachable_fail_s_max": round(float(max(u["fail_s"] for u in unreachable)), 4),
         "shortest_m_median": round(float(np.median([r["shortest_m"] for r in results])), 2),
         "time_ratio_p90": round(float(np.percentile([r["time_ratio"] for r in ok], 90)), 3) if ok else None,
