@@ -207,3 +207,15 @@ def test_replans_when_the_robot_is_pushed_off_the_path():
     assert status == NavStatus.SUCCEEDED, nav.reason
     assert nav.replans >= 1
     assert math.hypot(pose[0] - 7.0, pose[1] - 1.0) <= 0.10
+
+
+def test_goal_tolerance_moves_a_goal_out_of_the_wall_only_when_asked():
+    costmap = costmap_of(room_grid())
+    goal = (5.0, 3.9, 0.0)  # 0.1 m from the top wall: inscribed zone
+    strict = Navigator()
+    assert strict.set_goal(goal, (1.0, 2.0, 0.0), costmap, 0.0) == NavStatus.ABORTED
+    assert "too close" in strict.reason
+    nav = Navigator(NavigatorParams(goal_tolerance_m=0.4))
+    status, pose, _, _ = drive(nav, costmap, (1.0, 2.0, 0.0), goal)
+    assert status == NavStatus.SUCCEEDED, nav.reason
+    assert math.hypot(pose[0] - goal[0], pose[1] - goal[1]) <= 0.4 + 0.10

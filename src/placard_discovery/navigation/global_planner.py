@@ -41,12 +41,16 @@ class GlobalPlanner:
     """
 
     def __init__(self, cost_weight: float = 3.0, allow_unknown: bool = False, lethal_cost: int = 99,
-                 unknown_cost: int = 50, shortcut: bool = True, start_escape_m: float = 0.5):
+                 unknown_cost: int = 50, shortcut: bool = True, start_escape_m: float = 0.5,
+                 goal_tolerance_m: float = 0.0):
         self.options = _core.PlannerOptions(
             lethal_cost=int(lethal_cost), allow_unknown=bool(allow_unknown),
             unknown_cost=int(unknown_cost), cost_weight=float(cost_weight))
         self.shortcut = shortcut
         self.start_escape_m = start_escape_m
+        # A goal cell that cannot be entered is replaced by the nearest one that can within
+        # this radius (navfn's default_tolerance); 0: the goal must be traversable.
+        self.goal_tolerance_m = goal_tolerance_m
 
     def plan(self, costmap: "_core.Grid2D", start_xy: Tuple[float, float],
              goal_xy: Tuple[float, float]) -> Plan:
@@ -59,6 +63,12 @@ class GlobalPlanner:
             return Plan(False, reason="start outside the costmap", plan_ms=_ms(t0))
         if goal is None:
             return Plan(False, reason="goal outside the costmap", plan_ms=_ms(t0))
+        goal_xy = (float(goal_xy[0]), float(goal_xy[1]))
+        if self.goal_tolerance_m > 0.0 and not _core.traversable(costmap, goal, self.options):
+            near = self.nearest_traversable(costmap, goal_xy, self.goal_tolerance_m)
+            if near is not None:
+                goal_xy = near
+                goal = costmap.world_to_cell(*goal_xy)
         result = _core.plan_path(costmap, start, goal, self.options)
         if not result.found:
             return Plan(False, reason=result.reason, expanded=result.expanded, plan_ms=_ms(t0))
@@ -71,6 +81,31 @@ class GlobalPlanner:
         poses[-1] = goal_xy[:2]
         length = float(np.sum(np.linalg.norm(np.diff(poses, axis=0), axis=1))) if len(poses) > 1 else 0.0
         return Plan(True, poses, cells, length, _ms(t0), result.expanded)
+
+    def nearest_traversable(self, costmap: "_core.Grid2D", xy: Tuple[float, float],
+                            radius_m: float) -> Optional[Tuple[float, float]]:
+        """Centre of the traversable cell nearest to xy within radius_m, or None."""
+        cells = costmap.to_array()
+        res = costmap.resolution
+        cx = int(math.floor((xy[0] - costmap.origin_x) / res))
+        cy = int(math.floor((xy[1] - costmap.origin_y) / res))
+        k = int(math.ceil(radius_m / res))
+        x0, x1 = max(cx - k, 0), min(cx + k, costmap.width - 1)
+        y0, y1 = max(cy - k, 0), min(cy + k, costmap.height - 1)
+        if x0 > x1 or y0 > y1:
+            return None
+        win = cells[y0:y1 + 1, x0:x1 + 1].astype(int)
+        if self.options.allow_unknown:
+            win = np.where(win < 0, self.options.unknown_cost, win)
+        ok = (win >= 0) & (win < self.options.lethal_cost)
+        ys, xs = np.nonzero(ok)
+        if len(xs) == 0:
+            return None
+        px = costmap.origin_x + (xs + x0 + 0.5) * res
+        py = costmap.origin_y + (ys + y0 + 0.5) * res
+        d = np.hypot(px - xy[0], py - xy[1])
+        i = int(np.argmin(d))
+        return (float(px[i]), float(py[i])) if d[i] <= radius_m else None
 
     def path_clear(self, costmap: "_core.Grid2D", cells: np.ndarray) -> bool:
         """True when the polyline of cells is still traversable in costmap."""

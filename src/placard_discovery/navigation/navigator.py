@@ -51,6 +51,7 @@ class NavigatorParams:
     controller: ControllerParams = field(default_factory=ControllerParams)
     cost_weight: float = 3.0            # planner: step cost 1 + w * cost / 98
     allow_unknown: bool = False         # plan through unknown cells
+    goal_tolerance_m: float = 0.0       # a goal in an obstacle moves to the nearest free cell this close
     max_deviation_m: float = 0.5        # replan when this far from the path
     progress_timeout_s: float = 10.0    # [s] without progress -> recovery, then failure
     progress_min_m: float = 0.1         # progress: remaining path shorter by this much
@@ -68,7 +69,8 @@ class Navigator:
     def __init__(self, params: Optional[NavigatorParams] = None):
         self.params = params or NavigatorParams()
         self.planner = GlobalPlanner(cost_weight=self.params.cost_weight,
-                                     allow_unknown=self.params.allow_unknown)
+                                     allow_unknown=self.params.allow_unknown,
+                                     goal_tolerance_m=self.params.goal_tolerance_m)
         self.controller = RegulatedPurePursuit(self.params.controller)
         self.status = NavStatus.IDLE
         self.reason = ""
