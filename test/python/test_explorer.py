@@ -72,6 +72,40 @@ def test_blacklist_radius_and_refresh_after_success():
     assert e.next_goal() is None and e.done
 
 
+def test_goal_cleared_when_its_frontier_is_explored_on_the_way():
+    cells = corridor_map()
+    e = make(cells, (1.5, 1.0))
+    assert not e.goal_cleared()           # no goal yet
+    e.next_goal()
+    assert not e.goal_cleared(0.3)
+    cells[1:19, 0] = 100                  # seen from afar: the left end is a wall
+    e.set_map(cells, RES, 0.0, 0.0)
+    assert e.goal_cleared(0.3)
+    assert e.goal is not None             # the caller decides: cancel, report, re-plan
+    e.on_goal_result(True)
+    assert e.next_goal().centroid == pytest.approx((5.85, 1.0))
+
+
+def test_goal_points():
+    # An L-shaped frontier: its centroid lies off the frontier, in the unknown corner.
+    cells = np.full((20, 20), -1, np.int8)
+    cells[0:10, 0:10] = 0
+    cells[0:9, 0:9] = 0
+    cells[9, 0:10] = 0
+    cells[0:10, 9] = 0
+    kinds = {k: make(cells, (0.25, 0.25), goal_point=k).next_goal() for k in
+             ("centroid", "closest", "free_centroid")}
+    c = kinds["centroid"]
+    assert (c.x, c.y) == pytest.approx(c.centroid)
+    cl = kinds["closest"]
+    assert cells[int(cl.y / RES), int(cl.x / RES)] == 0 and (cl.x, cl.y) != pytest.approx(c.centroid)
+    fc = kinds["free_centroid"]          # the centroid cell (6, 6) is free here: kept
+    assert (fc.x, fc.y) == pytest.approx(c.centroid)
+    cells[5:8, 5:8] = 100                # an obstacle under the centroid: the closest cell
+    fc = make(cells, (0.25, 0.25), goal_point="free_centroid").next_goal()
+    assert cells[int(fc.y / RES), int(fc.x / RES)] == 0 and (fc.x, fc.y) != pytest.approx(fc.centroid)
+
+
 def test_small_blobs_are_pruned():
     cells = np.full((12, 12), 100, np.int8)
     cells[1:11, 1:11] = 0

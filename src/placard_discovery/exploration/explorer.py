@@ -31,7 +31,7 @@ from placard_discovery import _core
 from placard_discovery.exploration.ewfd import Blob, FrontierDetector
 
 GOAL_RULES = ("nearest", "path")
-GOAL_POINTS = ("centroid", "closest")
+GOAL_POINTS = ("centroid", "closest", "free_centroid")
 
 
 class ExplorerState(enum.IntEnum):
@@ -62,7 +62,9 @@ class ExplorerParams:
     min_blob_cells: int = 10          # blobs smaller than this are pruned [cells]
     blacklist_radius_m: float = 0.5   # a failed goal blocks goals this close to it [m]
     goal_rule: str = "nearest"        # "nearest" (straight line, the paper) or "path"
-    goal_point: str = "centroid"      # drive to the blob's "centroid" (paper) or its "closest" cell
+    goal_point: str = "centroid"      # drive to the blob's "centroid" (paper), its "closest" cell
+                                      # to the centroid, or "free_centroid": the centroid when
+                                      # its cell is free, else the closest cell
     detector: str = "ewfd"            # "ewfd" or "wfd" (baseline)
     free_max: int = 0                 # cells 0..free_max are free space for the detector
     traversable_max: Optional[int] = None  # cells 0..this are passable for goal_rule="path" (None: free_max)
@@ -126,7 +128,12 @@ class Explorer:
         return any((p[0] - b[0]) ** 2 + (p[1] - b[1]) ** 2 <= r2 for b in self.blacklist)
 
     def _goal_point(self, blob: Blob) -> Tuple[float, float]:
-        return blob.centroid if self.params.goal_point == "centroid" else blob.closest
+        mode = self.params.goal_point
+        if mode == "free_centroid":
+            cell = self.detector.grid.world_to_cell(*blob.centroid)
+            v = None if cell is None else int(self.detector.cells[cell[1], cell[0]])
+            mode = "centroid" if v is not None and 0 <= v <= self.params.free_max else "closest"
+        return blob.centroid if mode == "centroid" else blob.closest
 
     def refresh(self) -> List[Blob]:
         """Re-detect frontiers (incrementally with EWFD) and rebuild the blob list without
@@ -194,6 +201,23 @@ class Explorer:
             self.goals_failed += 1
         self.goal = None
         self.refresh()
+
+    def goal_cleared(self, radius_m: float = 0.5) -> bool:
+        """True when, after a refresh, no frontier cell is left within radius_m of the
+        current goal (it was explored on the way; explore_lite would re-plan). False
+        without a goal."""
+        if self.goal is None:
+            return False
+        blobs = self.detector.blobs(self.params.min_blob_cells)
+        grid = self.detector.grid
+        w, res = grid.width, grid.resolution
+        r2 = radius_m ** 2
+        for b in blobs:
+            xs = grid.origin_x + (b.cells % w + 0.5) * res
+            ys = grid.origin_y + (b.cells // w + 0.5) * res
+            if np.any((xs - self.goal.x) ** 2 + (ys - self.goal.y) ** 2 <= r2):
+                return False
+        return True
 
     def interrupt(self, reason: str = "") -> bool:
         """Pause exploration (e.g. to scan a placard); the current goal is abandoned, not

@@ -173,9 +173,10 @@ def record_exploration(ground_truth: np.ndarray, resolution: float, origin,
                        start: Optional[Tuple[float, float]] = None, *,
                        sensor: Optional[RangeSensor2D] = None, step_m: float = 0.25,
                        max_updates: int = 1500, min_blob_cells: int = 10,
-                       progress: bool = False) -> RecordedExploration:
+                       goal_rule: str = "nearest", progress: bool = False) -> RecordedExploration:
     """Explore ground_truth ((h, w) int8, -1/0/100; unknown is solid) from start [m] with
-    the frontier explorer and a ray-cast 2-D sensor; returns the map updates."""
+    the frontier explorer (goal_rule "nearest" or "path") and a ray-cast 2-D sensor;
+    returns the map updates."""
     solid = ground_truth != FREE
     origin = (float(origin[0]), float(origin[1]))
     sensor = sensor or RangeSensor2D(resolution=resolution)
@@ -184,7 +185,7 @@ def record_exploration(ground_truth: np.ndarray, resolution: float, origin,
     h, w = solid.shape
     known = np.full((h, w), UNKNOWN, np.int8)
     rec = RecordedExploration(shape=(h, w), resolution=resolution, origin=origin)
-    explorer = Explorer(min_blob_cells=min_blob_cells, goal_point="closest")
+    explorer = Explorer(min_blob_cells=min_blob_cells, goal_point="closest", goal_rule=goal_rule)
     explorer.set_map(known, resolution, *origin)
     bar = None
     if progress:
