@@ -208,18 +208,12 @@ placards:
   size: [0.151, 0.051]
   door: d4_516b
 - id: placard_12
-  text: '4.400'
-  centre: [-2.149, -13.0255, 1.5]
-  normal: [1.0, 0.0, 0.0]
-  size: [0.151, 0.051]
-  door: d4_400
-- id: placard_13
   text: 4.414A
   centre: [-21.2755, -11.901, 1.5]
   normal: [0.0, -1.0, 0.0]
   size: [0.151, 0.051]
   door: d4_414a1
-- id: placard_14
+- id: placard_13
   text: 4.414A
   centre: [-20.6755, -6.499, 1.5]
   normal: [0.0, 1.0, 0.0]
@@ -229,70 +223,64 @@ distractors:
 - id: distractor_0
   kind: number_sign
   text: ELEVATOR
-  centre: [-2.775, -3.701, 1.9]
+  centre: [-5.725, -3.451, 1.9]
   normal: [0.0, -1.0, 0.0]
   size: [0.25, 0.1]
 - id: distractor_1
   kind: number_sign
   text: ELEVATOR
-  centre: [-5.725, -3.451, 1.9]
-  normal: [0.0, -1.0, 0.0]
-  size: [0.25, 0.1]
-- id: distractor_2
-  kind: number_sign
-  text: ELEVATOR
   centre: [1.501, 20.675, 1.9]
   normal: [1.0, 0.0, 0.0]
   size: [0.25, 0.1]
-- id: distractor_3
+- id: distractor_2
   kind: exit_sign
   text: EXIT
   centre: [26.675, -11.551, 2.1]
   normal: [0.0, -1.0, 0.0]
   size: [0.3, 0.15]
-- id: distractor_4
+- id: distractor_3
   kind: exit_sign
   text: SORTIE EXIT
   centre: [29.449, 25.375, 2.1]
   normal: [-1.0, 0.0, 0.0]
   size: [0.3, 0.15]
-- id: distractor_5
+- id: distractor_4
   kind: number_sign
   text: ZONE 4
   centre: [-51.651, -12.325, 1.6]
   normal: [-1.0, 0.0, 0.0]
   size: [0.2, 0.1]
-- id: distractor_6
+- id: distractor_5
   kind: whiteboard
   text: DEADLINE 12/03
   centre: [14.575, 30.201, 1.3]
   normal: [0.0, 1.0, 0.0]
   size: [1.2, 0.8]
-- id: distractor_7
+- id: distractor_6
   kind: exit_sign
   text: SORTIE EXIT
   centre: [-21.525, -13.499, 2.1]
   normal: [0.0, 1.0, 0.0]
   size: [0.3, 0.15]
-- id: distractor_8
+- id: distractor_7
   kind: number_sign
   text: AREA 7
   centre: [-56.749, -7.575, 1.6]
   normal: [1.0, 0.0, 0.0]
   size: [0.2, 0.1]
-- id: distractor_9
+- id: distractor_8
   kind: number_sign
   text: B-12
   centre: [-30.125, -12.299, 1.6]
   normal: [0.0, 1.0, 0.0]
   size: [0.2, 0.1]
-- id: distractor_10
+- id: distractor_9
   kind: fire_extinguisher_sign
   text: FIRE
   centre: [-13.875, -13.799, 1.8]
   normal: [0.0, 1.0, 0.0]
   size: [0.2, 0.3]
-- id: distractor_11
+- id: distractor_10
   kind: number_sign
   text: ZONE 4
   centre: [-39.375, -19.849, 1.6]

@@ -32,7 +32,10 @@ def test_shipped_gdc_worlds(name, n_doors):
     assert w.grid.dtype == np.int8 and set(np.unique(w.grid)) <= {WALL, FREE}
     assert len(w.doors) == n_doors
     rooms = [d for d in w.doors if d.room]
-    assert len(w.placards) == len(rooms)
+    missing = {d.name for d in rooms} - {p.door for p in w.placards}
+    # d4_400 of the SLAM map of floor 4 is a line across an open corridor: no wall beside it
+    assert missing <= {"d4_400"}
+    assert len(w.placards) == len(rooms) - len(missing)
     assert len(w.distractors) >= len(w.placards) / 2
     assert "University of Texas at Austin" in w.license
     assert w.is_free(*w.start[:2])

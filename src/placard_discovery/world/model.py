@@ -28,8 +28,9 @@ FREE = 0
 
 DISTRACTOR_KINDS = ("exit_sign", "poster", "notice_board", "fire_extinguisher_sign",
                     "whiteboard", "number_sign")
-FONTS = ("sans", "sans_bold", "sans_condensed", "sans_condensed_bold", "serif", "serif_bold",
-         "mono_bold")
+# Placard fonts: sans serif, as room signs are (the ADA Standards 703.2.3 ask for
+# sans-serif characters on room identification signs).
+FONTS = ("sans", "sans_bold", "sans_condensed", "sans_condensed_bold")
 
 
 @dataclass

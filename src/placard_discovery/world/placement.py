@@ -95,7 +95,7 @@ def mount(grid, origin, res, p_free, normal2, width_m: float, centre_z: float,
 
 
 def mount_relaxed(grid, origin, res, p_free, normal2, width_m: float, centre_z: float,
-                  max_dist_m: float = 1.0, min_hits: int = 6
+                  max_dist_m: float = 1.0, min_hits: int = 7
                   ) -> Optional[Tuple[np.ndarray, np.ndarray]]:
     """Like :func:`mount` for ragged (SLAM) walls: march from 9 points across the sign's
     width; with at least ``min_hits`` hits, the sign sits on the frontmost surface found."""
@@ -105,12 +105,14 @@ def mount_relaxed(grid, origin, res, p_free, normal2, width_m: float, centre_z: 
     dists = []
     for s in np.linspace(-width_m / 2, width_m / 2, 9):
         q = p + t * s
+        if _occ(grid, origin, res, *q):
+            return None  # something juts out in front of the sign's width
         srf = find_wall_surface(grid, origin, res, q, n, max_dist_m)
-        if srf is not None:
-            dists.append(float(np.dot(q - srf, n)))
-    if len(dists) < min_hits:
-        return None
+        dists.append(np.inf if srf is None else float(np.dot(q - srf, n)))
     d = min(dists)
+    near = [x - d <= 0.06 for x in dists]  # wall within 6 cm behind the sign
+    if not (near[0] and near[-1]) or sum(near) < min_hits:
+        return None  # would overhang the end of a wall
     c = p - n * d
     return (np.array([c[0] + n[0] * 0.001, c[1] + n[1] * 0.001, centre_z]),
             np.array([n[0], n[1], 0.0]))
