@@ -139,7 +139,11 @@ class RegulatedPurePursuit:
                 self._xy_reached = True
         if self._xy_reached:
             err = wrap_angle(self.goal_yaw - yaw)
-            if abs(err) <= p.yaw_goal_tolerance_rad and abs(w_now) <= 2.0 * p.min_rotate_vel:
+            # Where the robot will stop once the rotation command is withdrawn (it coasts
+            # w^2 / 2 alpha under the deceleration limit): that must be inside the tolerance.
+            coast = w_now * abs(w_now) / (2.0 * p.max_angular_accel)
+            stop_err = wrap_angle(err - coast)
+            if abs(err) <= p.yaw_goal_tolerance_rad and abs(stop_err) <= 0.9 * p.yaw_goal_tolerance_rad:
                 return ControlOutput(0.0, 0.0, done=True, rotating_to_goal=True,
                                      deviation_m=deviation, remaining_m=dist_goal)
             w = self._rotation(err, w_now, dt) if abs(err) > 0.5 * p.yaw_goal_tolerance_rad else 0.0
