@@ -73,11 +73,14 @@ class WavefrontFrontierDetector {
   std::vector<long> sortedFrontier() const;
   /// Cells the last update reached (the size of the searched free space).
   long searchedCells() const { return searched_; }
+  /// Start cell of the last update (linear index), -1 when there was none.
+  long startCell() const { return start_cell_; }
   const FrontierParams& params() const { return params_; }
 
  private:
   FrontierParams params_;
   StartCellFinder start_;
+  long start_cell_ = -1;
   std::vector<uint32_t> visit_;  // cell reached in search epoch_
   uint32_t epoch_ = 0;
   std::vector<long> queue_, frontier_;
@@ -109,6 +112,8 @@ class ExpandingWavefrontFrontierDetector {
   bool lastUpdateFull() const { return full_; }
   /// Size of the reached free space.
   long reachedCells() const { return reached_; }
+  /// Start cell of the last update (linear index), -1 when there was none.
+  long startCell() const { return start_cell_; }
   const FrontierParams& params() const { return params_; }
 
  private:
@@ -122,6 +127,7 @@ class ExpandingWavefrontFrontierDetector {
 
   FrontierParams params_;
   StartCellFinder start_;
+  long start_cell_ = -1;
   bool initialized_ = false;
   int width_ = 0, height_ = 0;
   double resolution_ = 0, origin_x_ = 0, origin_y_ = 0;

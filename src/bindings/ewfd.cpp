@@ -41,6 +41,8 @@ PD_BINDING(ewfd) {
       .def("frontier", [](const WavefrontFrontierDetector& d) { return cellArray(d.sortedFrontier()); },
            "Frontier cells as ascending linear indices (y * width + x).")
       .def_property_readonly("searched_cells", &WavefrontFrontierDetector::searchedCells)
+      .def_property_readonly("start_cell", &WavefrontFrontierDetector::startCell,
+                             "Start cell (linear index) of the last update; -1: none (no free cell)")
       .def_property_readonly("free_max", [](const WavefrontFrontierDetector& d) { return d.params().free_max; });
 
   py::class_<ExpandingWavefrontFrontierDetector>(
@@ -60,6 +62,8 @@ PD_BINDING(ewfd) {
            "Frontier cells as ascending linear indices (y * width + x).")
       .def("is_frontier", &ExpandingWavefrontFrontierDetector::isFrontier, py::arg("index"))
       .def_property_readonly("searched_cells", &ExpandingWavefrontFrontierDetector::searchedCells)
+      .def_property_readonly("start_cell", &ExpandingWavefrontFrontierDetector::startCell,
+                             "Start cell (linear index) of the last update; -1: none (no free cell)")
       .def_property_readonly("last_update_full", &ExpandingWavefrontFrontierDetector::lastUpdateFull)
       .def_property_readonly("reached_cells", &ExpandingWavefrontFrontierDetector::reachedCells)
       .def_property_readonly("free_max", [](const ExpandingWavefrontFrontierDetector& d) { return d.params().free_max; });

@@ -68,7 +68,7 @@ void WavefrontFrontierDetector::update(const Grid2D& grid, int robot_x, int robo
   frontier_.clear();
   queue_.clear();
   searched_ = 0;
-  const long s = start_.find(grid, robot_x, robot_y, params_);
+  const long s = start_cell_ = start_.find(grid, robot_x, robot_y, params_);
   if (s < 0) return;
   const int8_t* d = grid.data.data();
   const int w = grid.width, h = grid.height, free_max = params_.free_max;
@@ -286,7 +286,7 @@ void ExpandingWavefrontFrontierDetector::update(const Grid2D& grid, const CellBo
                                                 int robot_x, int robot_y) {
   searched_ = 0;
   full_ = false;
-  const long start = start_.find(grid, robot_x, robot_y, params_);
+  const long start = start_cell_ = start_.find(grid, robot_x, robot_y, params_);
   const bool same_geometry = initialized_ && grid.width == width_ && grid.height == height_ &&
                              grid.resolution == resolution_ && grid.origin_x == origin_x_ &&
                              grid.origin_y == origin_y_;

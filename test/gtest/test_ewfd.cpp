@@ -77,9 +77,11 @@ TEST(Wfd, StartsFromNearestFreeCellWhenRobotCellIsNotFree) {
   WavefrontFrontierDetector wfd;
   wfd.update(g, 2, 0);  // robot on the wall below the room
   EXPECT_EQ(wfd.searchedCells(), 3);
+  EXPECT_EQ(wfd.startCell(), g.index(1, 1));  // the first free 8-neighbour in search order
   EXPECT_EQ(wfd.sortedFrontier().size(), 3u);
   wfd.update(g, 40, 0);  // off the grid: nothing
   EXPECT_TRUE(wfd.frontier().empty());
+  EXPECT_EQ(wfd.startCell(), -1);
   StartCellFinder finder;
   EXPECT_EQ(finder.find(gridFrom({"?#?"}), 0, 0, FrontierParams()), -1);
 }

@@ -35,6 +35,17 @@ def test_idle_until_map_and_pose():
     assert e.next_goal() is None and e.state == ExplorerState.IDLE
     e.set_robot(1.0, 1.0)
     assert e.next_goal() is not None and e.state == ExplorerState.EXPLORING
+    # A first map with nothing known yet (or the robot off the grid) is not "done".
+    blank = Explorer()
+    blank.set_map(np.full((20, 20), -1, np.int8), RES, 0.0, 0.0)
+    blank.set_robot(1.0, 1.0)
+    assert blank.next_goal() is None and blank.state == ExplorerState.IDLE and blank.reason
+    cells = np.full((20, 20), -1, np.int8)
+    cells[8:12, 8:12] = 0
+    blank.set_map(cells, RES, 0.0, 0.0)
+    assert blank.next_goal() is not None and blank.reason == ""
+    blank.set_robot(-5.0, 1.0)
+    assert blank.next_goal() is None and blank.state == ExplorerState.IDLE
 
 
 def test_nearest_centroid_then_blacklist_then_done():

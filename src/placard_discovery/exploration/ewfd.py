@@ -158,6 +158,12 @@ class FrontierDetector:
         return out
 
     @property
+    def start_cell(self) -> int:
+        """Linear start cell of the last run; -1 when the robot had no free cell at or
+        near it (off the grid, or nothing known free yet)."""
+        return int(self._detector.start_cell)
+
+    @property
     def searched_cells(self) -> int:
         """Cells the detector's last run visited."""
         return int(self._detector.searched_cells)

@@ -168,14 +168,24 @@ class Explorer:
     # ------------------------------------------------------------------ the state machine
     def next_goal(self) -> Optional[FrontierGoal]:
         """The next goal: the best non-blacklisted blob after a refresh. None while
-        interrupted, before the first map and robot pose (state idle), or when no blob
-        remains (state done; a later call looks again)."""
+        interrupted, before the first map and robot pose or while no cell at or near the
+        robot is known free (state idle), or when no blob remains (state done; a later call
+        looks again)."""
         if self.state == ExplorerState.INTERRUPTED:
             return None
         if not self.detector.has_map or self._robot is None:
             self.state = ExplorerState.IDLE
             return None
         self.refresh()
+        if self.detector.start_cell < 0:
+            # Nothing known free at or near the robot (a first, empty map; the robot off
+            # the grid): not done, just not started.
+            self.goal = None
+            self.state = ExplorerState.IDLE
+            self.reason = "no free cell at or near the robot yet"
+            return None
+        if self.state == ExplorerState.IDLE:
+            self.reason = ""
         ranked = self._ranked()
         if not ranked:
             self.goal = None

@@ -1,0 +1,17 @@
+<launch>
+  <!-- Frontier exploration (EWFD) sending goals to a move_base action server.
+       Copy and adjust: remap the map topics to your mapper's, point move_base_action at
+       your navigation stack, and edit config/explorer.yaml (every line is a default). -->
+  <arg name="map_topic" default="/map"/>
+  <arg name="map_updates_topic" default="/map_updates"/>
+  <arg name="move_base_action" default="move_base"/>
+  <arg name="robot_base_frame" default="base_link"/>
+
+  <node pkg="placard_discovery" type="explorer" name="explorer" output="screen">
+    <rosparam command="load" file="$(find placard_discovery)/config/explorer.yaml"/>
+    <param name="move_base_action" value="$(arg move_base_action)"/>
+    <param name="robot_base_frame" value="$(arg robot_base_frame)"/>
+    <remap from="/map" to="$(arg map_topic)"/>
+    <remap from="/map_updates" to="$(arg map_updates_topic)"/>
+  </node>
+</launch>
