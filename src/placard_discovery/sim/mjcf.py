@@ -3,7 +3,8 @@
 Walls are one mesh: a vertical quad for every maximal straight run of cell edges between
 a wall cell and a free cell (outside the grid counts as wall), facing the free cell, so
 the surfaces lie exactly on the grid's cell edges; one draw call for the whole floor
-plan. Floor and ceiling are planes. Each placard and distractor is its own thin textured
+plan. Only the free space reachable from the start is kept (the rest is enclosed and
+never seen). Floor and ceiling are planes. Each placard and distractor is its own thin textured
 box (local z along the wall normal: a 2-D texture maps to a box's z faces), 1 mm proud
 of the wall. Door openings get a flat frame trim on the corridor side. Rendering
 settings follow measured-here.md: no multisampling, no shadows, explicit extent and
@@ -127,7 +128,14 @@ def build_mjcf(world: World, app: Appearance, width: int, height: int, fovy_deg:
     sx, sy = (x1 - x0) / 2 + 1, (y1 - y0) / 2 + 1
     H = world.wall_height
 
-    quads = wall_quads(world.grid, world.resolution, world.origin)
+    # Free cells the robot cannot reach are enclosed by walls and never seen: render them
+    # as wall (SLAM maps are full of such pockets; this drops most of their faces).
+    from placard_discovery.world.placement import reachable_mask
+    grid = world.grid
+    reach = reachable_mask(grid, world.world_to_cell(*world.start[:2]))
+    if reach.any():
+        grid = np.where(reach, grid, WALL).astype(np.int8)
+    quads = wall_quads(grid, world.resolution, world.origin)
     verts, faces = wall_mesh(quads, H)
     vtxt = " ".join(f"{x:.4f} {y:.4f} {z:.4f}" for x, y, z in verts)
     ftxt = " ".join(f"{a} {b} {c}" for a, b, c in faces)

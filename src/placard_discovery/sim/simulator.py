@@ -25,6 +25,7 @@ import os
 from dataclasses import dataclass, field
 from typing import Dict, List, Optional, Tuple
 
+import cv2
 import numpy as np
 
 from placard_discovery.world.model import FREE, Sign, World
@@ -168,8 +169,10 @@ class Simulator:
         npx = self.camera.width * self.camera.height
         self._depth_bank = self._rng_depth.standard_normal(3 * npx, dtype=np.float32)
         a = max(1, int(round(self.appearance.rgb_noise_std * math.sqrt(3.0))))
-        self._rgb_bank = (self._rng_rgb.integers(-a, a + 1, size=3 * 3 * npx, dtype=np.int16)
-                          if self.appearance.rgb_noise_std > 0 else None)
+        self._rgb_bank = None
+        if self.appearance.rgb_noise_std > 0:
+            nz = self._rng_rgb.integers(-a, a + 1, size=3 * 3 * npx, dtype=np.int16)
+            self._rgb_bank = np.stack([np.maximum(nz, 0), np.maximum(-nz, 0)]).astype(np.uint8)
         self.time = 0.0
         self.collisions = 0
         self._blocked = False
@@ -310,10 +313,10 @@ class Simulator:
         rgb = np.empty((h, w, 3), np.uint8)
         if segment:
             mj.mjr_readPixels(rgb, None, rect, self._ctx)
-            return rgb[::-1], None
+            return cv2.flip(rgb, 0), None
         depth = np.empty((h, w), np.float32)
         mj.mjr_readPixels(rgb, depth, rect, self._ctx)
-        return rgb[::-1], depth[::-1]  # OpenGL rows run bottom-up
+        return cv2.flip(rgb, 0), cv2.flip(depth, 0)  # OpenGL rows run bottom-up
 
     def render(self, mask: bool = False, width: Optional[int] = None, height: Optional[int] = None,
                pose: Optional[Tuple[float, float, float]] = None, noise: bool = True) -> Frame:
@@ -345,10 +348,12 @@ class Simulator:
             depth += sigma
         depth[(depth_true < cam.min_range_m) | (depth_true > cam.max_range_m)] = np.nan
         if noise and cam.rgb_noise and self._rgb_bank is not None:
-            nz = self._noise_slice(self._rgb_bank, self._rng_rgb, h * w * 3).reshape(h, w, 3)
-            rgb = np.clip(rgb.astype(np.int16) + nz, 0, 255).astype(np.uint8)
-        else:
-            rgb = np.ascontiguousarray(rgb)
+            # signed noise as two saturating uint8 passes (OpenCV SIMD, ~10x numpy int16)
+            off = int(self._rng_rgb.integers(0, self._rgb_bank.shape[1] - h * w * 3 + 1))
+            pos = self._rgb_bank[0, off:off + h * w * 3].reshape(h, w * 3)
+            neg = self._rgb_bank[1, off:off + h * w * 3].reshape(h, w * 3)
+            flat = cv2.subtract(cv2.add(rgb.reshape(h, w * 3), pos), neg)
+            rgb = flat.reshape(h, w, 3)
         frame = Frame(rgb=rgb, depth=depth, K=cam.K(w, h), T_map_camera=T, stamp=self.time,
                       pose=pose, depth_true=depth_true)
         if mask:
