@@ -346,7 +346,9 @@ class Simulator:
             sigma += 0.0012 * self.appearance.depth_noise_scale
             sigma *= self._noise_slice(self._depth_bank, self._rng_depth, h * w).reshape(h, w)
             depth += sigma
-        depth[(depth_true < cam.min_range_m) | (depth_true > cam.max_range_m)] = np.nan
+        # REP 118: NaN where there is no reading; a reading never leaves the valid range
+        lo, hi = cam.min_range_m, cam.max_range_m
+        depth[(depth_true < lo) | (depth_true > hi) | (depth < lo) | (depth > hi)] = np.nan
         if noise and cam.rgb_noise and self._rgb_bank is not None:
             # signed noise as two saturating uint8 passes (OpenCV SIMD, ~10x numpy int16)
             off = int(self._rng_rgb.integers(0, self._rgb_bank.shape[1] - h * w * 3 + 1))

@@ -1,0 +1,16 @@
+<launch>
+  <!-- The MuJoCo simulator on the ROS graph: /clock, /odom, tf, RGB-D camera, /cmd_vel.
+       Copy and adjust: pick the world and seed, edit config/sim.yaml (every line is a
+       default). Every node of the graph must run with /use_sim_time true. -->
+  <arg name="world" default="office_small"/>
+  <arg name="seed" default="0"/>
+  <arg name="real_time_factor" default="1.0"/>
+  <param name="/use_sim_time" value="true"/>
+  <node pkg="placard_discovery" type="sim" name="sim" output="screen" required="true">
+    <rosparam command="load" file="$(find placard_discovery)/config/sim.yaml"/>
+    <param name="world" value="$(arg world)"/>
+    <param name="seed" value="$(arg seed)"/>
+    <param name="real_time_factor" value="$(arg real_time_factor)"/>
+    <env name="MUJOCO_GL" value="egl"/>
+  </node>
+</launch>

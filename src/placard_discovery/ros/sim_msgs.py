@@ -1,0 +1,69 @@
+"""Messages of the sim node: depth images, camera_info, odometry and transforms."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+
+def quaternion_from_matrix(R: np.ndarray):
+    """(x, y, z, w) of a 3x3 rotation matrix."""
+    from placard_discovery.sim.mjcf import _quat_from_R
+    w, x, y, z = _quat_from_R(np.asarray(R, float))
+    return float(x), float(y), float(z), float(w)
+
+
+def transform_msg(T: np.ndarray, parent: str, child: str, stamp):
+    """geometry_msgs/TransformStamped of a 4x4 pose of ``child`` in ``parent``."""
+    from geometry_msgs.msg import TransformStamped
+    t = TransformStamped()
+    t.header.stamp = stamp
+    t.header.frame_id = parent
+    t.child_frame_id = child
+    t.transform.translation.x, t.transform.translation.y, t.transform.translation.z = \
+        (float(v) for v in T[:3, 3])
+    q = quaternion_from_matrix(T[:3, :3])
+    (t.transform.rotation.x, t.transform.rotation.y, t.transform.rotation.z,
+     t.transform.rotation.w) = q
+    return t
+
+
+def depth_msg(depth: np.ndarray, header):
+    """sensor_msgs/Image 32FC1 [m] (REP 118: NaN for no reading)."""
+    from sensor_msgs.msg import Image
+    d = np.ascontiguousarray(depth, np.float32)
+    return Image(header=header, height=d.shape[0], width=d.shape[1], encoding="32FC1",
+                 is_bigendian=0, step=d.shape[1] * 4, data=d.tobytes())
+
+
+def camera_info_msg(K: np.ndarray, width: int, height: int, header):
+    """sensor_msgs/CameraInfo of an ideal pinhole camera (no distortion)."""
+    from sensor_msgs.msg import CameraInfo
+    m = CameraInfo(header=header, width=int(width), height=int(height), distortion_model="plumb_bob")
+    m.D = [0.0] * 5
+    m.K = [float(v) for v in np.asarray(K).reshape(-1)]
+    m.R = [1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0]
+    P = np.zeros((3, 4))
+    P[:, :3] = K
+    m.P = [float(v) for v in P.reshape(-1)]
+    return m
+
+
+def odometry_msg(pose, v: float, omega: float, stamp, frame_id="odom", child_frame_id="base_link"):
+    """nav_msgs/Odometry of a planar pose (x, y, yaw) and body twist (v, omega)."""
+    from nav_msgs.msg import Odometry
+    m = Odometry()
+    m.header.stamp = stamp
+    m.header.frame_id = frame_id
+    m.child_frame_id = child_frame_id
+    x, y, yaw = pose
+    m.pose.pose.position.x, m.pose.pose.position.y = float(x), float(y)
+    m.pose.pose.orientation.z, m.pose.pose.orientation.w = math.sin(yaw / 2), math.cos(yaw / 2)
+    m.twist.twist.linear.x = float(v)
+    m.twist.twist.angular.z = float(omega)
+    # ground-truth odometry: tiny covariances
+    for i in (0, 7, 14, 21, 28, 35):
+        m.pose.covariance[i] = 1e-6
+        m.twist.covariance[i] = 1e-6
+    return m
