@@ -31,7 +31,7 @@ struct PlannerOptions {
   int unknown_cost = 50;         ///< cost given to unknown cells when allow_unknown
   double cost_weight = 3.0;      ///< a step into a cell of cost c costs len * (1 + w * c / 98)
   double shortcut_cost_slack = 0; ///< a shortcut may cross cells up to this much costlier than the stretch it replaces
-  int start_escape_cells = 10;   ///< a start inside the inscribed zone may first leave it within this many cells
+  int start_escape_cells = 10;   ///< a start in the inscribed zone or unknown space may first leave it within this many cells
 };
 
 /// The result of a plan.
@@ -50,8 +50,9 @@ bool traversable(const Grid2D& costmap, Cell c, const PlannerOptions& options);
 double cellCostFactor(const Grid2D& costmap, Cell c, const PlannerOptions& options);
 
 /// 8-connected A* from start to goal, never cutting the corner of an untraversable cell.
-/// The start may lie in the inscribed zone (the robot was pushed against a wall): the search
-/// then leaves it through non-lethal cells within start_escape_cells. Returns found = false with
+/// The start may lie in the inscribed zone (the robot was pushed against a wall) or in unknown
+/// space (unseen floor around the robot): the search then leaves it through non-lethal cells
+/// (unknown included) within start_escape_cells. Returns found = false with
 /// a reason for a start or goal outside the grid, a goal in an obstacle, or no path.
 GridPath planPath(const Grid2D& costmap, Cell start, Cell goal, const PlannerOptions& options);
 

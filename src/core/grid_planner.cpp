@@ -65,13 +65,13 @@ GridPath planPath(const Grid2D& g, Cell start, Cell goal, const PlannerOptions& 
     return out;
   }
 
-  // The start may sit in the inscribed zone; while the search is still inside that zone and
-  // near the start, it may cross non-lethal cells (escape), at the highest step cost.
+  // The start may sit in the inscribed zone, or in unknown space (a camera does not see the
+  // floor right around the robot); while the search is still in such cells near the start,
+  // it may cross any non-lethal cell (escape), at the highest step cost.
   const double escape_factor = 1.0 + o.cost_weight * 99.0 / 98.0;
   auto escapable = [&](int x, int y) {
     if (std::max(std::abs(x - start.x), std::abs(y - start.y)) > o.start_escape_cells) return false;
-    const int v = g.at(x, y);
-    return (v >= 0 || o.allow_unknown) && v < kLethal;
+    return g.at(x, y) < kLethal;
   };
   // Step-cost factor of entering (x, y) from a node that is (or is not) still escaping.
   auto factor = [&](int x, int y, bool escaping) {

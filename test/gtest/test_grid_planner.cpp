@@ -126,6 +126,19 @@ TEST(GridPlanner, StartInTheInscribedZoneEscapes) {
   for (size_t i = 1; i < p.cells.size(); ++i) EXPECT_LT(g.at(p.cells[i].x, p.cells[i].y), 99);
 }
 
+TEST(GridPlanner, StartInUnknownSpaceEscapesButUnknownStaysClosedElsewhere) {
+  // The robot stands in a small unknown patch (unseen floor around it); beyond it, a band of
+  // unknown cells far from the start still blocks the way.
+  Grid2D g = freeGrid(40, 10);
+  for (int y = 3; y <= 6; ++y)
+    for (int x = 3; x <= 6; ++x) g.at(x, y) = -1;
+  GridPath p = planPath(g, Cell{5, 5}, Cell{15, 5}, PlannerOptions{});
+  ASSERT_TRUE(p.found) << p.reason;
+  for (int y = 0; y < 10; ++y) g.at(25, y) = -1;
+  p = planPath(g, Cell{5, 5}, Cell{35, 5}, PlannerOptions{});
+  EXPECT_FALSE(p.found);
+}
+
 TEST(LineOfSight, BlockedByAWallAndByCost) {
   Grid2D g = freeGrid(20, 20);
   PlannerOptions o;

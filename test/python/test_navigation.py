@@ -219,3 +219,20 @@ def test_goal_tolerance_moves_a_goal_out_of_the_wall_only_when_asked():
     status, pose, _, _ = drive(nav, costmap, (1.0, 2.0, 0.0), goal)
     assert status == NavStatus.SUCCEEDED, nav.reason
     assert math.hypot(pose[0] - goal[0], pose[1] - goal[1]) <= 0.4 + 0.10
+
+
+def test_follows_on_when_the_grid_grows_under_it():
+    # Exploration grows the grid (new origin and size): the plan is re-indexed, not lost.
+    grid = room_grid(6.0, 4.0)
+    small = costmap_of(grid)
+    big_cells = np.full((120, 160), 100, np.int8)
+    big_cells[20:100, 20:140] = grid     # the same room, 1 m in from the new origin
+    big = _core.inflate(_core.Grid2D(big_cells, RES, -1.0, -1.0),
+                        _core.InflationParams(inscribed_radius=0.30, inflation_radius=0.9,
+                                              cost_scaling_factor=5.0))
+    nav = Navigator()
+    status, pose, _, _ = drive(nav, small, (1.0, 2.0, 0.0), (5.0, 2.0, 0.0),
+                               on_tick=lambda t, c: big if t >= 2.0 else c)
+    assert status == NavStatus.SUCCEEDED, nav.reason
+    assert nav.replans == 0
+    assert math.hypot(pose[0] - 5.0, pose[1] - 2.0) <= 0.10

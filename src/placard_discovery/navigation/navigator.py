@@ -130,7 +130,12 @@ class Navigator:
         p = self.params
 
         if costmap is not None and costmap is not self._grid:
+            resized = not same_geometry(costmap, self._grid)
             self._use_costmap(costmap)
+            if resized and self.plan is not None:
+                # The grid grew (exploration): the plan's cells are re-indexed from its points.
+                cells = cells_of(costmap, self.plan.poses_map)
+                self.plan.cells = cells if cells is not None else self.plan.cells[:0]
             if not self._remaining_path_clear():
                 if not self._replan(pose, "the map changed under the path"):
                     return self._command(0.0, 0.0)
@@ -210,6 +215,8 @@ class Navigator:
         seg = np.linalg.norm(np.diff(self.plan.poses_map, axis=0), axis=1)
         left = np.concatenate([np.cumsum(seg[::-1])[::-1], [0.0]])
         # Vertices strictly ahead of the closest path point, preceded by that point's cell.
+        if len(self.plan.cells) != len(self.plan.poses_map):
+            return False  # a vertex fell outside a resized grid
         ahead = self.plan.cells[left < remaining_m - 1e-9]
         here = self._grid.world_to_cell(*ctrl.path[ctrl._idx])
         if here is None:
@@ -243,3 +250,21 @@ class Navigator:
         self._best_remaining = math.inf
         self._best_yaw_err = math.inf
         return 0.0, 0.0
+
+
+def same_geometry(a, b) -> bool:
+    """True when two grids have the same size, resolution and origin."""
+    if a is None or b is None:
+        return False
+    return (a.width, a.height, a.resolution, a.origin_x, a.origin_y) == \
+        (b.width, b.height, b.resolution, b.origin_x, b.origin_y)
+
+
+def cells_of(grid, points_map: np.ndarray) -> Optional[np.ndarray]:
+    """(N, 2) int32 cells (x, y) of map points [m]; None when one lies outside the grid."""
+    pts = np.asarray(points_map, dtype=float).reshape(-1, 2)
+    cx = np.floor((pts[:, 0] - grid.origin_x) / grid.resolution).astype(np.int64)
+    cy = np.floor((pts[:, 1] - grid.origin_y) / grid.resolution).astype(np.int64)
+    if np.any(cx < 0) or np.any(cy < 0) or np.any(cx >= grid.width) or np.any(cy >= grid.height):
+        return None
+    return np.column_stack([cx, cy]).astype(np.int32)
