@@ -1,0 +1,48 @@
+"""``placard-discovery run``: one discovery trial in the simulator."""
+
+from __future__ import annotations
+
+import json
+import sys
+
+from placard_discovery.cli import UsageError
+
+
+def register_group(p) -> None:
+    p.add_argument("--world", default="gdc_3ne", help="world name (worlds/NAME.yaml) or file (default: gdc_3ne)")
+    p.add_argument("--strategy", choices=("ife", "wd", "fe"), default="ife",
+                   help="ife: Interruptable Frontier Exploration; wd: Wall-Scanning Discovery; "
+                        "fe: frontier exploration only (default: ife)")
+    p.add_argument("--seed", type=int, default=0, help="seed of the world's look, noise and start (default: 0)")
+    p.add_argument("--out", required=True, metavar="DIR", help="folder for metrics.json, semantic_map.yaml, ...")
+    p.add_argument("--resume", action="store_true",
+                   help="reload DIR/semantic_map.yaml and keep every placard registered before")
+    p.add_argument("--time-limit", type=float, default=None, metavar="S",
+                   help="simulated seconds at most (default: 4 h; 16 h for wd)")
+    p.add_argument("--detector", choices=("yolo", "oracle"), default="yolo",
+                   help="yolo: the trained detector (default); oracle: ground-truth boxes, to "
+                        "measure exploration and scanning without detection errors")
+    p.add_argument("--no-progress", action="store_true", help="no progress bar")
+    p.set_defaults(func=_run)
+
+
+def _run(args) -> int:
+    from placard_discovery.discovery.runner import RunConfig, Trial
+    from placard_discovery.world.io import WorldError
+
+    cfg = RunConfig(world=args.world, strategy=args.strategy, seed=args.seed, out_dir=args.out,
+                    resume=args.resume, time_limit_s=args.time_limit, detector=args.detector,
+                    progress=not args.no_progress)
+    try:
+        trial = Trial(cfg)
+    except WorldError as e:
+        raise UsageError(str(e)) from None
+    m = trial.run()
+    keys = ("world", "strategy", "seed", "runtime_s", "n_gt", "tp", "fp", "fn", "tpr", "read_err",
+            "loc_err_m", "n_interrupts", "collisions", "coverage_passive", "coverage_active", "rtf")
+    width = max(len(k) for k in keys)
+    for k in keys:
+        print(f"{k:<{width}}  {m[k]}")
+    print(f"results in {args.out}/ (metrics.json, semantic_map.yaml, trajectory.csv, map.png, report.md)",
+          file=sys.stderr)
+    return 0

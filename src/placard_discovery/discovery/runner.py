@@ -1,0 +1,525 @@
+"""The in-process, lock-step runner: one discovery trial on one simulated clock.
+
+It wires simulator -> mapper -> explorer -> navigator -> detector -> scanner -> strategy
+-> semantic map with the same core objects the ROS nodes use, and steps them at fixed
+rates of simulated time (defaults: control 10 Hz, camera 5 Hz, map 2 Hz). Nothing
+depends on wall-clock time, so a trial is deterministic for its seed, and it runs as fast
+as the CPU allows.
+
+Per control tick:
+
+1. camera due: render an RGB-D frame, record wall coverage, run the passive detector
+   and hand its detections to the strategy;
+2. map due: insert the latest depth frame into the OctoMap, re-project the changed box,
+   re-inflate the costmap there, and give the explorer the changed cells;
+3. exploration driver (the explorer node's job): while exploring and the navigator is
+   free, send the explorer's next frontier goal; report each result back to it;
+4. the strategy's tick; the navigator's step -> (v, w) -> the simulator's step.
+
+An active scan holds the robot still for ``scan_time_s`` of simulated time (a real robot
+waits for a sharp frame and the scanner's compute). The trial ends when the strategy is
+finished or at ``time_limit_s``.
+
+The runner is also the strategies' :class:`~placard_discovery.discovery.port.DiscoveryPort`.
+"""
+
+from __future__ import annotations
+
+import csv
+import json
+import math
+import os
+import time
+from dataclasses import asdict, dataclass, field
+from typing import Dict, List, Optional, Sequence
+
+import numpy as np
+
+from placard_discovery import _core
+from placard_discovery.discovery.frontier_exploration import FrontierExploration
+from placard_discovery.discovery.interruptable_exploration import IFEParams, InterruptableFrontierExploration
+from placard_discovery.discovery.port import Detection, Frame
+from placard_discovery.discovery.semantic_map import Observation, SemanticMap
+from placard_discovery.discovery.wall_scanning import WallScanningDiscovery, WallScanParams
+from placard_discovery.evaluation.coverage import WallCoverage
+from placard_discovery.evaluation.metrics import score_placards
+
+STRATEGIES = {"ife": InterruptableFrontierExploration, "wd": WallScanningDiscovery,
+              "fe": FrontierExploration}
+
+
+@dataclass
+class RunConfig:
+    world: str = "gdc_3ne"
+    strategy: str = "ife"
+    seed: int = 0
+    out_dir: Optional[str] = None
+    resume: bool = False
+    control_hz: float = 10.0          # navigator + simulator step rate [Hz]
+    camera_hz: float = 5.0            # frames rendered, detector run [Hz]
+    map_hz: float = 2.0               # depth frames inserted into the OctoMap [Hz]
+    scan_time_s: float = 2.0          # the robot stands still this long per active scan [s]
+    time_limit_s: Optional[float] = None  # None: 4 h for ife/fe, 16 h for wd (simulated)
+    random_start: Optional[bool] = None   # None: the world's start for seed 0, random otherwise
+    # costmap (costmap_2d inflation layer names)
+    look_around_rad_s: float = 0.8    # in-place turn rate of a look-around [rad/s]
+    inscribed_radius_m: float = 0.30  # robot radius 0.25 + padding
+    inflation_radius_m: float = 0.9
+    cost_scaling_factor: float = 5.0
+    free_threshold: int = 60          # cells below this cost are free for viewpoints and WD
+    ife: IFEParams = field(default_factory=IFEParams)
+    wd: WallScanParams = field(default_factory=WallScanParams)
+    detector: str = "yolo"            # "yolo" (trained) or "oracle" (ground-truth boxes)
+    detector_weights: Optional[str] = None   # None: models/detector.pt
+    segmenter_weights: Optional[str] = None  # None: models/segmenter.pt
+    progress: bool = True
+
+    def limit_s(self) -> float:
+        if self.time_limit_s is not None:
+            return float(self.time_limit_s)
+        return 16 * 3600.0 if self.strategy == "wd" else 4 * 3600.0
+
+
+class _Costmap:
+    """The costmap as the strategies see it (cells, resolution, origin)."""
+
+    def __init__(self, grid: "_core.Grid2D"):
+        self.grid = grid
+        self.cells = grid.to_array()
+        self.resolution = grid.resolution
+        self.origin = (grid.origin_x, grid.origin_y)
+
+
+class Trial:
+    """One trial; ``run()`` returns the metrics dict (also written to out_dir)."""
+
+    def __init__(self, config: RunConfig):
+        from placard_discovery.exploration.explorer import Explorer
+        from placard_discovery.navigation.navigator import Navigator
+        from placard_discovery.sim.simulator import Simulator
+        from placard_discovery.world.io import load_world
+
+        if config.strategy not in STRATEGIES:
+            raise ValueError(f"strategy must be one of {sorted(STRATEGIES)}, got {config.strategy!r}")
+        self.cfg = config
+        self.world = load_world(config.world)
+        self.sim = Simulator(self.world, seed=config.seed, start=self._start_pose())
+        self.mapper = _core.OctoMapper(_core.OctoMapperParams())
+        self.inflation = _core.InflationParams(
+            inscribed_radius=config.inscribed_radius_m, inflation_radius=config.inflation_radius_m,
+            cost_scaling_factor=config.cost_scaling_factor)
+        self.explorer = Explorer()
+        self.navigator = Navigator()
+        if config.detector == "oracle":
+            self.detector = GroundTruthDetector(self.sim)
+        elif config.detector == "yolo":
+            from placard_discovery.perception.detector import Detector
+            self.detector = Detector.load(config.detector_weights)
+        else:
+            raise ValueError(f"detector must be 'yolo' or 'oracle', got {config.detector!r}")
+        self.scanner = None  # FE never scans
+        if config.strategy != "fe":
+            from placard_discovery.perception.scanner import Scanner
+            self.scanner = Scanner.load(config.segmenter_weights)
+        out = config.out_dir
+        self.semantic_map = SemanticMap.open(os.path.join(out, "semantic_map.yaml") if out else None,
+                                             resume=config.resume)
+        params = {"ife": config.ife, "wd": config.wd}.get(config.strategy)
+        self.strategy = STRATEGIES[config.strategy](self, params)
+        self.coverage = WallCoverage(self.world.grid, self.world.resolution, self.world.origin,
+                                     hfov_rad=2 * math.atan(self.sim.camera.width / 2 / self.sim.camera.K()[0, 0]),
+                                     min_range_m=self.sim.camera.min_range_m,
+                                     max_range_m=self.sim.camera.max_range_m)
+        self.grid: Optional[_core.Grid2D] = None      # the mapper's projection
+        self.costmap_grid: Optional[_core.Grid2D] = None
+        self._costmap_view: Optional[_Costmap] = None
+        self.frame = None                              # latest simulator frame
+        self._nav_owner: Optional[str] = None          # None | "explorer" | "strategy" | "look"
+        self._look_until = 0.0                         # end of the current look-around [s]
+        self._look_goal = None                         # the frontier goal it was for (None: start)
+        self._pending_result = None                    # strategy drive result for next tick
+        self._hold_until = -1.0                        # robot held still until [s] (scans)
+        self.trajectory: List[Sequence[float]] = []
+        self.registrations: List[float] = []           # simulated time of each new placard
+        self.log_lines: List[str] = []
+        self.n_frames = 0
+        self.n_map_updates = 0
+        self.timing = {"render": 0.0, "detect": 0.0, "map": 0.0, "plan_control": 0.0, "scan": 0.0}
+
+    # ------------------------------------------------------------------ set-up
+    def _start_pose(self):
+        w, cfg = self.world, self.cfg
+        random_start = cfg.random_start if cfg.random_start is not None else cfg.seed != 0
+        if not random_start:
+            return tuple(w.start)
+        # A random free pose, at least 0.6 m from walls, connected to the world's start.
+        from placard_discovery.world.placement import clearance_m
+        clear = clearance_m(w.grid, w.resolution)
+        rng = np.random.default_rng([cfg.seed, 0x57A27])
+        cells = np.argwhere(clear >= 0.6)
+        reach = _core.path_distance_field(_core.Grid2D(np.where(clear >= 0.3, 0, 100).astype(np.int8),
+                                                       w.resolution, *w.origin),
+                                          *self._cell_xy(w.start[0], w.start[1]), 0)
+        cells = [rc for rc in cells if math.isfinite(reach[rc[0], rc[1]])]
+        r, c = cells[rng.integers(len(cells))]
+        x, y = w.cell_to_world(int(r), int(c))
+        return (x, y, float(rng.uniform(-math.pi, math.pi)))
+
+    def _cell_xy(self, x, y):
+        r, c = self.world.world_to_cell(x, y)
+        return int(c), int(r)
+
+    # ------------------------------------------------------------------ the loop
+    def run(self) -> Dict:
+        cfg = self.cfg
+        dt = 1.0 / cfg.control_hz
+        cam_every = max(1, int(round(cfg.control_hz / cfg.camera_hz)))
+        map_every = max(1, int(round(cfg.control_hz / cfg.map_hz)))
+        limit = cfg.limit_s()
+        bar = None
+        if cfg.progress:
+            from tqdm import tqdm
+            bar = tqdm(total=int(limit), unit="sim s", desc=f"{cfg.strategy} {self.world.name} seed {cfg.seed}",
+                       dynamic_ncols=True)
+        traj_file = self._open_trajectory()
+        self._start_look_around(None)   # a camera sees ahead only: look around before exploring
+        wall0 = time.perf_counter()
+        tick = 0
+        reason = "time limit"
+        try:
+            while self.sim.time < limit:
+                if tick % cam_every == 0:
+                    self._camera_tick()
+                if tick % map_every == 0:
+                    self._map_tick()
+                self._exploration_driver()
+                if self._pending_result is not None:
+                    ok, why = self._pending_result
+                    self._pending_result = None
+                    self.strategy.on_drive_result(ok, why)
+                self.strategy.tick()
+                if self.strategy.finished:
+                    reason = "finished"
+                    break
+                v, w = self._control(dt)
+                self.sim.step(dt, v, w)
+                x, y, yaw = self.sim.pose
+                self.trajectory.append((round(self.sim.time, 2), round(x, 3), round(y, 3), round(yaw, 3)))
+                if traj_file is not None and tick % 10 == 0:
+                    traj_file[1].writerow(self.trajectory[-1])
+                tick += 1
+                if bar is not None and tick % int(cfg.control_hz) == 0:
+                    bar.update(1)
+                    bar.set_postfix(placards=len(self.semantic_map), interrupts=self.strategy.n_interrupts,
+                                    refresh=False)
+        finally:
+            if bar is not None:
+                bar.close()
+            if traj_file is not None:
+                traj_file[0].close()
+        wall_s = time.perf_counter() - wall0
+        self.log(f"run ended ({reason}) at t = {self.sim.time:.1f} s after {wall_s:.0f} s wall")
+        return self._finish(wall_s, reason)
+
+    def _camera_tick(self) -> None:
+        t0 = time.perf_counter()
+        self.frame = self.sim.render()
+        t1 = time.perf_counter()
+        self.timing["render"] += t1 - t0
+        self.n_frames += 1
+        self._observe_coverage(active=False)
+        detections = self._detect(self.frame)
+        self.timing["detect"] += time.perf_counter() - t1
+        self.strategy.on_detections(self._port_frame(), detections)
+
+    def _detect(self, frame) -> List[Detection]:
+        if isinstance(self.detector, GroundTruthDetector):
+            return self.detector.detect_frame(frame)
+        return [Detection(tuple(float(v) for v in d.box), float(d.score))
+                for d in self.detector.detect(frame.rgb)]
+
+    def _observe_coverage(self, active: bool) -> None:
+        T = self.frame.T_map_camera
+        yaw = math.atan2(T[1, 2], T[0, 2])   # optical z axis in map
+        self.coverage.observe(T[0, 3], T[1, 3], yaw, active=active)
+
+    def _map_tick(self) -> None:
+        if self.frame is None:
+            return
+        t0 = time.perf_counter()
+        res = self.mapper.insert_depth(self.frame.depth, self.frame.K, self.frame.T_map_camera)
+        if self.grid is None or res.resized or not res.changed.empty():
+            grid = self.mapper.grid()
+            if self.costmap_grid is None or res.resized:
+                self.costmap_grid = _core.inflate(grid, self.inflation)
+            else:
+                _core.inflate_region(grid, res.changed, self.costmap_grid, self.inflation)
+            cells = grid.to_array()
+            if self.grid is None or res.resized:
+                self.explorer.set_map(cells, grid.resolution, grid.origin_x, grid.origin_y)
+            else:
+                b = res.changed
+                self.explorer.apply_patch(b.x0, b.y0, cells[b.y0:b.y1 + 1, b.x0:b.x1 + 1])
+            self.grid = grid
+            # the navigator re-reads the costmap when it is a new object
+            self.costmap_grid = _core.Grid2D(self.costmap_grid.to_array(), grid.resolution,
+                                             grid.origin_x, grid.origin_y)
+            self._costmap_view = None
+            self.n_map_updates += 1
+        self.timing["map"] += time.perf_counter() - t0
+
+    def _exploration_driver(self) -> None:
+        """What the explorer node does: send the explorer's next frontier goal whenever
+        the navigator is free and exploration is not interrupted."""
+        if self._nav_owner is not None or self.grid is None:
+            return
+        if self.explorer.state.label == "interrupted":
+            return
+        x, y, _ = self.sim.pose
+        self.explorer.set_robot(x, y)
+        goal = self.explorer.next_goal()
+        if goal is None:
+            return
+        status = self.navigator.set_goal((goal.x, goal.y, goal.yaw), self.sim.pose,
+                                         self.costmap_grid, self.sim.time)
+        if status.name == "ABORTED":
+            self.explorer.on_goal_result(False)
+        else:
+            self._nav_owner = "explorer"
+
+    def _frontier_goal_result(self, ok: bool) -> None:
+        """A frontier goal ended. The camera sees only ahead, so a reached goal whose
+        frontier is still there (it lay beside or behind the robot) earns one
+        look-around; a frontier that survives the look-around cannot be seen from there
+        and is reported as failed, which blacklists it (no endless re-visits)."""
+        x, y, _ = self.sim.pose
+        self.explorer.set_robot(x, y)
+        goal = self.explorer.goal
+        if ok and goal is not None and self._frontier_persists(goal):
+            self._start_look_around(goal)
+            return
+        self.explorer.on_goal_result(ok)
+
+    def _frontier_persists(self, goal, radius_m: float = 0.75) -> bool:
+        self.explorer.refresh()
+        return any(math.hypot(b.centroid[0] - goal.centroid[0], b.centroid[1] - goal.centroid[1]) < radius_m
+                   for b in self.explorer.blobs)
+
+    def _start_look_around(self, goal) -> None:
+        self._nav_owner = "look"
+        self._look_goal = goal
+        self._look_until = self.sim.time + 2 * math.pi / self.cfg.look_around_rad_s + 1.0
+
+    def _end_look_around(self) -> None:
+        self._nav_owner = None
+        goal, self._look_goal = self._look_goal, None
+        if goal is not None and self.explorer.goal is goal:
+            self.explorer.on_goal_result(not self._frontier_persists(goal))
+
+    def _control(self, dt: float):
+        if self.sim.time < self._hold_until or self._nav_owner is None:
+            return 0.0, 0.0
+        if self._nav_owner == "look":
+            if self.sim.time >= self._look_until:
+                self._end_look_around()
+                return 0.0, 0.0
+            return 0.0, self.cfg.look_around_rad_s
+        t0 = time.perf_counter()
+        cmd = self.navigator.step(self.sim.time, self.sim.pose, self.costmap_grid)
+        self.timing["plan_control"] += time.perf_counter() - t0
+        if cmd.status.name in ("SUCCEEDED", "ABORTED", "PREEMPTED"):
+            owner, self._nav_owner = self._nav_owner, None
+            ok = cmd.status.name == "SUCCEEDED"
+            if owner == "explorer":
+                self._frontier_goal_result(ok)
+            elif owner == "strategy" and cmd.status.name != "PREEMPTED":
+                self._pending_result = (ok, cmd.reason)
+            return 0.0, 0.0
+        return cmd.v, cmd.w
+
+    # ------------------------------------------------------------------ DiscoveryPort
+    def now(self) -> float:
+        return self.sim.time
+
+    def robot_pose(self):
+        return self.sim.pose
+
+    def costmap(self):
+        if self._costmap_view is None:
+            self._costmap_view = _Costmap(self.costmap_grid)
+        return self._costmap_view
+
+    def is_free(self, x: float, y: float) -> bool:
+        if self.costmap_grid is None:
+            return False
+        c = self.costmap_grid.world_to_cell(x, y)
+        if c is None:
+            return False
+        v = int(self.costmap().cells[c[1], c[0]])
+        return 0 <= v < self.cfg.free_threshold
+
+    def interrupt_exploration(self, reason: str) -> bool:
+        if not self.explorer.interrupt(reason):
+            return False
+        if self._nav_owner == "explorer":
+            self.navigator.cancel()
+            self._nav_owner = None
+        elif self._nav_owner == "look":
+            self._nav_owner, self._look_goal = None, None
+        return True
+
+    def resume_exploration(self) -> bool:
+        return self.explorer.resume()
+
+    def exploration_done(self) -> bool:
+        return self.explorer.done and self._nav_owner is None
+
+    def drive_to(self, x: float, y: float, yaw: float) -> None:
+        if self._nav_owner == "explorer":
+            self.navigator.cancel()
+        if self._nav_owner == "look":
+            self._look_goal = None
+        status = self.navigator.set_goal((x, y, yaw), self.sim.pose, self.costmap_grid, self.sim.time)
+        if status.name == "ABORTED":
+            self._nav_owner = None
+            self._pending_result = (False, self.navigator.reason)
+        else:
+            self._nav_owner = "strategy"
+
+    def cancel_drive(self) -> None:
+        if self._nav_owner == "strategy":
+            self.navigator.cancel()
+            self._nav_owner = None
+
+    def _fresh_frame(self):
+        """A frame taken now, standing still (active views count as active coverage)."""
+        if self.frame is None or self.frame.stamp < self.sim.time:
+            t0 = time.perf_counter()
+            self.frame = self.sim.render()
+            self.timing["render"] += time.perf_counter() - t0
+        self._observe_coverage(active=True)
+        return self.frame
+
+    def detect(self) -> List[Detection]:
+        return self._detect(self._fresh_frame())
+
+    def scan(self, box=None) -> List[Observation]:
+        frame = self._fresh_frame()
+        t0 = time.perf_counter()
+        observations = self.scanner.scan(frame.rgb, frame.depth, frame.K, frame.T_map_camera,
+                                         box=box, stamp=frame.stamp)
+        self.timing["scan"] += time.perf_counter() - t0
+        self._hold_until = self.sim.time + self.cfg.scan_time_s
+        return [o.to_observation() if hasattr(o, "to_observation") else o for o in observations]
+
+    def latest_frame(self) -> Optional[Frame]:
+        return None if self.frame is None else self._port_frame()
+
+    def _port_frame(self) -> Frame:
+        f = self.frame
+        return Frame(stamp=f.stamp, rgb=f.rgb, depth=f.depth, K=f.K, T_map_camera=f.T_map_camera)
+
+    def register(self, observations: List[Observation]) -> None:
+        for o in observations:
+            before = len(self.semantic_map)
+            placard = self.semantic_map.add(o)
+            if len(self.semantic_map) > before:
+                self.registrations.append(self.sim.time)
+                self.log(f"registered {placard.id} '{placard.text}' at "
+                         f"({placard.position[0]:.2f}, {placard.position[1]:.2f})")
+
+    def registered_positions(self) -> List[np.ndarray]:
+        return [p.position for p in self.semantic_map.placards]
+
+    def log(self, message: str) -> None:
+        self.log_lines.append(f"[{self.sim.time:9.1f}] {message}")
+
+    # ------------------------------------------------------------------ results
+    def _open_trajectory(self):
+        if not self.cfg.out_dir:
+            return None
+        os.makedirs(self.cfg.out_dir, exist_ok=True)
+        path = os.path.join(self.cfg.out_dir, "trajectory.csv")
+        f = open(path, "a" if self.cfg.resume and os.path.exists(path) else "w", newline="")
+        writer = csv.writer(f)
+        if f.tell() == 0:
+            writer.writerow(["t", "x", "y", "yaw"])
+        else:
+            f.write("# resumed\n")
+        return f, writer
+
+    def metrics(self, wall_s: float) -> Dict:
+        reg = [(p.position, p.text) for p in self.semantic_map.placards]
+        gt = [(p.centre, p.text) for p in self.world.placards]
+        scores = score_placards(reg, gt)
+        m = {"world": self.world.name, "strategy": self.cfg.strategy, "seed": self.cfg.seed,
+             "runtime_s": round(self.sim.time, 1), **scores.as_dict(),
+             "n_interrupts": self.strategy.n_interrupts, "n_scans": self.strategy.n_scans,
+             "collisions": self.sim.collisions, "wall_s": round(wall_s, 1),
+             "rtf": round(self.sim.time / wall_s, 2) if wall_s > 0 else 0.0,
+             "coverage_passive": round(self.coverage.passive, 4),
+             "coverage_active": round(self.coverage.active, 4),
+             "registration_times": [round(t, 1) for t in self.registrations]}
+        return m, scores
+
+    def _finish(self, wall_s: float, reason: str) -> Dict:
+        m, scores = self.metrics(wall_s)
+        m["ended"] = reason
+        m["timing_s"] = {k: round(v, 1) for k, v in self.timing.items()}
+        out = self.cfg.out_dir
+        if out:
+            with open(os.path.join(out, "metrics.json"), "w") as f:
+                json.dump(m, f, indent=2)
+                f.write("\n")
+            with open(os.path.join(out, "run.log"), "w") as f:
+                f.write("\n".join(self.log_lines) + "\n")
+            from placard_discovery.evaluation.report import write_run_report
+            write_run_report(out, self.world, m, scores,
+                             registered=[(p.position, p.text) for p in self.semantic_map.placards],
+                             trajectory=np.array([r[1:3] for r in self.trajectory]) if self.trajectory
+                             else np.zeros((0, 2)),
+                             explored=self.grid_on_world())
+        self.sim.close()
+        return m
+
+    def grid_on_world(self) -> Optional[np.ndarray]:
+        """The mapper's final grid resampled onto the world's grid (for the picture)."""
+        if self.grid is None:
+            return None
+        g = self.grid.to_array()
+        h, w = self.world.grid.shape
+        rows, cols = np.mgrid[0:h, 0:w]
+        xs = self.world.origin[0] + (cols + 0.5) * self.world.resolution
+        ys = self.world.origin[1] + (rows + 0.5) * self.world.resolution
+        c = np.floor((xs - self.grid.origin_x) / self.grid.resolution).astype(int)
+        r = np.floor((ys - self.grid.origin_y) / self.grid.resolution).astype(int)
+        ok = (r >= 0) & (c >= 0) & (r < g.shape[0]) & (c < g.shape[1])
+        out = np.full((h, w), -1, np.int8)
+        out[ok] = g[r[ok], c[ok]]
+        return out
+
+
+class GroundTruthDetector:
+    """Boxes of the placards the simulator says are visible (at least ``min_height_px``
+    high and ``min_pixels`` unoccluded): an upper bound for the passive detector, to
+    measure exploration and scanning apart from detection errors. Simulation only."""
+
+    def __init__(self, sim, min_height_px: float = 8.0, min_pixels: int = 30):
+        self.sim = sim
+        self.min_height_px = min_height_px
+        self.min_pixels = min_pixels
+
+    def detect_frame(self, frame) -> List[Detection]:
+        h, w = frame.rgb.shape[:2]
+        out = []
+        for s in self.sim.visible_signs(frame, min_pixels=self.min_pixels, classes=("placard",)):
+            uv = np.asarray(s["corners_px"])
+            x0, y0 = np.clip(uv.min(0), 0, [w - 1, h - 1])
+            x1, y1 = np.clip(uv.max(0), 0, [w - 1, h - 1])
+            if y1 - y0 >= self.min_height_px and x1 > x0:
+                out.append(Detection((float(x0), float(y0), float(x1), float(y1)), 1.0))
+        return out
+
+
+def run_trial(config: RunConfig) -> Dict:
+    return Trial(config).run()

@@ -1,0 +1,69 @@
+"""A run's report: report.md with the metrics table and map.png (map, trajectory,
+placards coloured TP / FP / FN with the text read)."""
+
+from __future__ import annotations
+
+import os
+from typing import Dict, Optional, Sequence, Tuple
+
+import numpy as np
+
+from placard_discovery.evaluation.metrics import PlacardScores
+
+# The paper's figures (Tables 1 and 2), for the reports' side-by-side columns.
+PAPER = {
+    "ife": {"coverage_passive": 0.6682, "coverage_active": 0.0415, "tpr": 0.88, "fp": 0.44,
+            "read_err": 0.46, "loc_err_m": 0.31, "runtime_s": 3800.0},
+    "wd": {"coverage_passive": 0.6892, "coverage_active": 0.2317, "tpr": 0.69, "fp": 2.6,
+           "read_err": 0.43, "loc_err_m": 0.47, "runtime_s": 30000.0},
+}
+
+ROWS = [("tpr", "TPR"), ("fp", "E[FP]"), ("read_err", "P(err | TP)"), ("loc_err_m", "E[Δx | TP] (m)"),
+        ("coverage_passive", "wall coverage, passive"), ("coverage_active", "wall coverage, active"),
+        ("runtime_s", "runtime (simulated s)")]
+
+
+def _fmt(key: str, v) -> str:
+    if v is None:
+        return "–"
+    if key.startswith("coverage"):
+        return f"{100 * v:.2f} %"
+    if key == "runtime_s":
+        return f"{v:.0f}"
+    return f"{v:.2f}" if isinstance(v, float) else str(v)
+
+
+def write_run_report(out_dir: str, world, metrics: Dict, scores: PlacardScores,
+                     registered: Sequence[Tuple[Sequence[float], str]], trajectory: np.ndarray,
+                     explored: Optional[np.ndarray] = None) -> None:
+    from placard_discovery.evaluation.plots import draw_run_map
+
+    s = metrics["strategy"]
+    draw_run_map(world, os.path.join(out_dir, "map.png"), {s: trajectory}, registered, scores,
+                 title=f"{s.upper()} on {world.name}, seed {metrics['seed']}: "
+                       f"{scores.tp}/{scores.n_gt} placards, {scores.fp} FP, "
+                       f"{metrics['runtime_s']:.0f} s", explored=explored)
+    paper = PAPER.get(s, {})
+    lines = [f"# {s.upper()} on {world.name}, seed {metrics['seed']}", "",
+             f"Ended: {metrics.get('ended', '')}; simulated {metrics['runtime_s']:.0f} s in "
+             f"{metrics['wall_s']:.0f} s wall (rtf {metrics['rtf']}); {metrics['n_interrupts']} "
+             f"interrupts, {metrics['n_scans']} active scans, {metrics['collisions']} collisions.", "",
+             "| metric | this run | paper (" + s.upper() + ") |", "|---|---|---|"]
+    for key, label in ROWS:
+        lines.append(f"| {label} | {_fmt(key, metrics.get(key))} | {_fmt(key, paper.get(key))} |")
+    lines += ["", f"TP {scores.tp}, FP {scores.fp}, FN {scores.fn} of {scores.n_gt} placards.", "",
+              "![map](map.png)", "", "## Placards", "", "| ground truth | read | error (m) |",
+              "|---|---|---|"]
+    matched = {m.ground_truth: m for m in scores.matches}
+    for i, p in enumerate(world.placards):
+        m = matched.get(i)
+        if m is None:
+            lines.append(f"| {p.text} | missed | – |")
+        else:
+            read = registered[m.registered][1] or "?"
+            lines.append(f"| {p.text} | {read}{'' if m.text_ok else ' ✗'} | {m.distance_m:.3f} |")
+    fps = [registered[j] for j in range(len(registered)) if j not in {m.registered for m in scores.matches}]
+    for pos, text in fps:
+        lines.append(f"| (none: FP at {pos[0]:.2f}, {pos[1]:.2f}) | {text or '?'} | – |")
+    with open(os.path.join(out_dir, "report.md"), "w", encoding="utf-8") as f:
+        f.write("\n".join(lines) + "\n")
