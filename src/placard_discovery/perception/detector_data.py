@@ -1,0 +1,276 @@
+"""Training and test frames for the passive placard detector, auto-labelled from the
+simulator's ground-truth instance mask (the paper auto-labelled YOLOv2's training set by
+recolouring the placards in Gazebo; here the mask pass plays that part).
+
+A frame is rendered at the camera's 640 x 480 from a random free robot pose and stored
+downscaled to the detector's input (320 x 240, ``cv2.INTER_AREA``, as
+:class:`~placard_discovery.perception.detector.Detector` does at run time). Its boxes
+are in 640 x 480 pixels (x right, y down, edges: ``x_max`` is one past the last column):
+
+* every sign seen by at least ``MIN_PIXELS`` mask pixels gets a row: class (placard or
+  distractor), box = bounding box of its mask pixels, distance [m], visible share;
+* ``occluded``: less than ``OCCLUDED_BELOW`` of the sign's projected quad (clipped to the
+  image) is visible, or the quad runs out of the image;
+* a placard box is a training *target* when it is at least ``MIN_BOX_HEIGHT_PX`` (8 px)
+  high; smaller or mostly hidden placards are *ignored* (no loss either way).
+
+Poses: a share ``aim_share`` looks at a random sign (placard or distractor) from
+0.6-4.5 m and up to 70 deg off its normal with the sign anywhere in the view; the rest
+are uniform over free space with a uniform heading (empty walls, doors, distractors).
+
+Training worlds are procedural offices over many seeds and gdc_2; ``TEST_WORLDS``
+(gdc_3ne, gdc_4) are refused by the training generator.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+from dataclasses import asdict, dataclass
+from pathlib import Path
+from typing import Callable, Iterable, List, Optional, Sequence, Tuple
+
+import numpy as np
+
+TEST_WORLDS = ("gdc_3ne", "gdc_4")
+TRAIN_GDC_WORLDS = ("gdc_2",)
+MIN_PIXELS = 6                  # a sign needs this many mask pixels (640 x 480) to get a row
+MIN_BOX_HEIGHT_PX = 8.0         # placard targets: box height >= ... [px at 640 x 480]
+OCCLUDED_BELOW = 0.75           # visible share of the projected quad under which it is occluded
+CLASS_PLACARD, CLASS_DISTRACTOR = 1, 2
+# box table columns
+COLUMNS = ("frame", "cls", "x_min", "y_min", "x_max", "y_max", "occluded", "distance_m",
+           "visible")
+
+
+@dataclass
+class FrameSet:
+    """Rendered frames and their boxes."""
+    images: np.ndarray          # (N, h, w, 3) uint8 rgb at the detector input size
+    boxes: np.ndarray           # (M, len(COLUMNS)) float32, boxes in source pixels
+    source_size: Tuple[int, int]  # (width, height) of the rendered frames [px]
+    meta: dict
+
+    def __len__(self) -> int:
+        return len(self.images)
+
+    def frame_boxes(self, i: int) -> np.ndarray:
+        return self.boxes[self.boxes[:, 0] == i]
+
+    def targets(self, i: int) -> Tuple[np.ndarray, np.ndarray]:
+        """(targets (K, 4), ignored (L, 4)) placard boxes of frame ``i`` in source px."""
+        b = self.frame_boxes(i)
+        b = b[b[:, 1] == CLASS_PLACARD]
+        h = b[:, 5] - b[:, 3]
+        keep = (h >= MIN_BOX_HEIGHT_PX) & (b[:, 8] >= 0.5)
+        return b[keep, 2:6], b[~keep, 2:6]
+
+    def subset(self, idx: Sequence[int]) -> "FrameSet":
+        idx = np.asarray(idx, int)
+        remap = -np.ones(len(self), int)
+        remap[idx] = np.arange(len(idx))
+        rows = self.boxes[np.isin(self.boxes[:, 0].astype(int), idx)].copy()
+        rows[:, 0] = remap[rows[:, 0].astype(int)]
+        return FrameSet(self.images[idx], rows, self.source_size, dict(self.meta))
+
+    def save(self, path) -> Path:
+        path = Path(path)
+        path.parent.mkdir(parents=True, exist_ok=True)
+        tmp = path.with_name(path.name + ".tmp.npz")
+        np.savez(tmp, images=self.images, boxes=self.boxes,
+                 source_size=np.array(self.source_size, np.int32),
+                 meta=np.array(json.dumps(self.meta)))
+        tmp.replace(path)
+        return path
+
+    @staticmethod
+    def load(path) -> "FrameSet":
+        with np.load(path, allow_pickle=False) as z:
+            return FrameSet(z["images"], z["boxes"], tuple(int(v) for v in z["source_size"]),
+                            json.loads(str(z["meta"])))
+
+
+@dataclass
+class RenderSpec:
+    """What to render: frames per world, and the pose mixture."""
+    aim_share: float = 0.6          # share of frames aimed at a sign
+    placard_aim_share: float = 0.65  # of those, the share aimed at a placard (else a distractor)
+    min_dist_m: float = 0.6
+    max_dist_m: float = 4.5
+    max_angle_deg: float = 70.0
+    yaw_jitter_deg: float = 26.0    # the sign lands anywhere across the 58 deg view
+    clearance_m: float = 0.3        # robot radius 0.25 m + margin
+    input_size: Tuple[int, int] = (320, 240)
+
+
+def free_poses_sampler(world, clearance_m: float):
+    """Function rng -> (x, y) of a random free cell centre with the given clearance."""
+    from placard_discovery.world.placement import clearance_m as clearance_map
+    clear = clearance_map(world.grid, world.resolution)
+    cells = np.argwhere(clear >= clearance_m)
+    if len(cells) == 0:
+        raise ValueError(f"world {world.name}: no free cell with {clearance_m} m clearance")
+
+    def sample(rng):
+        r, c = cells[int(rng.integers(len(cells)))]
+        x, y = world.cell_to_world(int(r), int(c))
+        h = world.resolution / 2
+        return x + rng.uniform(-h, h), y + rng.uniform(-h, h)
+    return sample
+
+
+def sample_pose(sim, rng: np.random.Generator, spec: RenderSpec, uniform) -> Tuple[float, float, float]:
+    """A random free robot pose (see module doc)."""
+    world = sim.world
+    if rng.random() < spec.aim_share:
+        pool = world.placards if (rng.random() < spec.placard_aim_share or not world.distractors) \
+            else world.distractors
+        if pool:
+            for _ in range(30):
+                s = pool[int(rng.integers(len(pool)))]
+                d = rng.uniform(spec.min_dist_m, spec.max_dist_m)
+                a = math.radians(rng.uniform(-spec.max_angle_deg, spec.max_angle_deg))
+                n = s.normal[:2] / np.linalg.norm(s.normal[:2])
+                dirv = np.array([n[0] * math.cos(a) - n[1] * math.sin(a),
+                                 n[0] * math.sin(a) + n[1] * math.cos(a)])
+                x, y = s.centre[:2] + d * dirv
+                if sim.in_collision(x, y) or not world.is_free(x, y):
+                    continue
+                yaw = math.atan2(s.centre[1] - y, s.centre[0] - x)
+                yaw += math.radians(rng.uniform(-spec.yaw_jitter_deg, spec.yaw_jitter_deg))
+                return float(x), float(y), float(yaw)
+    x, y = uniform(rng)
+    return float(x), float(y), float(rng.uniform(-math.pi, math.pi))
+
+
+def label_frame(sim, frame) -> List[list]:
+    """Box rows (without the frame column) of the signs seen in ``frame`` (needs its mask)."""
+    import cv2
+    h, w = frame.mask.shape
+    rows = []
+    for s in sim.visible_signs(frame, min_pixels=MIN_PIXELS):
+        inst = next(k for k, v in frame.labels.items() if v.get("id") == s["id"])
+        ys, xs = np.nonzero(frame.mask == inst)
+        if len(xs) < MIN_PIXELS:
+            continue
+        q = np.asarray(s["corners_px"], float)
+        truncated = bool((q[:, 0] < -0.5).any() or (q[:, 0] > w - 0.5).any()
+                         or (q[:, 1] < -0.5).any() or (q[:, 1] > h - 0.5).any())
+        canvas = np.zeros((h, w), np.uint8)
+        cv2.fillConvexPoly(canvas, np.round(q * 16).astype(np.int32), 1, lineType=cv2.LINE_8, shift=4)
+        area = int(canvas.sum())
+        visible = min(1.0, len(xs) / area) if area > 0 else 0.0
+        occluded = truncated or visible < OCCLUDED_BELOW
+        cls = CLASS_PLACARD if s["class"] == "placard" else CLASS_DISTRACTOR
+        rows.append([cls, xs.min(), ys.min(), xs.max() + 1, ys.max() + 1, float(occluded),
+                     s["distance_m"], visible])
+    return rows
+
+
+def render_frames(sim, n: int, rng: np.random.Generator, spec: RenderSpec,
+                  progress: Optional[Callable[[int], None]] = None):
+    """Render ``n`` labelled frames in ``sim``: (images (n, h, w, 3), rows, poses)."""
+    import cv2
+    uniform = free_poses_sampler(sim.world, spec.clearance_m)
+    W, H = spec.input_size
+    images = np.empty((n, H, W, 3), np.uint8)
+    rows, poses = [], []
+    for i in range(n):
+        pose = sample_pose(sim, rng, spec, uniform)
+        sim.set_pose(*pose, check=False)
+        frame = sim.render(mask=True, pose=pose)
+        images[i] = cv2.resize(frame.rgb, (W, H), interpolation=cv2.INTER_AREA)
+        rows += [[i] + r for r in label_frame(sim, frame)]
+        poses.append(pose)
+        if progress:
+            progress(1)
+    return images, rows, poses
+
+
+def training_worlds(n_procedural: int, seed: int) -> List[Tuple[str, Callable]]:
+    """(name, factory) of the training worlds: procedural offices of varied sizes over
+    ``n_procedural`` seeds, then gdc_2. Never the test worlds."""
+    from placard_discovery.world import load_world
+    from placard_discovery.world.procedural import generate_office
+    rng = np.random.default_rng([seed, 0xDE7])
+    out = []
+    for k in range(n_procedural):
+        s = int(rng.integers(1 << 30))
+        wm, hm = float(rng.uniform(16, 36)), float(rng.uniform(12, 18))
+        cm, dr = float(rng.uniform(1.6, 2.6)), float(rng.uniform(0.6, 1.5))
+        out.append((f"office_{s}", lambda s=s, wm=wm, hm=hm, cm=cm, dr=dr: generate_office(
+            f"office_{s}", seed=s, width_m=wm, height_m=hm, corridor_m=cm, distractor_ratio=dr)))
+    for name in TRAIN_GDC_WORLDS:
+        out.append((name, lambda name=name: load_world(name)))
+    return out
+
+
+def render_dataset(worlds: Iterable[Tuple[str, Callable]], frames_per_world: Sequence[int],
+                   seed: int, spec: Optional[RenderSpec] = None, test: bool = False,
+                   desc: str = "render") -> FrameSet:
+    """Render a labelled :class:`FrameSet` over ``worlds`` (one simulator appearance seed
+    per world; ``frames_per_world[k]`` frames from world k). Test worlds only when
+    ``test`` (and then only them)."""
+    from tqdm import tqdm
+    from placard_discovery.sim import Simulator
+    spec = spec or RenderSpec()
+    worlds = list(worlds)
+    total = int(sum(frames_per_world))
+    all_images, all_rows, names = [], [], []
+    offset = 0
+    with tqdm(total=total, desc=desc, unit="frame", dynamic_ncols=True) as bar:
+        for k, ((name, factory), n) in enumerate(zip(worlds, frames_per_world)):
+            if (name in TEST_WORLDS) != test:
+                raise ValueError(f"world {name}: test worlds {TEST_WORLDS} are "
+                                 f"{'the only' if test else 'never'} {'test' if test else 'training'} worlds")
+            world = factory()
+            sim = Simulator(world, seed=int(np.random.default_rng([seed, k]).integers(1 << 30)))
+            try:
+                rng = np.random.default_rng([seed, k, 7])
+                imgs, rows, _ = render_frames(sim, int(n), rng, spec, progress=bar.update)
+            finally:
+                sim.close()
+            all_images.append(imgs)
+            all_rows += [[r[0] + offset] + r[1:] for r in rows]
+            names += [name] * int(n)
+            offset += int(n)
+    boxes = np.array(all_rows, np.float32).reshape(-1, len(COLUMNS))
+    meta = {"worlds": [w[0] for w in worlds], "frames_per_world": [int(v) for v in frames_per_world],
+            "frame_world": names, "seed": seed, "spec": asdict(spec), "columns": list(COLUMNS)}
+    return FrameSet(np.concatenate(all_images), boxes, (640, 480), meta)
+
+
+def training_set(n_frames: int, n_procedural: int, seed: int, gdc_share: float = 0.15,
+                 cache_dir: Optional[Path] = None) -> FrameSet:
+    """The training frames (cached as ``cache_dir/detector_train_<n>_<worlds>_<seed>.npz``)."""
+    worlds = training_worlds(n_procedural, seed)
+    n_gdc = int(round(n_frames * gdc_share)) if TRAIN_GDC_WORLDS else 0
+    per = [(n_frames - n_gdc) // n_procedural] * n_procedural
+    per[-1] += n_frames - n_gdc - sum(per)
+    per += [n_gdc // len(TRAIN_GDC_WORLDS)] * len(TRAIN_GDC_WORLDS)
+    per[-1] += n_frames - sum(per)
+    path = None
+    if cache_dir is not None:
+        path = Path(cache_dir) / f"detector_train_{n_frames}_{n_procedural}_{seed}.npz"
+        if path.is_file():
+            return FrameSet.load(path)
+    fs = render_dataset(worlds, per, seed, desc="render train")
+    if path is not None:
+        fs.save(path)
+    return fs
+
+
+def test_set(n_frames: int, seed: int, cache_dir: Optional[Path] = None) -> FrameSet:
+    """Frames of the test worlds gdc_3ne + gdc_4 (half each), for the benchmark."""
+    from placard_discovery.world import load_world
+    worlds = [(n, lambda n=n: load_world(n)) for n in TEST_WORLDS]
+    per = [n_frames // 2, n_frames - n_frames // 2]
+    path = None
+    if cache_dir is not None:
+        path = Path(cache_dir) / f"detector_test_{n_frames}_{seed}.npz"
+        if path.is_file():
+            return FrameSet.load(path)
+    fs = render_dataset(worlds, per, seed, test=True, desc="render test")
+    if path is not None:
+        fs.save(path)
+    return fs
