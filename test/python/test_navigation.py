@@ -236,3 +236,18 @@ def test_follows_on_when_the_grid_grows_under_it():
     assert status == NavStatus.SUCCEEDED, nav.reason
     assert nav.replans == 0
     assert math.hypot(pose[0] - 5.0, pose[1] - 2.0) <= 0.10
+
+
+def test_shipped_config_matches_the_defaults():
+    import dataclasses
+
+    import yaml
+
+    from placard_discovery.paths import data_path
+
+    doc = yaml.safe_load(data_path("config", "navigator.yaml").read_text())
+    for f in dataclasses.fields(NavigatorParams):
+        if f.name != "controller":
+            assert doc[f.name] == f.default, f.name
+    for f in dataclasses.fields(ControllerParams):
+        assert doc["controller"][f.name] == f.default, f.name
