@@ -117,3 +117,29 @@ def test_drive_limits_and_collision(world):
         assert s.step(0.5, 0.5, 0.0)
     finally:
         s.close()
+
+
+def test_sim_render_command_writes_the_frame(tmp_path):
+    import json
+    import subprocess
+    import sys
+    import cv2
+    cli = [sys.executable, "-c", "import sys; from placard_discovery.cli import main; sys.exit(main())"]
+    r = subprocess.run([*cli, "sim", "render", "--world", "office_small", "--pose", "3.9", "8.6",
+                        "-0.45", "--out", str(tmp_path)], capture_output=True, text=True, timeout=120)
+    assert r.returncode == 0, r.stderr
+    rgb = cv2.imread(str(tmp_path / "rgb.png"))
+    depth = np.load(tmp_path / "depth.npy")
+    mask = cv2.imread(str(tmp_path / "mask.png"), cv2.IMREAD_UNCHANGED)
+    assert rgb.shape == (480, 640, 3) and depth.shape == (480, 640) and depth.dtype == np.float32
+    assert mask.dtype == np.uint16
+    doc = json.loads((tmp_path / "labels.json").read_text())
+    vis = {v["text"]: v for v in doc["visible"] if v["class"] == "placard"}
+    assert "2.403B" in vis
+    c = np.array(vis["2.403B"]["corners_px"])
+    inst = [int(k) for k, v in doc["instances"].items() if v["text"] == "2.403B"][0]
+    ys, xs = np.nonzero(mask == inst)
+    assert abs(xs.mean() - c[:, 0].mean()) < 3 and abs(ys.mean() - c[:, 1].mean()) < 3
+    bad = subprocess.run([*cli, "sim", "render", "--world", "office_small", "--pose", "-5", "-5", "0",
+                          "--out", str(tmp_path / "x")], capture_output=True, text=True, timeout=120)
+    assert bad.returncode == 2 and "--pose" in bad.stderr

@@ -17,11 +17,11 @@ RGB = Tuple[int, int, int]
 
 WALL_COLOURS: List[RGB] = [(232, 228, 218), (220, 220, 215), (236, 230, 205), (205, 215, 222),
                            (226, 214, 196), (200, 205, 190), (240, 238, 235)]
-FLOOR_COLOURS: List[Tuple[RGB, RGB]] = [((120, 120, 125), (110, 110, 115)),   # grey carpet
-                                        ((150, 120, 90), (140, 112, 84)),     # wood
-                                        ((190, 188, 180), (170, 168, 160)),   # tiles
-                                        ((90, 95, 110), (82, 86, 100)),       # blue carpet
-                                        ((160, 150, 135), (120, 112, 100))]   # terrazzo
+FLOOR_COLOURS: List[Tuple[RGB, RGB]] = [((120, 120, 125), (112, 112, 117)),   # grey carpet
+                                        ((150, 120, 90), (141, 113, 85)),     # wood
+                                        ((190, 188, 180), (178, 176, 168)),   # tiles
+                                        ((90, 95, 110), (84, 88, 103)),       # blue carpet
+                                        ((160, 150, 135), (146, 137, 123))]   # terrazzo
 DOOR_COLOURS: List[RGB] = [(120, 80, 45), (150, 110, 70), (90, 90, 95), (180, 180, 175),
                            (60, 70, 90)]
 PLACARD_STYLES: List[Tuple[RGB, RGB, RGB]] = [  # background, text, border
