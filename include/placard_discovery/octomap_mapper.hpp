@@ -7,6 +7,13 @@
 // centre in [occupancy_min_z, occupancy_max_z], free (0) when only free voxels were seen
 // there, unknown (-1) otherwise.
 //
+// Insertion: the same ray keys and updates as octomap::OcTree::insertPointCloud (its
+// computeRayKeys, occupied endpoints preferred over free space, max_range cut), with two
+// savings that do not change the result: ray keys are merged in a flat hash set instead
+// of std::unordered_set, and voxels already clamped free are skipped before the tree is
+// searched (a bitmap over the grid's columns; octomap itself would find them and change
+// nothing). reference_insert = true calls insertPointCloud itself (the baseline).
+//
 // Incremental: the tree reports (change detection) every leaf voxel that was created or
 // changed occupied/free state in an insertion. The mapper keeps, for every grid column,
 // the number of known and of occupied voxels in the band, updates them from those keys
@@ -44,6 +51,7 @@ struct OctoMapperParams {
   bool no_return_clears = true;     ///< +inf or beyond-max_range depth: free up to max_range
   bool nan_is_no_return = false;    ///< treat NaN depth as "no return" too (else dropped)
   bool discretize = false;          ///< merge endpoints in one voxel before ray casting
+  bool reference_insert = false;    ///< use octomap's own insertPointCloud (slower, same map)
   /// Fixed grid bounds [m] (map frame); all zero: the grid grows with the map.
   double bound_min_x = 0.0, bound_min_y = 0.0, bound_max_x = 0.0, bound_max_y = 0.0;
   double grow_margin = 2.0;         ///< extra room added on each growth [m]
@@ -109,7 +117,15 @@ class OctoMapper {
   void ensureGridCovers(int kx0, int ky0, int kx1, int ky1, InsertResult& r);
   void initBoundedGrid();
 
+  struct Workspace;  // per-insertion scratch: flat key sets, the key ray
+  void rayCastUpdate(const void* cloud, const Eigen::Vector3d& origin_map);
+  bool clampedFree(const void* key) const;
+  void setClampedFree(const void* key, bool on);
+
   OctoMapperParams params_;
+  std::unique_ptr<Workspace> ws_;
+  std::vector<uint64_t> clamped_free_;  // 2 words (128 z keys from key_cache_z0_) per grid cell
+  int key_cache_z0_ = 0;
   std::unique_ptr<octomap::OcTree> tree_;
   Grid2D grid_;
   int key_x0_ = 0, key_y0_ = 0;         // octree key of grid cell (0, 0)

@@ -69,6 +69,7 @@ PD_BINDING(octomap_mapper) {
       .def_readwrite("no_return_clears", &OctoMapperParams::no_return_clears)
       .def_readwrite("nan_is_no_return", &OctoMapperParams::nan_is_no_return)
       .def_readwrite("discretize", &OctoMapperParams::discretize)
+      .def_readwrite("reference_insert", &OctoMapperParams::reference_insert)
       .def_readwrite("bound_min_x", &OctoMapperParams::bound_min_x)
       .def_readwrite("bound_min_y", &OctoMapperParams::bound_min_y)
       .def_readwrite("bound_max_x", &OctoMapperParams::bound_max_x)

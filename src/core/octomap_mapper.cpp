@@ -19,7 +19,66 @@ bool finite(double v) { return std::isfinite(v); }
 
 bool isProbability(double p) { return finite(p) && p > 0.0 && p < 1.0; }
 
+uint64_t packKey(const octomap::OcTreeKey& k) {
+  return (uint64_t(k[0]) << 32) | (uint64_t(k[1]) << 16) | uint64_t(k[2]);
+}
+
+octomap::OcTreeKey unpackKey(uint64_t v) {
+  return octomap::OcTreeKey(octomap::key_type(v >> 32), octomap::key_type((v >> 16) & 0xffff),
+                            octomap::key_type(v & 0xffff));
+}
+
+// Open-addressing set of packed keys; cleared in time proportional to its contents.
+class FlatKeySet {
+ public:
+  void clear() {
+    for (size_t slot : used_) slots_[slot] = kEmpty;
+    used_.clear();
+    keys_.clear();
+  }
+  bool insert(uint64_t k) {
+    if ((keys_.size() + 1) * 2 > slots_.size()) grow();
+    const size_t i = slotOf(k);
+    if (slots_[i] == k) return false;
+    slots_[i] = k;
+    used_.push_back(i);
+    keys_.push_back(k);
+    return true;
+  }
+  bool contains(uint64_t k) const { return !slots_.empty() && slots_[slotOf(k)] == k; }
+  const std::vector<uint64_t>& keys() const { return keys_; }
+
+ private:
+  static constexpr uint64_t kEmpty = ~uint64_t(0);  // no key packs to this (z < 2^16)
+  size_t slotOf(uint64_t k) const {  // the slot holding k, or the empty slot where it goes
+    const size_t mask = slots_.size() - 1;
+    size_t i = size_t((k * 0x9E3779B97F4A7C15ull) >> 24) & mask;
+    while (slots_[i] != kEmpty && slots_[i] != k) i = (i + 1) & mask;
+    return i;
+  }
+  void grow() {
+    slots_.assign(std::max<size_t>(size_t(1) << 16, slots_.size() * 2), kEmpty);
+    used_.clear();
+    for (uint64_t k : keys_) {
+      const size_t i = slotOf(k);
+      slots_[i] = k;
+      used_.push_back(i);
+    }
+  }
+  std::vector<uint64_t> slots_;  // power-of-two size, at most half full
+  std::vector<size_t> used_;     // the slots holding keys (cleared without probing)
+  std::vector<uint64_t> keys_;   // insertion order
+};
+
+constexpr int kCacheZKeys = 128;   // z keys per column in the clamped-free bitmap
+constexpr double kCacheZ0 = -0.5;  // lowest z of the bitmap [m] (below the floor)
+
 }  // namespace
+
+struct OctoMapper::Workspace {
+  FlatKeySet free_keys, occupied_keys, endpoints;
+  octomap::KeyRay ray;
+};
 
 void OctoMapperParams::validate() const {
   require(finite(resolution) && resolution > 0.0, "resolution must be > 0");
@@ -44,7 +103,8 @@ void OctoMapperParams::validate() const {
   require(finite(grow_margin) && grow_margin >= 0.0, "grow_margin must be >= 0");
 }
 
-OctoMapper::OctoMapper(const OctoMapperParams& params) : params_(params) {
+OctoMapper::OctoMapper(const OctoMapperParams& params)
+    : params_(params), ws_(std::make_unique<Workspace>()) {
   params_.validate();
   tree_ = std::make_unique<octomap::OcTree>(params_.resolution);
   tree_->setProbHit(params_.hit);
@@ -56,6 +116,7 @@ OctoMapper::OctoMapper(const OctoMapperParams& params) : params_(params) {
   const int max_val = int(tree_->coordToKey(0.0));
   key_z_min_ = int(std::ceil(params_.occupancy_min_z / params_.resolution - 0.5)) + max_val;
   key_z_max_ = int(std::floor(params_.occupancy_max_z / params_.resolution - 0.5)) + max_val;
+  key_cache_z0_ = int(tree_->coordToKey(kCacheZ0));
   reset();
 }
 
@@ -67,6 +128,7 @@ void OctoMapper::reset() {
   grid_ = Grid2D(0, 0, params_.resolution, 0.0, 0.0);
   known_count_.clear();
   occupied_count_.clear();
+  clamped_free_.clear();
   key_x0_ = key_y0_ = 0;
   if (params_.bounded()) initBoundedGrid();
 }
@@ -84,6 +146,7 @@ void OctoMapper::initBoundedGrid() {
                  (key_y0_ - max_val) * res);
   known_count_.assign(grid_.data.size(), 0);
   occupied_count_.assign(grid_.data.size(), 0);
+  clamped_free_.assign(grid_.data.size() * 2, 0);
 }
 
 void OctoMapper::ensureGridCovers(int kx0, int ky0, int kx1, int ky1, InsertResult& r) {
@@ -109,13 +172,17 @@ void OctoMapper::ensureGridCovers(int kx0, int ky0, int kx1, int ky1, InsertResu
   Grid2D g(nx1 - nx0 + 1, ny1 - ny0 + 1, res, (nx0 - max_val) * res, (ny0 - max_val) * res);
   std::vector<int32_t> known(g.data.size(), 0), occupied(g.data.size(), 0);
   const int dx = key_x0_ - nx0, dy = key_y0_ - ny0;
+  std::vector<uint64_t> cache(g.data.size() * 2, 0);
   for (int y = 0; y < h; ++y)
     for (int x = 0; x < w; ++x) {
       const long src = grid_.index(x, y), dst = g.index(x + dx, y + dy);
       g.data[dst] = grid_.data[src];
       known[dst] = known_count_[src];
       occupied[dst] = occupied_count_[src];
+      cache[2 * dst] = clamped_free_[2 * src];
+      cache[2 * dst + 1] = clamped_free_[2 * src + 1];
     }
+  clamped_free_ = std::move(cache);
   grid_ = std::move(g);
   known_count_ = std::move(known);
   occupied_count_ = std::move(occupied);
@@ -215,10 +282,13 @@ InsertResult OctoMapper::integrate(const void* cloud_ptr, const Eigen::Vector3d&
   InsertResult r;
   tree_->resetChangeDetection();
   if (cloud.size() == 0) return r;
-  tree_->insertPointCloud(cloud,
-                          octomap::point3d(float(origin_map.x()), float(origin_map.y()),
-                                           float(origin_map.z())),
-                          params_.max_range, /*lazy_eval=*/false, params_.discretize);
+  if (params_.reference_insert)
+    tree_->insertPointCloud(cloud,
+                            octomap::point3d(float(origin_map.x()), float(origin_map.y()),
+                                             float(origin_map.z())),
+                            params_.max_range, /*lazy_eval=*/false, params_.discretize);
+  else
+    rayCastUpdate(&cloud, origin_map);
   r.voxels_changed = long(tree_->numChangesDetected());
 
   // The changed leaves of the band, and their key box (the grid may have to grow first).
@@ -268,6 +338,71 @@ InsertResult OctoMapper::integrate(const void* cloud_ptr, const Eigen::Vector3d&
     r.changed = r.changed.merged(CellBox{x, y, x, y});
   }
   return r;
+}
+
+bool OctoMapper::clampedFree(const void* key_ptr) const {
+  const auto& k = *static_cast<const octomap::OcTreeKey*>(key_ptr);
+  const int x = int(k[0]) - key_x0_, y = int(k[1]) - key_y0_, z = int(k[2]) - key_cache_z0_;
+  if (!grid_.inBounds(x, y) || z < 0 || z >= kCacheZKeys) return false;
+  return (clamped_free_[2 * size_t(grid_.index(x, y)) + (z >> 6)] >> (z & 63)) & 1u;
+}
+
+void OctoMapper::setClampedFree(const void* key_ptr, bool on) {
+  const auto& k = *static_cast<const octomap::OcTreeKey*>(key_ptr);
+  const int x = int(k[0]) - key_x0_, y = int(k[1]) - key_y0_, z = int(k[2]) - key_cache_z0_;
+  if (!grid_.inBounds(x, y) || z < 0 || z >= kCacheZKeys) return;
+  uint64_t& word = clamped_free_[2 * size_t(grid_.index(x, y)) + (z >> 6)];
+  const uint64_t bit = uint64_t(1) << (z & 63);
+  word = on ? (word | bit) : (word & ~bit);
+}
+
+// octomap's computeUpdate + insert loop (OccupancyOcTreeBase::insertPointCloud), same keys.
+void OctoMapper::rayCastUpdate(const void* cloud_ptr, const Eigen::Vector3d& origin_map) {
+  const auto& input = *static_cast<const octomap::Pointcloud*>(cloud_ptr);
+  Workspace& ws = *ws_;
+  ws.free_keys.clear();
+  ws.occupied_keys.clear();
+  const octomap::point3d origin(float(origin_map.x()), float(origin_map.y()), float(origin_map.z()));
+  octomap::Pointcloud discrete;
+  const octomap::Pointcloud* scan = &input;
+  if (params_.discretize) {  // computeDiscreteUpdate: one endpoint per voxel, at its centre
+    ws.endpoints.clear();
+    discrete.reserve(input.size());
+    for (size_t i = 0; i < input.size(); ++i) {
+      const octomap::OcTreeKey k = tree_->coordToKey(input[i]);
+      if (ws.endpoints.insert(packKey(k))) discrete.push_back(tree_->keyToCoord(k));
+    }
+    scan = &discrete;
+  }
+  const double max_range = params_.max_range;
+  auto addRay = [&](const octomap::point3d& end) {
+    if (!tree_->computeRayKeys(origin, end, ws.ray)) return;
+    for (const octomap::OcTreeKey& k : ws.ray)
+      if (!clampedFree(&k)) ws.free_keys.insert(packKey(k));
+  };
+  for (size_t i = 0; i < scan->size(); ++i) {
+    const octomap::point3d& p = (*scan)[i];
+    if ((p - origin).norm() <= max_range) {
+      addRay(p);
+      octomap::OcTreeKey key;
+      if (tree_->coordToKeyChecked(p, key)) ws.occupied_keys.insert(packKey(key));
+    } else {
+      const octomap::point3d direction = (p - origin).normalized();
+      addRay(origin + direction * float(max_range));
+    }
+  }
+  const float clamp_min_log = tree_->getClampingThresMinLog();
+  for (uint64_t packed : ws.free_keys.keys()) {
+    if (ws.occupied_keys.contains(packed)) continue;  // occupied endpoints win
+    const octomap::OcTreeKey k = unpackKey(packed);
+    const octomap::OcTreeNode* node = tree_->updateNode(k, false, false);
+    if (node != nullptr && node->getLogOdds() <= clamp_min_log) setClampedFree(&k, true);
+  }
+  for (uint64_t packed : ws.occupied_keys.keys()) {
+    const octomap::OcTreeKey k = unpackKey(packed);
+    tree_->updateNode(k, true, false);
+    setClampedFree(&k, false);
+  }
 }
 
 Grid2D OctoMapper::projectFull() const {

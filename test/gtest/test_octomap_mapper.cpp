@@ -5,6 +5,8 @@
 #include <cmath>
 #include <limits>
 
+#include <octomap/OcTree.h>
+
 #include "placard_discovery/octomap_mapper.hpp"
 
 using namespace placard_discovery;
@@ -230,6 +232,41 @@ TEST(OctoMapper, RejectsBadParameters) {
   p = OctoMapperParams();
   p.max_range = std::nan("");
   EXPECT_THROW(OctoMapper{p}, std::invalid_argument);
+}
+
+// Every leaf of a has the same log-odds in b (b's leaf holding its centre).
+long compareTrees(const OctoMapper& a, const OctoMapper& b) {
+  long leaves = 0;
+  for (auto it = a.tree().begin_leafs(), end = a.tree().end_leafs(); it != end; ++it, ++leaves) {
+    const octomap::OcTreeNode* other = b.tree().search(it.getCoordinate());
+    if (other == nullptr || other->getLogOdds() != it->getLogOdds()) {
+      ADD_FAILURE() << "voxel at " << it.getCoordinate() << " differs";
+      return -1;
+    }
+  }
+  return leaves;
+}
+
+TEST(OctoMapper, SameTreeAsOctomapInsertPointCloud) {
+  for (bool discretize : {false, true}) {
+    OctoMapperParams p;
+    p.discretize = discretize;
+    p.pixel_stride = 4;
+    OctoMapper fast(p);
+    p.reference_insert = true;
+    OctoMapper reference(p);
+    // Overlapping frames so voxels get clamped (6 misses) and the bitmap is used.
+    for (int i = 0; i < 10; ++i) {
+      const Eigen::Isometry3d T = cameraPose(0.1 * (i % 5), 0.05 * (i % 3), 0.5, i * kPi / 5);
+      auto depth = boxRoomDepth(T, 3.02, 2.03, 2.5);
+      for (size_t k = 0; k < depth.size(); k += 97) depth[k] = std::numeric_limits<float>::infinity();
+      fast.insertDepth(depth.data(), kW, kH, kW, kinect(), T);
+      reference.insertDepth(depth.data(), kW, kH, kW, kinect(), T);
+      ASSERT_EQ(fast.grid().data, reference.grid().data) << "frame " << i;
+    }
+    EXPECT_GT(compareTrees(fast, reference), 1000);
+    EXPECT_GT(compareTrees(reference, fast), 1000);
+  }
 }
 
 TEST(OctoMapper, InsertTiming) {
