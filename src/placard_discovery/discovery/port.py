@@ -29,7 +29,7 @@ class Frame:
     """One synchronized RGB-D frame, as the strategies see it."""
 
     stamp: float                # [s]
-    rgb: np.ndarray             # (H, W, 3) uint8, rgb8
+    rgb: Optional[np.ndarray]   # (H, W, 3) uint8, rgb8 (None where only depth is at hand)
     depth: np.ndarray           # (H, W) float32 [m], NaN invalid (REP 118)
     K: np.ndarray               # (3, 3) intrinsics of the optical frame
     T_map_camera: np.ndarray    # (4, 4) pose of the optical frame in map

@@ -1,0 +1,278 @@
+"""The DiscoveryPort of the ROS graph (see placard_discovery.discovery.port).
+
+The discovery node's strategy (IFE, WD or FE, the same classes the in-process runner
+uses) reaches the rest of the graph only through this class:
+
+- exploration: the explorer's ``~interrupt`` / ``~resume`` services and ``~status``;
+- driving: the ``move_base`` action (our navigator or a robot's own move_base);
+- scanning: the scanner's ``~scan`` service; passive detections from
+  ``/placards/detections`` matched by stamp to the depth frames;
+- the semantic map: observations published on ``/placards/observations``, registered
+  placards read back from ``/placards``;
+- the costmap: ``/map`` inflated in the core as the navigator does; the robot and camera
+  poses from tf2.
+
+rospy runs callbacks in several threads; every call into the strategy holds one lock.
+"""
+
+from __future__ import annotations
+
+import collections
+import math
+import threading
+from typing import List, Optional
+
+import actionlib
+import numpy as np
+import rospy
+import tf2_ros
+from actionlib_msgs.msg import GoalStatus
+from move_base_msgs.msg import MoveBaseAction, MoveBaseGoal
+from nav_msgs.msg import OccupancyGrid
+from sensor_msgs.msg import CameraInfo, Image
+
+from placard_discovery import _core
+from placard_discovery.discovery.port import Detection, Frame
+from placard_discovery.discovery.semantic_map import Observation
+from placard_discovery.msg import ExplorationStatus, PlacardArray, PlacardDetectionArray
+from placard_discovery.ros.conversions import observation_from_msg, observation_to_msg
+from placard_discovery.srv import InterruptExploration, ScanPlacard
+
+
+def transform_to_matrix(t) -> np.ndarray:
+    """4x4 matrix of a geometry_msgs/Transform."""
+    q, p = t.rotation, t.translation
+    x, y, z, w = q.x, q.y, q.z, q.w
+    T = np.eye(4)
+    T[:3, :3] = [[1 - 2 * (y * y + z * z), 2 * (x * y - z * w), 2 * (x * z + y * w)],
+                 [2 * (x * y + z * w), 1 - 2 * (x * x + z * z), 2 * (y * z - x * w)],
+                 [2 * (x * z - y * w), 2 * (y * z + x * w), 1 - 2 * (x * x + y * y)]]
+    T[:3, 3] = [p.x, p.y, p.z]
+    return T
+
+
+def depth_from_msg(msg: Image) -> Optional[np.ndarray]:
+    """float32 metres from a 32FC1 (m) or 16UC1 (mm) image; None for another encoding."""
+    if msg.encoding == "32FC1":
+        a = np.frombuffer(msg.data, dtype=np.float32).reshape(msg.height, msg.step // 4)[:, :msg.width]
+        return a.astype(np.float32, copy=True)
+    if msg.encoding == "16UC1":
+        a = np.frombuffer(msg.data, dtype=np.uint16).reshape(msg.height, msg.step // 2)[:, :msg.width]
+        out = a.astype(np.float32) / 1000.0
+        out[a == 0] = np.nan
+        return out
+    return None
+
+
+class RosDiscoveryPort:
+    """DiscoveryPort over topics, services, an action and tf (module docstring)."""
+
+    def __init__(self, params: dict):
+        self.p = params
+        self.lock = threading.RLock()
+        self.strategy = None
+        self.tf_buffer = tf2_ros.Buffer(rospy.Duration(30.0))
+        self.tf_listener = tf2_ros.TransformListener(self.tf_buffer)
+        self.inflation = _core.InflationParams(inscribed_radius=params["inscribed_radius"],
+                                               inflation_radius=params["inflation_radius"],
+                                               cost_scaling_factor=params["cost_scaling_factor"])
+        self._costmap = None
+        self._costmap_cells = None
+        self._explorer_state = None
+        self._registered: List[np.ndarray] = []
+        self._depth = collections.deque(maxlen=30)    # (stamp, depth array, frame_id)
+        self._K = None
+        self._latest_detections = (rospy.Time(0), [])
+        self._drive_active = False
+        self._drive_seq = 0
+
+        ns = params["explorer_ns"]
+        self.interrupt_srv = rospy.ServiceProxy(ns + "/interrupt", InterruptExploration)
+        self.resume_srv = rospy.ServiceProxy(ns + "/resume", InterruptExploration)
+        self.scan_srv = rospy.ServiceProxy(params["scan_service"], ScanPlacard)
+        self.move_base = actionlib.SimpleActionClient(params["move_base_action"], MoveBaseAction)
+        self.obs_pub = rospy.Publisher("/placards/observations", PlacardArray, queue_size=10)
+        rospy.Subscriber(ns + "/status", ExplorationStatus, self._on_status, queue_size=1)
+        rospy.Subscriber("/placards", PlacardArray, self._on_placards, queue_size=1)
+        rospy.Subscriber("/map", OccupancyGrid, self._on_map, queue_size=1)
+        rospy.Subscriber("depth/image", Image, self._on_depth, queue_size=2, buff_size=2 ** 24)
+        rospy.Subscriber("depth/camera_info", CameraInfo, self._on_info, queue_size=1)
+        rospy.Subscriber("/placards/detections", PlacardDetectionArray, self._on_detections, queue_size=5)
+
+    def attach(self, strategy) -> None:
+        self.strategy = strategy
+
+    # ------------------------------------------------------------------ subscriptions
+    def _on_status(self, msg):
+        self._explorer_state = msg.state
+
+    def _on_placards(self, msg):
+        self._registered = [np.array([p.pose.pose.position.x, p.pose.pose.position.y,
+                                      p.pose.pose.position.z]) for p in msg.placards]
+
+    def _on_map(self, msg):
+        cells = np.asarray(msg.data, dtype=np.int8).reshape(msg.info.height, msg.info.width)
+        o = msg.info.origin.position
+        grid = _core.Grid2D(cells, msg.info.resolution, o.x, o.y)
+        costmap = _core.inflate(grid, self.inflation)
+        with self.lock:
+            self._costmap, self._costmap_cells = costmap, None
+
+    def _on_info(self, msg):
+        self._K = np.array(msg.K, dtype=float).reshape(3, 3)
+
+    def _on_depth(self, msg):
+        depth = depth_from_msg(msg)
+        if depth is None:
+            rospy.logwarn_throttle(10.0, "discovery: depth encoding %r not supported (32FC1 or 16UC1)",
+                                   msg.encoding)
+            return
+        self._depth.append((msg.header.stamp, depth, msg.header.frame_id))
+
+    def _on_detections(self, msg):
+        dets = [Detection((d.x_min, d.y_min, d.x_max, d.y_max), d.score) for d in msg.detections]
+        self._latest_detections = (msg.header.stamp, dets)
+        if not dets or self.strategy is None:
+            return
+        frame = self._frame_at(msg.header.stamp)
+        if frame is None:
+            return
+        with self.lock:
+            self.strategy.on_detections(frame, dets)
+
+    def _frame_at(self, stamp) -> Optional[Frame]:
+        """The depth frame of the detections' image (nearest stamp within 0.15 s) with the
+        camera pose from tf at that stamp."""
+        if self._K is None or not self._depth:
+            rospy.logwarn_throttle(10.0, "discovery: no depth image or camera_info yet")
+            return None
+        best = min(self._depth, key=lambda d: abs((d[0] - stamp).to_sec()))
+        if abs((best[0] - stamp).to_sec()) > 0.15:
+            return None
+        try:
+            tf = self.tf_buffer.lookup_transform(self.p["global_frame"], best[2], best[0],
+                                                 rospy.Duration(0.2))
+        except (tf2_ros.LookupException, tf2_ros.ExtrapolationException,
+                tf2_ros.ConnectivityException) as e:
+            rospy.logwarn_throttle(10.0, "discovery: no transform %s -> %s: %s",
+                                   self.p["global_frame"], best[2], e)
+            return None
+        depth = best[1]
+        return Frame(stamp=best[0].to_sec(), rgb=None,  # the strategies use depth only
+                     depth=depth, K=self._K, T_map_camera=transform_to_matrix(tf.transform))
+
+    # ------------------------------------------------------------------ DiscoveryPort
+    def now(self) -> float:
+        return rospy.Time.now().to_sec()
+
+    def robot_pose(self):
+        tf = self.tf_buffer.lookup_transform(self.p["global_frame"], self.p["robot_base_frame"],
+                                             rospy.Time(0), rospy.Duration(1.0))
+        T = transform_to_matrix(tf.transform)
+        return float(T[0, 3]), float(T[1, 3]), math.atan2(T[1, 0], T[0, 0])
+
+    def costmap(self):
+        with self.lock:
+            c = self._costmap
+            if c is None:
+                return None
+            if self._costmap_cells is None:
+                self._costmap_cells = c.to_array()
+
+            class View:
+                cells, resolution, origin = self._costmap_cells, c.resolution, (c.origin_x, c.origin_y)
+            return View
+
+    def is_free(self, x: float, y: float) -> bool:
+        view = self.costmap()
+        if view is None:
+            return False
+        col = int(math.floor((x - view.origin[0]) / view.resolution))
+        row = int(math.floor((y - view.origin[1]) / view.resolution))
+        h, w = view.cells.shape
+        return 0 <= row < h and 0 <= col < w and 0 <= int(view.cells[row, col]) < self.p["free_threshold"]
+
+    def _call(self, srv, reason: str) -> bool:
+        try:
+            srv.wait_for_service(timeout=5.0)
+            return bool(srv(reason=reason).ok)
+        except (rospy.ServiceException, rospy.ROSException) as e:
+            rospy.logwarn("discovery: %s failed: %s", srv.resolved_name, e)
+            return False
+
+    def interrupt_exploration(self, reason: str) -> bool:
+        return self._call(self.interrupt_srv, reason)
+
+    def resume_exploration(self) -> bool:
+        return self._call(self.resume_srv, "")
+
+    def exploration_done(self) -> bool:
+        return self._explorer_state == ExplorationStatus.DONE and not self._drive_active
+
+    def drive_to(self, x: float, y: float, yaw: float) -> None:
+        goal = MoveBaseGoal()
+        goal.target_pose.header.frame_id = self.p["global_frame"]
+        goal.target_pose.header.stamp = rospy.Time.now()
+        goal.target_pose.pose.position.x, goal.target_pose.pose.position.y = x, y
+        goal.target_pose.pose.orientation.z = math.sin(yaw / 2)
+        goal.target_pose.pose.orientation.w = math.cos(yaw / 2)
+        self._drive_seq += 1
+        seq = self._drive_seq
+        self._drive_active = True
+        if not self.move_base.wait_for_server(rospy.Duration(5.0)):
+            self._drive_active = False
+            threading.Timer(0.0, self._drive_done_cb, args=(seq, GoalStatus.ABORTED, None)).start()
+            return
+        self.move_base.send_goal(goal, done_cb=lambda status, result: self._drive_done_cb(seq, status, result))
+
+    def _drive_done_cb(self, seq, status, result) -> None:
+        if seq != self._drive_seq:
+            return  # a goal replaced by a newer one
+        self._drive_active = False
+        if status == GoalStatus.PREEMPTED or self.strategy is None:
+            return
+        with self.lock:
+            self.strategy.on_drive_result(status == GoalStatus.SUCCEEDED,
+                                          getattr(self.move_base, "get_goal_status_text", lambda: "")())
+
+    def cancel_drive(self) -> None:
+        self._drive_seq += 1
+        self._drive_active = False
+        self.move_base.cancel_goal()
+
+    def scan(self, box=None) -> List[Observation]:
+        try:
+            self.scan_srv.wait_for_service(timeout=5.0)
+            r = self.scan_srv()
+        except (rospy.ServiceException, rospy.ROSException) as e:
+            rospy.logwarn("discovery: scan failed: %s", e)
+            return []
+        return [observation_from_msg(o) for o in r.observations] if r.success else []
+
+    def detect(self) -> List[Detection]:
+        """Detections of an image taken after this call (waits up to 2 s)."""
+        t0 = rospy.Time.now()
+        deadline = rospy.Time.now() + rospy.Duration(2.0)
+        while rospy.Time.now() < deadline and not rospy.is_shutdown():
+            stamp, dets = self._latest_detections
+            if stamp > t0:
+                return dets
+            rospy.sleep(0.05)
+        return []
+
+    def latest_frame(self) -> Optional[Frame]:
+        return self._frame_at(self._depth[-1][0]) if self._depth else None
+
+    def register(self, observations: List[Observation]) -> None:
+        msg = PlacardArray(placards=[observation_to_msg(o, self.p["global_frame"]) for o in observations])
+        msg.header.stamp = rospy.Time.now()
+        msg.header.frame_id = self.p["global_frame"]
+        self.obs_pub.publish(msg)
+        for o in observations:  # known at once, before /placards comes back
+            self._registered.append(np.asarray(o.position, float))
+
+    def registered_positions(self) -> List[np.ndarray]:
+        return list(self._registered)
+
+    def log(self, message: str) -> None:
+        rospy.loginfo("discovery: %s", message)
