@@ -1,0 +1,148 @@
+"""The discovery strategies' state machines (IFE, WD, FE) against a scripted port.
+
+The port here records calls and answers from a hand-made world (one wall with a placard);
+the real port objects are the runner (test_runner.py) and the ROS node (rostests).
+"""
+
+import math
+
+import numpy as np
+
+from placard_discovery.discovery.frontier_exploration import FrontierExploration
+from placard_discovery.discovery.interruptable_exploration import IFEParams, InterruptableFrontierExploration
+from placard_discovery.discovery.port import Detection, Frame
+from placard_discovery.discovery.semantic_map import Observation
+from placard_discovery.discovery.wall_scanning import WallScanningDiscovery, WallScanParams
+
+K = np.array([[525.0, 0, 319.5], [0, 525.0, 239.5], [0, 0, 1]])
+WALL_X = 3.0                  # the wall x = 3 m, placard centred at y = 0, z = 1.5
+
+
+def frame_facing_wall(cam_x=0.0, cam_y=0.0, stamp=0.0):
+    T = np.eye(4)
+    T[:3, :3] = [[0, 0, 1], [-1, 0, 0], [0, -1, 0]]
+    T[:3, 3] = [cam_x, cam_y, 1.25]
+    depth = np.full((480, 640), WALL_X - cam_x, np.float32)
+    return Frame(stamp=stamp, rgb=None, depth=depth, K=K, T_map_camera=T)
+
+
+PLACARD_BOX = (300.0, 150.0, 340.0, 165.0)    # the placard's box near the image centre
+
+
+class ScriptedPort:
+    def __init__(self, drive_ok=True, scan_text="3.404"):
+        self.calls = []
+        self.drive_ok = drive_ok
+        self.scan_text = scan_text
+        self.registered = []
+        self.done = False
+        self.t = 0.0
+        self.pose = (0.0, 0.0, 0.0)
+
+    def now(self): return self.t
+    def robot_pose(self): return self.pose
+    def is_free(self, x, y): return x < WALL_X - 0.3
+    def interrupt_exploration(self, reason): self.calls.append(("interrupt", reason)); return True
+    def resume_exploration(self): self.calls.append(("resume",)); return True
+    def exploration_done(self): return self.done
+    def drive_to(self, x, y, yaw): self.calls.append(("drive", round(x, 2), round(y, 2), round(yaw, 2)))
+    def cancel_drive(self): self.calls.append(("cancel",))
+    def detect(self): return [Detection(PLACARD_BOX, 0.9)]
+    def latest_frame(self): return frame_facing_wall()
+    def log(self, m): pass
+    def registered_positions(self): return [o.position for o in self.registered]
+
+    def scan(self, box=None):
+        self.calls.append(("scan",))
+        if not self.scan_text:
+            return []
+        return [Observation(self.scan_text, 0.9, [WALL_X, 0.0, 1.5], [-1, 0, 0], stamp=self.t)]
+
+    def register(self, obs):
+        self.calls.append(("register", [o.text for o in obs]))
+        self.registered += obs
+
+    def costmap(self):
+        class C:
+            cells = np.zeros((10, 10), np.int8)
+            resolution, origin = 0.05, (0.0, 0.0)
+        return C
+
+
+def test_ife_interrupts_drives_scans_registers_and_resumes():
+    port = ScriptedPort()
+    ife = InterruptableFrontierExploration(port, IFEParams(min_dist_m=0.8, max_dist_m=1.6))
+    ife.on_detections(frame_facing_wall(), [Detection(PLACARD_BOX, 0.9)])
+    assert port.calls[0][0] == "interrupt" and ife.state == "approaching"
+    kind, x, y, yaw = port.calls[1]
+    assert kind == "drive" and math.isclose(x, WALL_X - 0.8, abs_tol=0.03) and abs(yaw) < 0.05
+    ife.on_detections(frame_facing_wall(), [Detection(PLACARD_BOX, 0.9)])   # ignored while busy
+    assert len(port.calls) == 2
+    ife.on_drive_result(True)
+    assert [c[0] for c in port.calls[2:]] == ["scan", "register", "resume"]
+    assert ife.state == "exploring" and ife.n_interrupts == 1
+    # the registered placard never interrupts again
+    ife.on_detections(frame_facing_wall(0.5, 0.1), [Detection(PLACARD_BOX, 0.9)])
+    assert len(port.calls) == 5
+    port.done = True
+    ife.tick()
+    assert ife.finished
+
+
+def test_ife_bounded_attempts_when_the_scan_reads_nothing():
+    port = ScriptedPort(scan_text="")
+    ife = InterruptableFrontierExploration(port, IFEParams(max_attempts=2))
+    for _ in range(4):
+        ife.on_detections(frame_facing_wall(), [Detection(PLACARD_BOX, 0.9)])
+        ife.on_drive_result(True)
+    assert ife.n_interrupts == 2
+    assert sum(c[0] == "scan" for c in port.calls) == 2
+
+
+def test_ife_failed_drive_resumes_and_far_detections_wait():
+    port = ScriptedPort()
+    ife = InterruptableFrontierExploration(port, IFEParams(max_range_m=2.0))
+    ife.on_detections(frame_facing_wall(), [Detection(PLACARD_BOX, 0.9)])   # 3 m away: waits
+    assert port.calls == []
+    ife.on_detections(frame_facing_wall(1.5), [Detection(PLACARD_BOX, 0.9)])
+    ife.on_drive_result(False, "no path")
+    assert port.calls[-1] == ("resume",) and ife.state == "exploring"
+    assert not any(c[0] == "scan" for c in port.calls)
+
+
+def test_wd_waits_for_exploration_then_visits_every_waypoint():
+    port = ScriptedPort()
+
+    cells = np.full((80, 120), -1, np.int8)
+    cells[10:70, 10:110] = 100
+    cells[12:68, 12:108] = 0
+
+    class C:
+        resolution, origin = 0.05, (0.0, 0.0)
+    C.cells = cells
+    port.costmap = lambda: C
+    port.pose = (1.0, 1.0, 0.0)
+    wd = WallScanningDiscovery(port, WallScanParams(spacing_m=1.0, distance_m=0.8))
+    wd.tick()
+    assert wd.state == "exploring" and port.calls == []
+    port.done = True
+    wd.tick()
+    n = wd.n_waypoints
+    assert n >= 10 and wd.state == "scanning"
+    first = port.calls[0]
+    assert first[0] == "drive" and math.hypot(first[1] - 1.0, first[2] - 1.0) < 1.5  # nearest first
+    for k in range(n):
+        wd.on_drive_result(k % 2 == 0)
+    assert wd.finished and wd.n_reached == (n + 1) // 2
+    assert sum(c[0] == "drive" for c in port.calls) == n
+    assert sum(c[0] == "scan" for c in port.calls) == wd.n_reached
+
+
+def test_fe_never_interrupts():
+    port = ScriptedPort()
+    fe = FrontierExploration(port)
+    fe.on_detections(frame_facing_wall(), [Detection(PLACARD_BOX, 0.9)])
+    assert port.calls == [] and fe.n_detection_frames == 1
+    port.done = True
+    fe.tick()
+    assert fe.finished
