@@ -20,7 +20,7 @@ DEB_PACKAGES=(
   python3-rospkg python3-rosgraph python3-rosservice python3-rostopic python3-rosnode
   libtf2-ros-dev python3-tf2-ros python3-tf2-geometry-msgs libactionlib-dev python3-actionlib
   libmove-base-msgs-dev python3-move-base-msgs ros-move-base-msgs
-  libmap-msgs-dev python3-map-msgs ros-map-msgs
+  libmap-msgs-dev python3-map-msgs ros-map-msgs python3-std-srvs ros-std-srvs
   libnav-msgs-dev python3-nav-msgs ros-nav-msgs libsensor-msgs-dev python3-sensor-msgs ros-sensor-msgs
   libgeometry-msgs-dev python3-geometry-msgs ros-geometry-msgs
   libvisualization-msgs-dev python3-visualization-msgs ros-visualization-msgs
