@@ -251,3 +251,15 @@ def test_shipped_config_matches_the_defaults():
             assert doc[f.name] == f.default, f.name
     for f in dataclasses.fields(ControllerParams):
         assert doc["controller"][f.name] == f.default, f.name
+
+
+def test_bad_goals_abort_with_a_reason():
+    costmap = costmap_of(room_grid())
+    nav = Navigator()
+    assert nav.set_goal((float("nan"), 2.0, 0.0), (1.0, 2.0, 0.0), costmap, 0.0) == NavStatus.ABORTED
+    assert "not finite" in nav.reason
+    assert nav.set_goal((3.0, 2.0, 0.0), (1.0, 2.0, 0.0), None, 0.0) == NavStatus.ABORTED
+    assert "costmap" in nav.reason
+    assert nav.step(0.0, (1.0, 2.0, 0.0), costmap).status == NavStatus.ABORTED
+    fresh = Navigator()
+    assert fresh.step(0.0, (1.0, 2.0, 0.0), costmap).status == NavStatus.IDLE

@@ -99,9 +99,13 @@ class Navigator:
         self._recovery = None
         self._blocked_since: Optional[float] = None
         self._last_blocked_replan = -math.inf
-        self._use_costmap(costmap)
         if not all(math.isfinite(v) for v in self.goal):
             return self._abort("goal is not finite")
+        if not all(math.isfinite(float(v)) for v in pose[:3]):
+            return self._abort("robot pose is not finite")
+        if costmap is None:
+            return self._abort("no costmap yet")
+        self._use_costmap(costmap)
         if not self._replan(pose, "new goal"):
             return self.status
         self._progress_t = t
