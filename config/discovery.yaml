@@ -1,0 +1,22 @@
+# Parameters of the discovery node (scripts/discovery); every value here is the default.
+strategy: ife                    # default: ife — ife | wd | fe
+global_frame: map                # default: map
+robot_base_frame: base_link      # default: base_link
+explorer_ns: /explorer           # default: /explorer — the explorer's ~interrupt, ~resume, ~status
+scan_service: /scanner/scan      # default: /scanner/scan — the scanner's ScanPlacard service
+move_base_action: move_base      # default: move_base — the MoveBaseAction server
+inscribed_radius: 0.30           # default: 0.30 [m] — costmap for viewpoint checks (as the navigator's)
+inflation_radius: 0.9            # default: 0.9 [m]
+cost_scaling_factor: 5.0         # default: 5.0 [1/m]
+free_threshold: 60               # default: 60 — cells of lower cost are free for a viewpoint
+# IFE (Algorithm 2)
+min_dist: 0.8                    # default: 0.8 [m] — nearest viewing distance tried
+max_dist: 1.6                    # default: 1.6 [m] — farthest viewing distance tried
+revisit_radius: 0.6              # default: 0.6 [m] — detections this close to a known placard are ignored
+max_attempts: 2                  # default: 2 — interrupts per placard at most
+max_range: 4.0                   # default: 4.0 [m] — farther detections wait until the robot is closer
+# WD (Algorithm 1)
+wd:
+  threshold: 65                  # default: 65 — costmap value at or above which a cell is occupied
+  spacing: 1.0                   # default: 1.0 [m] — waypoint spacing along a wall
+  distance: 1.0                  # default: 1.0 [m] — scanning distance from the wall

@@ -1,0 +1,51 @@
+<launch>
+  <!-- Everything but the simulator: mapper, explorer, navigator, detector, scanner,
+       discovery strategy, semantic map. Copy and adjust: remap the camera topics to your
+       robot's, pick the strategy, and edit config/*.yaml (every line is a default). -->
+  <arg name="strategy" default="ife"/>                      <!-- ife | wd | fe -->
+  <arg name="world" default="office_small"/>                <!-- only names the output files -->
+  <arg name="rgb_topic" default="/camera/rgb/image_raw"/>
+  <arg name="depth_topic" default="/camera/depth/image"/>
+  <arg name="depth_info_topic" default="/camera/depth/camera_info"/>
+  <arg name="rgb_info_topic" default="/camera/rgb/camera_info"/>
+  <arg name="use_builtin_navigator" default="true"/>        <!-- false: the robot's own move_base -->
+  <arg name="semantic_map_file" default="$(env HOME)/.ros/placard_discovery/$(arg world)_semantic_map.yaml"/>
+  <arg name="resume" default="false"/>                      <!-- reload the semantic map file -->
+
+  <node pkg="placard_discovery" type="mapper" name="mapper" output="screen" respawn="true">
+    <rosparam command="load" file="$(find placard_discovery)/config/mapper.yaml"/>
+    <remap from="depth/image" to="$(arg depth_topic)"/>
+    <remap from="depth/camera_info" to="$(arg depth_info_topic)"/>
+  </node>
+
+  <node pkg="placard_discovery" type="explorer" name="explorer" output="screen" respawn="true">
+    <rosparam command="load" file="$(find placard_discovery)/config/explorer.yaml"/>
+  </node>
+
+  <node if="$(arg use_builtin_navigator)" pkg="placard_discovery" type="navigator" name="navigator"
+        output="screen" respawn="true">
+    <rosparam command="load" file="$(find placard_discovery)/config/navigator.yaml"/>
+  </node>
+
+  <node pkg="placard_discovery" type="detector" name="detector" output="screen" respawn="true">
+    <remap from="image" to="$(arg rgb_topic)"/>
+  </node>
+
+  <node pkg="placard_discovery" type="scanner" name="scanner" output="screen" respawn="true">
+    <remap from="rgb/image" to="$(arg rgb_topic)"/>
+    <remap from="rgb/camera_info" to="$(arg rgb_info_topic)"/>
+    <remap from="depth/image" to="$(arg depth_topic)"/>
+  </node>
+
+  <node pkg="placard_discovery" type="discovery" name="discovery" output="screen" respawn="true">
+    <rosparam command="load" file="$(find placard_discovery)/config/discovery.yaml"/>
+    <param name="strategy" value="$(arg strategy)"/>
+    <remap from="depth/image" to="$(arg depth_topic)"/>
+    <remap from="depth/camera_info" to="$(arg depth_info_topic)"/>
+  </node>
+
+  <node pkg="placard_discovery" type="semantic_map" name="semantic_map" output="screen" respawn="true">
+    <param name="file" value="$(arg semantic_map_file)"/>
+    <param name="resume" value="$(arg resume)"/>
+  </node>
+</launch>
