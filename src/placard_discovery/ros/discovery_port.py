@@ -30,6 +30,7 @@ from actionlib_msgs.msg import GoalStatus
 from move_base_msgs.msg import MoveBaseAction, MoveBaseGoal
 from nav_msgs.msg import OccupancyGrid
 from sensor_msgs.msg import CameraInfo, Image
+from std_msgs.msg import Bool
 
 from placard_discovery import _core
 from placard_discovery.discovery.port import Detection, Frame
@@ -92,6 +93,9 @@ class RosDiscoveryPort:
         self.scan_srv = rospy.ServiceProxy(params["scan_service"], ScanPlacard)
         self.move_base = actionlib.SimpleActionClient(params["move_base_action"], MoveBaseAction)
         self.obs_pub = rospy.Publisher("/placards/observations", PlacardArray, queue_size=10)
+        # true while an active view is taken (scan, or WD's detection at a waypoint): the
+        # evaluator counts those frames as active wall coverage
+        self.active_pub = rospy.Publisher("~active_view", Bool, queue_size=2, latch=True)
         rospy.Subscriber(ns + "/status", ExplorationStatus, self._on_status, queue_size=1)
         rospy.Subscriber("/placards", PlacardArray, self._on_placards, queue_size=1)
         rospy.Subscriber("/map", OccupancyGrid, self._on_map, queue_size=1)
@@ -241,24 +245,31 @@ class RosDiscoveryPort:
         self.move_base.cancel_goal()
 
     def scan(self, box=None) -> List[Observation]:
+        self.active_pub.publish(Bool(data=True))
         try:
             self.scan_srv.wait_for_service(timeout=5.0)
             r = self.scan_srv()
         except (rospy.ServiceException, rospy.ROSException) as e:
             rospy.logwarn("discovery: scan failed: %s", e)
             return []
+        finally:
+            self.active_pub.publish(Bool(data=False))
         return [observation_from_msg(o) for o in r.observations] if r.success else []
 
     def detect(self) -> List[Detection]:
         """Detections of an image taken after this call (waits up to 2 s)."""
-        t0 = rospy.Time.now()
-        deadline = rospy.Time.now() + rospy.Duration(2.0)
-        while rospy.Time.now() < deadline and not rospy.is_shutdown():
-            stamp, dets = self._latest_detections
-            if stamp > t0:
-                return dets
-            rospy.sleep(0.05)
-        return []
+        self.active_pub.publish(Bool(data=True))
+        try:
+            t0 = rospy.Time.now()
+            deadline = t0 + rospy.Duration(2.0)
+            while rospy.Time.now() < deadline and not rospy.is_shutdown():
+                stamp, dets = self._latest_detections
+                if stamp > t0:
+                    return dets
+                rospy.sleep(0.05)
+            return []
+        finally:
+            self.active_pub.publish(Bool(data=False))
 
     def latest_frame(self) -> Optional[Frame]:
         return self._frame_at(self._depth[-1][0]) if self._depth else None
