@@ -1,0 +1,47 @@
+"""ROS side of the mapper: grids to nav_msgs/OccupancyGrid and map_msgs/OccupancyGridUpdate,
+transforms to 4x4 matrices."""
+
+from __future__ import annotations
+
+import numpy as np
+from geometry_msgs.msg import Pose
+from map_msgs.msg import OccupancyGridUpdate
+from nav_msgs.msg import MapMetaData, OccupancyGrid
+from std_msgs.msg import Header
+
+
+def matrix_from_transform(t) -> np.ndarray:
+    """4x4 matrix of a geometry_msgs/Transform. Raises ValueError when it is not finite or
+    its quaternion has no length."""
+    q = np.array([t.rotation.x, t.rotation.y, t.rotation.z, t.rotation.w], dtype=float)
+    p = np.array([t.translation.x, t.translation.y, t.translation.z], dtype=float)
+    n = np.linalg.norm(q)
+    if not (np.isfinite(q).all() and np.isfinite(p).all() and n > 1e-9):
+        raise ValueError("transform is not finite or its quaternion is zero")
+    x, y, z, w = q / n
+    T = np.eye(4)
+    T[:3, :3] = [[1 - 2 * (y * y + z * z), 2 * (x * y - z * w), 2 * (x * z + y * w)],
+                 [2 * (x * y + z * w), 1 - 2 * (x * x + z * z), 2 * (y * z - x * w)],
+                 [2 * (x * z - y * w), 2 * (y * z + x * w), 1 - 2 * (x * x + y * y)]]
+    T[:3, 3] = p
+    return T
+
+
+def grid_msg(grid, frame_id: str, stamp) -> OccupancyGrid:
+    """nav_msgs/OccupancyGrid of a _core.Grid2D (row 0 at the origin, REP 103)."""
+    info = MapMetaData(map_load_time=stamp, resolution=grid.resolution, width=grid.width,
+                       height=grid.height, origin=Pose())
+    info.origin.position.x = grid.origin_x
+    info.origin.position.y = grid.origin_y
+    info.origin.orientation.w = 1.0
+    return OccupancyGrid(header=Header(stamp=stamp, frame_id=frame_id), info=info,
+                         data=grid.to_array().ravel().tolist())
+
+
+def update_msg(cells: np.ndarray, box, frame_id: str, stamp) -> OccupancyGridUpdate:
+    """map_msgs/OccupancyGridUpdate of the cells of box (a _core.CellBox) of a
+    (height, width) int8 array."""
+    patch = cells[box.y0:box.y1 + 1, box.x0:box.x1 + 1]
+    return OccupancyGridUpdate(header=Header(stamp=stamp, frame_id=frame_id), x=box.x0, y=box.y0,
+                               width=patch.shape[1], height=patch.shape[0],
+                               data=patch.ravel().tolist())
