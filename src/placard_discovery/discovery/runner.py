@@ -325,7 +325,7 @@ class Trial:
                 return 0.0, 0.0
             return 0.0, self.cfg.look_around_rad_s
         t0 = time.perf_counter()
-        cmd = self.navigator.step(self.sim.time, self.sim.pose, self.costmap_grid)
+        cmd = self.navigator.step(self.sim.time, self.sim.pose, self.costmap_grid, self.sim.v, self.sim.omega)
         self.timing["plan_control"] += time.perf_counter() - t0
         if cmd.status.name in ("SUCCEEDED", "ABORTED", "PREEMPTED"):
             owner, self._nav_owner = self._nav_owner, None
