@@ -2,9 +2,9 @@
 
 Walls are one mesh: a vertical quad for every maximal straight run of cell edges between
 a wall cell and a free cell (outside the grid counts as wall), facing the free cell, so
-the surfaces lie exactly on the grid's cell edges; one draw call for the whole floor
-plan. Only the free space reachable from the start is kept (the rest is enclosed and
-never seen). Floor and ceiling are planes. Each placard and distractor is its own thin textured
+the surfaces lie exactly on the grid's cell edges; one draw call for the floor
+plan per 8 m tile (the simulator skips tiles outside the camera's view wedge). Only the
+free space reachable from the start is kept (the rest is enclosed and never seen). Floor and ceiling are planes. Each placard and distractor is its own thin textured
 box (local z along the wall normal: a 2-D texture maps to a box's z faces), 1 mm proud
 of the wall. Door openings get a flat frame trim on the corridor side. Rendering
 settings follow measured-here.md: no multisampling, no shadows, explicit extent and
@@ -24,6 +24,7 @@ from placard_discovery.sim import textures
 from placard_discovery.world.model import WALL, World, sign_axes
 
 SIGN_THICKNESS_M = 0.004
+WALL_TILE_M = 8.0
 ZNEAR_M = 0.05
 ZFAR_M = 120.0
 
@@ -33,6 +34,7 @@ class BuiltModel:
     xml: str
     assets: Dict[str, bytes]
     geom_labels: Dict[str, Tuple[str, str, str]] = field(default_factory=dict)  # geom name -> (class, id, text)
+    wall_boxes: List[Tuple[float, float, float, float]] = field(default_factory=list)  # per walls:k tile, 2-D AABB [m]
 
 
 def wall_quads(grid: np.ndarray, res: float, origin: Tuple[float, float]) -> np.ndarray:
@@ -136,9 +138,22 @@ def build_mjcf(world: World, app: Appearance, width: int, height: int, fovy_deg:
     if reach.any():
         grid = np.where(reach, grid, WALL).astype(np.int8)
     quads = wall_quads(grid, world.resolution, world.origin)
-    verts, faces = wall_mesh(quads, H)
-    vtxt = " ".join(f"{x:.4f} {y:.4f} {z:.4f}" for x, y, z in verts)
-    ftxt = " ".join(f"{a} {b} {c}" for a, b, c in faces)
+    # Wall mesh in square tiles (by quad midpoint), so the simulator can skip the tiles
+    # outside the camera's view wedge (big SLAM floors have 10^5 triangles).
+    mid = (quads[:, 0:2] + quads[:, 2:4]) / 2 if len(quads) else np.zeros((0, 2))
+    tile = np.floor((mid - np.array([x0, y0])) / WALL_TILE_M).astype(int)
+    mesh_xml, wall_geom_xml, wall_boxes = [], [], []
+    for k, key in enumerate(sorted({tuple(t) for t in tile})):
+        q = quads[(tile[:, 0] == key[0]) & (tile[:, 1] == key[1])]
+        verts, faces = wall_mesh(q, H)
+        vtxt = " ".join(f"{x:.4f} {y:.4f} {z:.4f}" for x, y, z in verts)
+        ftxt = " ".join(f"{a} {b} {c}" for a, b, c in faces)
+        mesh_xml.append(f'<mesh name="walls{k}" vertex="{vtxt}" face="{ftxt}" inertia="shell"/>')
+        wall_geom_xml.append(f'<geom name="walls:{k}" type="mesh" mesh="walls{k}" material="wall" '
+                             f'contype="0" conaffinity="0"/>')
+        wall_boxes.append((float(verts[:, 0].min()), float(verts[:, 1].min()),
+                           float(verts[:, 0].max()), float(verts[:, 1].max())))
+        labels[f"walls:{k}"] = ("wall", "walls", "")
 
     floor_tex = textures.checker(256, app.floor[0], app.floor[1], n=4, jitter=5.0, rng=rng)
     assets["floor.png"] = _png(floor_tex)
@@ -222,7 +237,7 @@ def build_mjcf(world: World, app: Appearance, width: int, height: int, fovy_deg:
     <material name="ceiling" texture="ceiling" texrepeat="0.4 0.4" texuniform="true" specular="0" emission="0.35"/>
     <material name="wall" rgba="{_rgba(app.wall)}" specular="0.05" shininess="0.1"/>
     <material name="door" rgba="{_rgba(app.door)}" specular="0.2" shininess="0.3"/>
-    <mesh name="walls" vertex="{vtxt}" face="{ftxt}" inertia="shell"/>
+    {' '.join(mesh_xml)}
     {' '.join(tex_xml)}
     {' '.join(mat_xml)}
   </asset>
@@ -231,12 +246,11 @@ def build_mjcf(world: World, app: Appearance, width: int, height: int, fovy_deg:
     <camera name="rgbd" pos="0 0 1.25" xyaxes="0 -1 0 0 0 1" fovy="{fovy_deg}"/>
     <geom name="floor" type="plane" size="{sx:.2f} {sy:.2f} 4" pos="{cx:.3f} {cy:.3f} 0" material="floor" contype="0" conaffinity="0"/>
     <geom name="ceiling" type="plane" size="{sx:.2f} {sy:.2f} 4" pos="{cx:.3f} {cy:.3f} {H}" euler="3.14159265 0 0" material="ceiling" contype="0" conaffinity="0"/>
-    <geom name="walls" type="mesh" mesh="walls" material="wall" contype="0" conaffinity="0"/>
+    {' '.join(wall_geom_xml)}
     {' '.join(geom_xml)}
   </worldbody>
 </mujoco>
 """
     labels["floor"] = ("floor", "floor", "")
     labels["ceiling"] = ("ceiling", "ceiling", "")
-    labels["walls"] = ("wall", "walls", "")
-    return BuiltModel(xml=xml, assets=assets, geom_labels=labels)
+    return BuiltModel(xml=xml, assets=assets, geom_labels=labels, wall_boxes=wall_boxes)

@@ -99,6 +99,8 @@ R_OPTICAL_MJCAM = np.diag([1.0, -1.0, -1.0])
 # instance ids of the mask for the classes that are not signs
 INSTANCE_WALL, INSTANCE_FLOOR, INSTANCE_CEILING, INSTANCE_DOOR = 1, 2, 3, 4
 FIRST_SIGN_INSTANCE = 10
+HIDDEN_GROUP = 5           # geom group not drawn: wall tiles outside the view
+CULL_HALF_ANGLE_RAD = math.radians(40.0)  # > half the 58 deg horizontal field of view
 
 
 class Simulator:
@@ -160,6 +162,12 @@ class Simulator:
                 inst = sign_instance[name.split(":", 1)[1]]
             self._geom_instance[g] = inst
         self._sign_by_instance = {sign_instance[s.id]: s for s in world.signs()}
+        # wall tiles for view culling: geom ids and 2-D boxes
+        self._wall_geoms = np.array([mujoco.mj_name2id(self.model, mujoco.mjtObj.mjOBJ_GEOM, f"walls:{k}")
+                                     for k in range(len(built.wall_boxes))], int)
+        self._wall_boxes = np.array(built.wall_boxes, float).reshape(-1, 4)
+        self._opt.geomgroup[HIDDEN_GROUP] = 0
+        self.cull = True
 
         self._clearance = clearance_m(world.grid, world.resolution)
         seq = np.random.SeedSequence([self.seed, 0x51A])
@@ -299,8 +307,33 @@ class Simulator:
         return self._clearance[r2, c2] >= self._clearance[r1, c1]
 
     # ------------------------------------------------------------------ rendering
+    def _cull_walls(self, T_map_cam: np.ndarray) -> None:
+        """Hide the wall tiles wholly behind the camera or outside its horizontal view
+        wedge (conservative: a tile is hidden only when all its corners are outside the
+        same bounding plane)."""
+        if len(self._wall_geoms) == 0:
+            return
+        fwd = T_map_cam[:2, 2]
+        nf = float(np.hypot(*fwd))
+        visible = np.ones(len(self._wall_geoms), bool)
+        if self.cull and nf > 0.5:  # (a steeply tilted camera sees everything nearby)
+            f = fwd / nf
+            c = T_map_cam[:2, 3]
+            b = self._wall_boxes
+            corners = np.stack([b[:, [0, 1]], b[:, [2, 1]], b[:, [2, 3]], b[:, [0, 3]]], axis=1) - c
+            ca, sa = math.cos(CULL_HALF_ANGLE_RAD), math.sin(CULL_HALF_ANGLE_RAD)
+            # outward normals of the wedge's planes: behind, left edge, right edge
+            n_left = np.array([-f[0] * sa - f[1] * ca, -f[1] * sa + f[0] * ca])
+            n_right = np.array([-f[0] * sa + f[1] * ca, -f[1] * sa - f[0] * ca])
+            for n in (-f, n_left, n_right):
+                visible &= ~np.all(corners @ n > 0.0, axis=1)
+            inside = ((c[0] >= b[:, 0]) & (c[0] <= b[:, 2]) & (c[1] >= b[:, 1]) & (c[1] <= b[:, 3]))
+            visible |= inside
+        self.model.geom_group[self._wall_geoms] = np.where(visible, 0, HIDDEN_GROUP)
+
     def _render_pass(self, T_map_cam: np.ndarray, w: int, h: int, segment: bool):
         mj = self._mj
+        self._cull_walls(T_map_cam)
         R = T_map_cam[:3, :3] @ R_OPTICAL_MJCAM
         self.data.cam_xpos[0] = T_map_cam[:3, 3]
         self.data.cam_xmat[0] = R.reshape(-1)
