@@ -143,3 +143,31 @@ def test_sim_render_command_writes_the_frame(tmp_path):
     bad = subprocess.run([*cli, "sim", "render", "--world", "office_small", "--pose", "-5", "-5", "0",
                           "--out", str(tmp_path / "x")], capture_output=True, text=True, timeout=120)
     assert bad.returncode == 2 and "--pose" in bad.stderr
+
+
+def test_view_culling_does_not_change_frames(world):
+    s = Simulator(world, seed=2)
+    try:
+        for pose in [(3.9, 8.6, -0.45), (10.0, 8.5, 3.0), (15.0, 8.0, 1.2)]:
+            s.cull = True
+            a = s.render(pose=pose, noise=False, mask=True)
+            s.cull = False
+            b = s.render(pose=pose, noise=False, mask=True)
+            assert np.array_equal(a.rgb, b.rgb) and np.array_equal(a.mask, b.mask)
+    finally:
+        s.close()
+
+
+def test_seen_wall_cells_lie_on_the_walls_in_view(sim, world):
+    p = world.placards[0]
+    f = sim.render(pose=_facing(p, 1.5))
+    cells = sim.seen_wall_cells(f)
+    assert len(cells) > 20
+    assert (world.grid[cells[:, 0], cells[:, 1]] == 100).all()
+    # the cell behind the placard is among them, a wall cell behind the camera is not
+    r, c = world.world_to_cell(*(p.centre[:2] - p.normal[:2] * 0.02))
+    assert any((cells[:, 0] == r) & (np.abs(cells[:, 1] - c) <= 1))
+    wc = set(map(tuple, world.wall_cells()))
+    # (a ray grazing a corner may end in the corner cell, which only touches free space
+    # diagonally)
+    assert sum(t in wc for t in map(tuple, cells)) >= 0.9 * len(cells)

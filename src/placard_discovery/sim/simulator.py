@@ -454,6 +454,36 @@ class Simulator:
                         **({"kind": s.kind} if cls == "distractor" else {})})
         return out
 
+    def seen_wall_cells(self, frame: Frame, stride: int = 4) -> np.ndarray:
+        """(N, 2) unique (row, col) of the ground-truth wall cells the camera sees in
+        ``frame`` within its depth range (0.5-4.5 m): every ``stride``-th pixel's
+        noise-free depth back-projected to map, pushed 2 cm on along its ray into the
+        wall. The ground truth of the paper's wall coverage."""
+        cam = self.camera
+        d = frame.depth_true[::stride, ::stride]
+        h, w = frame.depth_true.shape
+        v, u = np.mgrid[0:h:stride, 0:w:stride]
+        ok = (d >= cam.min_range_m) & (d <= cam.max_range_m)
+        if not ok.any():
+            return np.zeros((0, 2), int)
+        K = frame.K
+        z = d[ok].astype(np.float64)
+        rays = np.stack([(u[ok] - K[0, 2]) / K[0, 0], (v[ok] - K[1, 2]) / K[1, 1], np.ones_like(z)])
+        p_cam = rays * z
+        p_cam += rays / np.linalg.norm(rays, axis=0) * 0.02
+        R, t = frame.T_map_camera[:3, :3], frame.T_map_camera[:3, 3:4]
+        p_map = R @ p_cam + t
+        keep = (p_map[2] > 0.02) & (p_map[2] < self.world.wall_height - 0.02)  # not floor/ceiling
+        res, (ox, oy) = self.world.resolution, self.world.origin
+        rows = np.floor((p_map[1, keep] - oy) / res).astype(int)
+        cols = np.floor((p_map[0, keep] - ox) / res).astype(int)
+        H, W = self.world.grid.shape
+        inb = (rows >= 0) & (rows < H) & (cols >= 0) & (cols < W)
+        rows, cols = rows[inb], cols[inb]
+        wall = self.world.grid[rows, cols] == 100
+        cells = np.stack([rows[wall], cols[wall]], axis=1)
+        return np.unique(cells, axis=0) if len(cells) else cells.reshape(0, 2)
+
     def _depth_test(self, s: Sign, frame: Frame, T_cam_map) -> int:
         """Estimated visible pixels: the share of 25 points on the sign that are in the
         image and not hidden (noise-free depth) times the sign's projected area."""
