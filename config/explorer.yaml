@@ -10,6 +10,7 @@ goal_point: centroid             # default: centroid — centroid (paper) | clos
 detector: ewfd                   # default: ewfd — ewfd | wfd (explore_lite's full search)
 free_max: 0                      # default: 0 — cells 0..free_max are free space
 traversable_max: -1              # default: -1 — cells 0..this passable for goal_rule path (-1: free_max)
+blacklist_uncleared: true        # default: true — blacklist a reached goal whose blob is at once the best again
 goal_timeout: 0.0                # default: 0.0 [s] — cancel and blacklist a goal after this; 0: never
 replan_on_cleared_goal: false    # default: false — re-plan when the goal's frontier is explored on the way
 cleared_radius: 0.5              # default: 0.5 [m] — "explored": no frontier cell this close to the goal

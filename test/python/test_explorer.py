@@ -117,6 +117,34 @@ def test_goal_points():
     assert cells[int(fc.y / RES), int(fc.x / RES)] == 0 and (fc.x, fc.y) != pytest.approx(fc.centroid)
 
 
+def test_a_goal_reached_but_not_cleared_is_not_sent_again():
+    e = make(corridor_map(), (1.5, 1.0))
+    first = e.next_goal()
+    e.set_robot(first.x, first.y)          # got there; the map did not change
+    e.on_goal_result(True)
+    second = e.next_goal()
+    assert second.centroid == pytest.approx((5.85, 1.0))
+    assert e.goals_unclearable == 1 and e.blacklist == [pytest.approx((0.15, 1.0))]
+    off = make(corridor_map(), (1.5, 1.0), blacklist_uncleared=False)
+    first = off.next_goal()
+    off.set_robot(first.x, first.y)
+    off.on_goal_result(True)
+    assert off.next_goal().centroid == pytest.approx(first.centroid)   # sent again
+    # A reached goal whose blob moved on (the robot saw more) is fine.
+    cells = corridor_map()
+    e = make(cells, (1.5, 1.0))
+    e.next_goal()
+    cells[1:19, 0] = 0
+    cells = np.hstack([np.full((20, 20), -1, np.int8), cells])  # new geometry: 2 m more to the left
+    cells[0, :21] = 100
+    cells[19, :21] = 100
+    cells[1:19, 1:21] = 0
+    e.set_map(cells, RES, -2.0, 0.0)
+    e.on_goal_result(True)
+    g = e.next_goal()
+    assert g.centroid == pytest.approx((-1.85, 1.0)) and not e.blacklist
+
+
 def test_small_blobs_are_pruned():
     cells = np.full((12, 12), 100, np.int8)
     cells[1:11, 1:11] = 0

@@ -9,7 +9,10 @@ Frontier Exploration pauses it (``interrupt``) while a placard is scanned and go
 
 Beyond the paper, as explore_lite does: a goal whose navigation fails is blacklisted (no
 blob whose goal lies within ``blacklist_radius_m`` of it is chosen again), so the robot never
-retries an unreachable frontier forever (m-explore issues #40 and #6). Exploration is done
+retries an unreachable frontier forever (m-explore issues #40 and #6); so is a goal that was
+reached (the robot stands within that radius of it) but whose blob is, right after, again
+the best choice within that radius (the sensor cannot clear it from there: it would be sent
+again and again; ``blacklist_uncleared``, on by default). Exploration is done
 when no reachable, non-blacklisted blob remains. Goal ranking is ``goal_rule="nearest"``
 (straight-line distance robot to centroid, the paper's rule) or ``"path"`` (path length on
 the grid over cells 0..traversable_max; blobs it cannot reach are dropped).
@@ -68,6 +71,7 @@ class ExplorerParams:
     detector: str = "ewfd"            # "ewfd" or "wfd" (baseline)
     free_max: int = 0                 # cells 0..free_max are free space for the detector
     traversable_max: Optional[int] = None  # cells 0..this are passable for goal_rule="path" (None: free_max)
+    blacklist_uncleared: bool = True  # blacklist a reached goal whose blob is at once the best again
 
     def validate(self) -> None:
         if self.min_blob_cells < 1:
@@ -105,6 +109,8 @@ class Explorer:
         self.blobs: List[Blob] = []        # after pruning and the blacklist, at the last refresh
         self.goals_sent = 0
         self.goals_failed = 0
+        self.goals_unclearable = 0         # reached, but their frontier stayed: blacklisted
+        self._last_reached: Optional[Tuple[float, float]] = None
         self._robot: Optional[Tuple[float, float]] = None
 
     # ------------------------------------------------------------------ inputs
@@ -123,6 +129,9 @@ class Explorer:
         self.detector.set_robot(x_m, y_m)
 
     # ------------------------------------------------------------------ frontier list
+    def _near(self, p: Tuple[float, float], q: Tuple[float, float]) -> bool:
+        return (p[0] - q[0]) ** 2 + (p[1] - q[1]) ** 2 <= max(self.params.blacklist_radius_m, 1e-9) ** 2
+
     def _blacklisted(self, p: Tuple[float, float]) -> bool:
         r2 = self.params.blacklist_radius_m ** 2
         return any((p[0] - b[0]) ** 2 + (p[1] - b[1]) ** 2 <= r2 for b in self.blacklist)
@@ -187,6 +196,17 @@ class Explorer:
         if self.state == ExplorerState.IDLE:
             self.reason = ""
         ranked = self._ranked()
+        # A goal reached (the robot stands at it) whose blob is still the best one, still
+        # there (the sensor cannot clear it from here) would be sent forever: blacklist it.
+        reached = (self.params.blacklist_uncleared and self._last_reached is not None
+                   and self._near(self._robot, self._last_reached))
+        while ranked and reached and self._near(self._goal_point(ranked[0][1]), self._last_reached):
+            self.blacklist.append(self._goal_point(ranked[0][1]))
+            self.goals_unclearable += 1
+            ranked.pop(0)
+            self.blobs = [b for b in self.blobs if not self._blacklisted(self._goal_point(b))]
+            ranked = [(d, b) for d, b in ranked if not self._blacklisted(self._goal_point(b))]
+        self._last_reached = None
         if not ranked:
             self.goal = None
             self.state = ExplorerState.DONE
@@ -209,6 +229,8 @@ class Explorer:
         if not success:
             self.blacklist.append((self.goal.x, self.goal.y))
             self.goals_failed += 1
+        else:
+            self._last_reached = (self.goal.x, self.goal.y)
         self.goal = None
         self.refresh()
 
@@ -234,6 +256,7 @@ class Explorer:
         blacklisted. False when exploration is done."""
         if self.state == ExplorerState.DONE:
             return False
+        self._last_reached = None
         self.state = ExplorerState.INTERRUPTED
         self.reason = reason
         self.goal = None

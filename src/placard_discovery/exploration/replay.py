@@ -185,7 +185,10 @@ def record_exploration(ground_truth: np.ndarray, resolution: float, origin,
     h, w = solid.shape
     known = np.full((h, w), UNKNOWN, np.int8)
     rec = RecordedExploration(shape=(h, w), resolution=resolution, origin=origin)
-    explorer = Explorer(min_blob_cells=min_blob_cells, goal_point="closest", goal_rule=goal_rule)
+    # The recorder looks around on arrival and reports a frontier that survives that as a
+    # failure itself, so the explorer's own rule for uncleared goals is not needed here.
+    explorer = Explorer(min_blob_cells=min_blob_cells, goal_point="closest", goal_rule=goal_rule,
+                        blacklist_uncleared=False)
     explorer.set_map(known, resolution, *origin)
     bar = None
     if progress:
