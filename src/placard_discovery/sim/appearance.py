@@ -42,8 +42,8 @@ class Appearance:
     ceiling: RGB = (235, 235, 235)
     door: RGB = DOOR_COLOURS[0]
     placard: PlacardStyle = field(default_factory=PlacardStyle)
-    headlight_ambient: float = 0.5
-    headlight_diffuse: float = 0.3
+    headlight_ambient: float = 0.62
+    headlight_diffuse: float = 0.18
     lights: List[Tuple[Tuple[float, float, float], float]] = field(default_factory=list)  # (dir, diffuse)
     rgb_noise_std: float = 2.0     # [0-255 levels]
     depth_noise_scale: float = 1.0  # multiplies the Kinect sigma(z)
@@ -59,17 +59,19 @@ def random_appearance(seed: int) -> Appearance:
     lights = []
     for _ in range(2):
         az = rng.uniform(0, 2 * np.pi)
-        el = rng.uniform(np.radians(50), np.radians(85))
+        # steep, weak directional lights: walls of different orientation differ a little
+        # (SLAM walls' many small side faces would stripe strongly otherwise)
+        el = rng.uniform(np.radians(60), np.radians(85))
         d = (float(np.cos(el) * np.cos(az)), float(np.cos(el) * np.sin(az)), float(-np.sin(el)))
-        lights.append((d, float(rng.uniform(0.25, 0.45))))
+        lights.append((d, float(rng.uniform(0.12, 0.22))))
     return Appearance(
         wall=WALL_COLOURS[int(rng.integers(len(WALL_COLOURS)))],
         floor=FLOOR_COLOURS[int(rng.integers(len(FLOOR_COLOURS)))],
         ceiling=tuple(int(x) for x in rng.integers(225, 246, 3)),
         door=DOOR_COLOURS[int(rng.integers(len(DOOR_COLOURS)))],
         placard=style,
-        headlight_ambient=float(rng.uniform(0.42, 0.55)),
-        headlight_diffuse=float(rng.uniform(0.25, 0.35)),
+        headlight_ambient=float(rng.uniform(0.58, 0.68)),
+        headlight_diffuse=float(rng.uniform(0.15, 0.22)),
         lights=lights,
         rgb_noise_std=float(rng.uniform(1.0, 3.0)),
         depth_noise_scale=float(rng.uniform(0.9, 1.1)),
