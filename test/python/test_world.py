@@ -12,7 +12,7 @@ from placard_discovery.world import WALL, FREE, WorldError, load_world, save_wor
 from placard_discovery.world.map_import import import_map, room_text
 from placard_discovery.world.procedural import generate_office
 
-GDC = Path("/work/shared/data/gdc")
+GDC = Path(__file__).resolve().parents[3] / "shared" / "data" / "gdc"  # ../shared beside the repo
 # the installed entry point's way in (``python -m placard_discovery.cli`` would run a second
 # copy of the module as __main__, whose UsageError is another class)
 CLI = [sys.executable, "-c", "import sys; from placard_discovery.cli import main; sys.exit(main())"]
@@ -67,6 +67,7 @@ def test_placard_is_on_the_corridor_side_beside_its_door():
         assert np.dot(p.normal[:2], d.corridor_normal) > 0.99
 
 
+@pytest.mark.skipif(not (GDC / "simulation_3ne").is_dir(), reason="no ../shared/data/gdc")
 def test_import_keep_doors_keeps_more_wall():
     a = import_map(GDC / "simulation_3ne/3ne.yaml", GDC / "simulation_3ne/doors.yaml", "a")
     b = import_map(GDC / "simulation_3ne/3ne.yaml", GDC / "simulation_3ne/doors.yaml", "b",
