@@ -21,7 +21,8 @@ import numpy as np
 
 from placard_discovery.sim.appearance import Appearance
 from placard_discovery.sim import textures
-from placard_discovery.world.model import WALL, World, sign_axes
+from placard_discovery.world import placement
+from placard_discovery.world.model import WALL, World
 
 SIGN_THICKNESS_M = 0.004
 WALL_TILE_M = 8.0
@@ -132,9 +133,8 @@ def build_mjcf(world: World, app: Appearance, width: int, height: int, fovy_deg:
 
     # Free cells the robot cannot reach are enclosed by walls and never seen: render them
     # as wall (SLAM maps are full of such pockets; this drops most of their faces).
-    from placard_discovery.world.placement import reachable_mask
     grid = world.grid
-    reach = reachable_mask(grid, world.world_to_cell(*world.start[:2]))
+    reach = placement.reachable_mask(grid, world.world_to_cell(*world.start[:2]))
     if reach.any():
         grid = np.where(reach, grid, WALL).astype(np.int8)
     quads = wall_quads(grid, world.resolution, world.origin)
@@ -161,11 +161,8 @@ def build_mjcf(world: World, app: Appearance, width: int, height: int, fovy_deg:
     assets["ceiling.png"] = _png(ceil_tex)
 
     tex_xml, mat_xml, geom_xml = [], [], []
-    sign_style = {}
-    for i, p in enumerate(world.placards):
-        style = p.style or app.placard
-        img = textures.placard_texture(p.text, style, p.width, p.height)
-        sign_style[p.id] = style
+    for p in world.placards:
+        img = textures.placard_texture(p.text, p.style or app.placard, p.width, p.height)
         assets[f"sign_{p.id}.png"] = _png(img)
     for d in world.distractors:
         assets[f"sign_{d.id}.png"] = _png(textures.distractor_texture(d, rng))
@@ -193,7 +190,6 @@ def build_mjcf(world: World, app: Appearance, width: int, height: int, fovy_deg:
         right = np.array([-n2[1], n2[0]])  # viewer's right facing the wall (z x n)
         mid = (d.p1 + d.p2) / 2
         half = abs(float(np.dot(d.p2 - d.p1, right))) / 2
-        from placard_discovery.world import placement
         srf = placement.find_wall_surface(world.grid, world.origin, world.resolution,
                                           mid + right * (half + 0.04) + n2 * 0.3, n2, 0.6)
         if srf is None:

@@ -13,7 +13,7 @@ from typing import Tuple
 
 import numpy as np
 
-from placard_discovery.world.model import Distractor, Placard, PlacardStyle
+from placard_discovery.world.model import Distractor, PlacardStyle
 
 FONT_DIRS = ("/usr/share/fonts/truetype/dejavu", "/usr/share/fonts/dejavu")
 FONT_FILES = {

@@ -15,15 +15,14 @@ from __future__ import annotations
 
 import re
 from pathlib import Path
-from typing import List, Optional, Tuple
+from typing import List, Optional
 
 import numpy as np
 import yaml
 
 from placard_discovery.world.io import WorldError, read_map_image, _V
-from placard_discovery.world.model import (FREE, PLACARD_CENTRE_HEIGHT_M, PLACARD_HEIGHT_M,
-                                           PLACARD_WIDTH_M, WALL, Distractor, Door, Placard,
-                                           World, sign_axes)
+from placard_discovery.world.model import (FREE, PLACARD_CENTRE_HEIGHT_M, PLACARD_WIDTH_M,
+                                           Distractor, Door, Placard, World, sign_axes)
 from placard_discovery.world import placement
 
 _ROOM_RE = re.compile(r"^d(\d+)_(\d+)([a-z]?)\d*(?:_[a-z]+)?$", re.IGNORECASE)

@@ -11,7 +11,7 @@ from typing import List, Optional, Sequence, Tuple
 
 import numpy as np
 
-from placard_discovery.world.model import FREE, WALL, Distractor, Sign, World
+from placard_discovery.world.model import FREE, WALL, Distractor, World
 
 # kind -> (width [m], height [m], centre height [m], texts)
 DISTRACTOR_SPECS = {
