@@ -55,12 +55,15 @@ def draw_world(world: World, scale: float = 2.0, crop: Optional[Tuple[float, flo
         img = img[max(v0, 0):max(v1, 0), max(u0, 0):max(u1, 0)]
     legend = [("wall", (60, 60, 60)), ("door", (200, 120, 0)), ("placard", (0, 0, 220)),
               ("distractor", (0, 150, 255)), ("start", (0, 160, 0))]
+    cv2.rectangle(img, (2, 2), (110, 8 + 16 * len(legend)), (255, 255, 255), -1)
+    cv2.rectangle(img, (2, 2), (110, 8 + 16 * len(legend)), (120, 120, 120), 1)
     y0 = 16
     for name, col in legend:
         cv2.rectangle(img, (6, y0 - 9), (18, y0 + 1), col, -1)
         cv2.putText(img, name, (22, y0), font, 0.45, (0, 0, 0), 1, cv2.LINE_AA)
         y0 += 16
-    cv2.putText(img, f"{world.name}: {len(world.placards)} placards, "
-                f"{len(world.distractors)} distractors", (6, img.shape[0] - 8), font, 0.5,
-                (0, 0, 0), 1, cv2.LINE_AA)
+    caption = f"{world.name}: {len(world.placards)} placards, {len(world.distractors)} distractors"
+    (tw, th), _ = cv2.getTextSize(caption, font, 0.5, 1)
+    cv2.rectangle(img, (2, img.shape[0] - th - 14), (tw + 10, img.shape[0] - 2), (255, 255, 255), -1)
+    cv2.putText(img, caption, (6, img.shape[0] - 8), font, 0.5, (0, 0, 0), 1, cv2.LINE_AA)
     return img
