@@ -41,13 +41,17 @@ struct OctoMapperParams {
   double resolution = 0.05;         ///< voxel and grid cell size [m]
   double max_range = 4.5;           ///< sensor_model/max_range: rays are cut here [m]
   double min_range = 0.0;           ///< points closer than this (Euclidean) are dropped [m]
+  /// sensor_model/hit_offset: each return is moved this far further along its ray before
+  /// insertion [m] (kept within max_range), so that zero-mean depth noise on a surface
+  /// lands its hits in the voxel behind the surface, not in the free voxel in front.
+  double hit_offset = 0.025;
   double hit = 0.7;                 ///< sensor_model/hit probability
   double miss = 0.4;                ///< sensor_model/miss probability
   double clamp_min = 0.12;          ///< sensor_model/min clamping probability
   double clamp_max = 0.97;          ///< sensor_model/max clamping probability
   double occupancy_min_z = 0.10;    ///< lowest voxel centre projected [m] (above the floor)
   double occupancy_max_z = 1.50;    ///< highest voxel centre projected [m] (robot height)
-  int pixel_stride = 6;             ///< use every n-th pixel along rows and columns
+  int pixel_stride = 8;             ///< use every n-th pixel along rows and columns
   bool no_return_clears = true;     ///< +inf or beyond-max_range depth: free up to max_range
   bool nan_is_no_return = false;    ///< treat NaN depth as "no return" too (else dropped)
   bool discretize = false;          ///< merge endpoints in one voxel before ray casting
@@ -75,6 +79,8 @@ struct InsertResult {
   long rays_free = 0;     ///< rays without a return, cleared up to max_range
   long points_dropped = 0;///< sampled pixels dropped (NaN, -inf, <= 0, closer than min_range)
   long voxels_changed = 0;///< leaf voxels created or changed occupied/free state
+  double update_ms = 0.0; ///< time spent ray casting and updating the tree [ms]
+  double project_ms = 0.0;///< time spent on the incremental 2-D projection [ms]
 };
 
 /// Depth frames -> octomap::OcTree -> incrementally projected 2-D grid.

@@ -59,6 +59,7 @@ PD_BINDING(octomap_mapper) {
       .def_readwrite("resolution", &OctoMapperParams::resolution)
       .def_readwrite("max_range", &OctoMapperParams::max_range)
       .def_readwrite("min_range", &OctoMapperParams::min_range)
+      .def_readwrite("hit_offset", &OctoMapperParams::hit_offset)
       .def_readwrite("hit", &OctoMapperParams::hit)
       .def_readwrite("miss", &OctoMapperParams::miss)
       .def_readwrite("clamp_min", &OctoMapperParams::clamp_min)
@@ -83,7 +84,9 @@ PD_BINDING(octomap_mapper) {
       .def_readonly("points_hit", &InsertResult::points_hit)
       .def_readonly("rays_free", &InsertResult::rays_free)
       .def_readonly("points_dropped", &InsertResult::points_dropped)
-      .def_readonly("voxels_changed", &InsertResult::voxels_changed);
+      .def_readonly("voxels_changed", &InsertResult::voxels_changed)
+      .def_readonly("update_ms", &InsertResult::update_ms)
+      .def_readonly("project_ms", &InsertResult::project_ms);
 
   py::class_<OctoMapper>(m, "OctoMapper",
                          "Depth frames -> octomap::OcTree -> incrementally projected 2-D grid.")

@@ -3,6 +3,7 @@
 #include <octomap/OcTree.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -85,6 +86,8 @@ void OctoMapperParams::validate() const {
   require(finite(max_range) && max_range > 0.0, "max_range must be > 0");
   require(finite(min_range) && min_range >= 0.0 && min_range < max_range,
           "min_range must lie in [0, max_range)");
+  require(finite(hit_offset) && hit_offset >= 0.0 && hit_offset < max_range,
+          "sensor_model/hit_offset must lie in [0, max_range)");
   require(isProbability(hit) && hit > 0.5, "sensor_model/hit must lie in (0.5, 1)");
   require(isProbability(miss) && miss < 0.5, "sensor_model/miss must lie in (0, 0.5)");
   require(isProbability(clamp_min) && isProbability(clamp_max) && clamp_min < 0.5 &&
@@ -232,10 +235,12 @@ InsertResult OctoMapper::insertDepth(const float* depth, int width, int height, 
             continue;
           }
           ++free_rays;
+          scale = d;
         } else {
           ++hits;
+          // move the return hit_offset further along its ray, staying (1 mm) inside max_range
+          scale = d * std::min(range + params_.hit_offset, std::max(range, max_range - 1e-3)) / range;
         }
-        scale = d;
       } else if (params_.no_return_clears &&
                  ((std::isinf(d) && d > 0) || (std::isnan(d) && params_.nan_is_no_return))) {
         ++free_rays;
@@ -267,8 +272,16 @@ InsertResult OctoMapper::insertPoints(const std::vector<Eigen::Vector3d>& p_map,
       ++dropped;
       continue;
     }
-    if (range > params_.max_range) ++free_rays; else ++hits;
-    cloud.push_back(float(p.x()), float(p.y()), float(p.z()));
+    Eigen::Vector3d q = p;
+    if (range > params_.max_range) {
+      ++free_rays;
+    } else {
+      ++hits;
+      const double shifted =
+          std::min(range + params_.hit_offset, std::max(range, params_.max_range - 1e-3));
+      q = origin_map + (p - origin_map) * (shifted / range);
+    }
+    cloud.push_back(float(q.x()), float(q.y()), float(q.z()));
   }
   InsertResult r = integrate(&cloud, origin_map);
   r.points_hit = hits;
@@ -279,9 +292,14 @@ InsertResult OctoMapper::insertPoints(const std::vector<Eigen::Vector3d>& p_map,
 
 InsertResult OctoMapper::integrate(const void* cloud_ptr, const Eigen::Vector3d& origin_map) {
   const auto& cloud = *static_cast<const octomap::Pointcloud*>(cloud_ptr);
+  using Clock = std::chrono::steady_clock;
+  auto ms_since = [](Clock::time_point t0) {
+    return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+  };
   InsertResult r;
   tree_->resetChangeDetection();
   if (cloud.size() == 0) return r;
+  const Clock::time_point t_update = Clock::now();
   if (params_.reference_insert)
     tree_->insertPointCloud(cloud,
                             octomap::point3d(float(origin_map.x()), float(origin_map.y()),
@@ -290,6 +308,8 @@ InsertResult OctoMapper::integrate(const void* cloud_ptr, const Eigen::Vector3d&
   else
     rayCastUpdate(&cloud, origin_map);
   r.voxels_changed = long(tree_->numChangesDetected());
+  r.update_ms = ms_since(t_update);
+  const Clock::time_point t_project = Clock::now();
 
   // The changed leaves of the band, and their key box (the grid may have to grow first).
   struct Change {
@@ -309,7 +329,10 @@ InsertResult OctoMapper::integrate(const void* cloud_ptr, const Eigen::Vector3d&
     ky1 = std::max(ky1, int(k[1]));
   }
   tree_->resetChangeDetection();
-  if (band.empty()) return r;
+  if (band.empty()) {
+    r.project_ms = ms_since(t_project);
+    return r;
+  }
   ensureGridCovers(kx0, ky0, kx1, ky1, r);
 
   std::vector<long> touched;
@@ -337,6 +360,7 @@ InsertResult OctoMapper::integrate(const void* cloud_ptr, const Eigen::Vector3d&
     const int x = int(i % grid_.width), y = int(i / grid_.width);
     r.changed = r.changed.merged(CellBox{x, y, x, y});
   }
+  r.project_ms = ms_since(t_project);
   return r;
 }
 

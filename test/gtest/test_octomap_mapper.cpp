@@ -66,14 +66,14 @@ struct Tally {
 }  // namespace
 
 TEST(OctoMapper, BoxRoomWallsInteriorOutside) {
-  OctoMapper mapper;  // defaults: 0.05 m, 4.5 m, stride 6, band [0.10, 1.50] m
-  const double ax = 2.02, ay = 1.53;  // walls inside voxels, not on their faces
+  OctoMapper mapper;  // defaults: 0.05 m, 4.5 m, stride 8, hit offset 0.025 m, band [0.10, 1.50] m
+  const double ax = 2.01, ay = 1.51;  // walls 1 cm into voxels (hits move <= 2.5 cm deeper)
   for (int i = 0; i < 8; ++i) {
     const Eigen::Isometry3d T = cameraPose(0.2, -0.1, 0.5, i * kPi / 4);
     const auto depth = boxRoomDepth(T, ax, ay, 2.5);
     const Grid2D before = mapper.grid();
     const InsertResult r = mapper.insertDepth(depth.data(), kW, kH, kW, kinect(), T);
-    EXPECT_GT(r.points_hit, 5000);
+    EXPECT_EQ(r.points_hit, (kW / 8) * (kH / 8));  // every sampled pixel sees a wall
     EXPECT_EQ(r.points_dropped, 0);
     const Grid2D full = mapper.projectFull();
     ASSERT_EQ(full.data, mapper.grid().data) << "frame " << i;
@@ -282,4 +282,18 @@ TEST(OctoMapper, InsertTiming) {
   std::sort(ms.begin(), ms.end());
   std::printf("insert 640x480 stride %d: median %.1f ms\n", mapper.params().pixel_stride, ms[4]);
   EXPECT_LT(ms[4], 500.0);  // a sanity bound only; the bench measures the figure
+}
+
+TEST(OctoMapper, HitOffsetMovesReturnsBehindTheSurface) {
+  OctoMapperParams p;
+  p.hit_offset = 0.05;
+  OctoMapper mapper(p);
+  const Eigen::Vector3d origin(0.0, 0.0, 0.5);
+  // a return at 1.01 m is inserted at 1.06 m; one at 4.48 m stays inside max_range (4.5)
+  mapper.insertPoints({Eigen::Vector3d(1.01, 0.0, 0.52), Eigen::Vector3d(0.0, 4.48, 0.52)}, origin);
+  EXPECT_GT(mapper.occupancyAt(1.06, 0.0, 0.52), 0.5);
+  EXPECT_LT(mapper.occupancyAt(1.01, 0.0, 0.52), 0.5);
+  EXPECT_GT(mapper.occupancyAt(0.0, 4.49, 0.52), 0.5);
+  p.hit_offset = -0.01;
+  EXPECT_THROW(OctoMapper{p}, std::invalid_argument);
 }

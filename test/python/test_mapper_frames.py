@@ -95,7 +95,7 @@ def test_messages_and_refused_frames_leave_the_map_alone():
     mapper = _core.OctoMapper()
     K = kinect_K(W, H)
     T = camera_pose(0.0, 0.0, 0.5, 0.0)
-    r = mapper.insert_depth(box_room_depth(T, K, W, H, 2.02, 1.53, 2.5), K, T)
+    r = mapper.insert_depth(box_room_depth(T, K, W, H, 2.01, 1.51, 2.5), K, T)
     grid = mapper.grid()
     m = grid_msg(grid, "map", rospy.Time(3))
     assert (m.info.width, m.info.height, m.header.frame_id) == (grid.width, grid.height, "map")

@@ -39,19 +39,19 @@ def test_box_room_is_mapped_and_incremental_equals_full():
     mapper = _core.OctoMapper()
     for i in range(8):
         T = camera_pose(0.1, 0.0, 0.5, i * np.pi / 4)
-        r = mapper.insert_depth(box_room_depth(T, 2.02, 1.53, 2.5), K, T)
-        assert r.points_hit > 5000
+        r = mapper.insert_depth(box_room_depth(T, 2.01, 1.51, 2.5), K, T)
+        assert r.points_hit == (W // 8) * (H // 8)
         assert np.array_equal(mapper.project_full().to_array(), mapper.grid_array())
     g = mapper.grid()
     cells = g.to_array()
     assert g.resolution == pytest.approx(0.05)
     cx, cy = g.world_to_cell(0.0, 0.0)
     assert cells[cy, cx] == 0                         # interior free
-    wx, wy = g.world_to_cell(2.02, 0.0)
+    wx, wy = g.world_to_cell(2.01, 0.0)
     assert cells[wy, wx] == 100                       # the east wall
     ox, oy = g.world_to_cell(2.5, 0.0)
     assert cells[oy, ox] == -1                        # behind the wall: unknown
-    assert mapper.occupancy_at(2.02, 0.0, 1.0) > 0.5
+    assert mapper.occupancy_at(2.01, 0.0, 1.0) > 0.5
     assert mapper.occupancy_at(0.5, 0.0, 1.0) < 0.5
     assert mapper.occupancy_at(10.0, 0.0, 1.0) == -1
 
@@ -65,7 +65,7 @@ def test_params_and_intrinsics_forms():
     mapper = _core.OctoMapper(p)
     assert (mapper.grid().width, mapper.grid().height) == (120, 120)
     T = camera_pose(0, 0, 0.5, 0)
-    depth = box_room_depth(T, 2.02, 1.53, 2.5)
+    depth = box_room_depth(T, 2.01, 1.51, 2.5)
     r1 = mapper.insert_depth(depth, K.ravel(), T)                             # CameraInfo.K
     r2 = mapper.insert_depth(depth, (K[0, 0], K[1, 1], K[0, 2], K[1, 2]), T)  # fx, fy, cx, cy
     assert r1.points_hit == r2.points_hit and not r1.resized
@@ -77,7 +77,7 @@ def test_params_and_intrinsics_forms():
 def test_bad_input_raises_or_is_dropped_without_touching_the_map():
     mapper = _core.OctoMapper()
     T = camera_pose(0, 0, 0.5, 0)
-    mapper.insert_depth(box_room_depth(T, 2.02, 1.53, 2.5), K, T)
+    mapper.insert_depth(box_room_depth(T, 2.01, 1.51, 2.5), K, T)
     before = mapper.grid_array()
     leaves = mapper.num_leaves()
     depth = np.full((H, W), np.nan, np.float32)

@@ -22,6 +22,7 @@ PARAM_NAMES: Dict[str, str] = {
     "resolution": "resolution",
     "sensor_model/max_range": "max_range",
     "sensor_model/min_range": "min_range",
+    "sensor_model/hit_offset": "hit_offset",
     "sensor_model/hit": "hit",
     "sensor_model/miss": "miss",
     "sensor_model/min": "clamp_min",
