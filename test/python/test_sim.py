@@ -115,6 +115,7 @@ def test_drive_limits_and_collision(world):
         assert s.step(0.1, 0.0, 1.0)
         s.set_pose(x, y, -math.pi / 2)
         assert s.step(0.5, 0.5, 0.0)
+        assert s.step(0.1, (0.2, 0.1)) and s.omega > 0
     finally:
         s.close()
 

@@ -255,10 +255,13 @@ class Simulator:
 
     # ------------------------------------------------------------------ motion
     def step(self, dt: float, v: float = 0.0, omega: float = 0.0) -> bool:
-        """Advance the clock by ``dt`` [s] driving with commanded (v [m/s], omega [rad/s]),
+        """Advance the clock by ``dt`` [s] driving with commanded (v [m/s], omega [rad/s])
+        (or ``step(dt, (v, omega))``),
         limited in speed and acceleration. Returns False when a wall stopped the motion
         (the robot stays at its last free pose, its speed drops to zero, and a collision
         is counted once per contact)."""
+        if isinstance(v, (tuple, list, np.ndarray)):  # step(dt, (v, omega)): a cmd_vel pair
+            v, omega = float(v[0]), float(v[1])
         if dt <= 0:
             raise ValueError("dt must be > 0")
         rb = self.robot
