@@ -110,3 +110,14 @@ def test_messages_and_refused_frames_leave_the_map_alone():
         r = mapper.insert_depth(depth, K, T)
         assert r.changed.empty() and r.points_hit == 0
     assert np.array_equal(mapper.grid_array(), before)
+
+
+def test_config_yaml_lists_the_core_defaults():
+    import yaml
+    from placard_discovery.paths import data_path
+    with open(data_path("config", "mapper.yaml"), encoding="utf-8") as f:
+        doc = yaml.safe_load(f)
+    core = params_dict(_core.OctoMapperParams())
+    assert set(core) <= set(doc)
+    for name, value in core.items():
+        assert doc[name] == pytest.approx(value), name
