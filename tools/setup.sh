@@ -29,7 +29,7 @@ DEB_PACKAGES=(
   pybind11-dev liboctomap-dev libgtest-dev googletest
   tesseract-ocr tesseract-ocr-eng
   libegl1 libegl-mesa0 libgl1-mesa-dri libgles2 libglvnd0
-  python3-numpy python3-scipy python3-yaml python3-pytest python3-matplotlib python3-tqdm
+  python3-numpy python3-scipy python3-yaml python3-pytest python3-matplotlib python3-pil python3-tqdm
 )
 missing=()
 while read -r pkg status; do

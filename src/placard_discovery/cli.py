@@ -90,4 +90,7 @@ def main(argv: Optional[List[str]] = None) -> int:
 
 
 if __name__ == "__main__":
-    sys.exit(main())
+    # `python3 -m placard_discovery.cli` runs this file as __main__: call the module's own
+    # main so that the groups' UsageError is the class main() catches.
+    from placard_discovery.cli import main as package_main
+    sys.exit(package_main())
