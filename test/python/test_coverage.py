@@ -45,3 +45,29 @@ def test_nothing_seen_closer_than_min_range():
     cov = WallCoverage(room(), 0.05, (0.0, 0.0), min_range_m=0.5)
     cov.observe(3.9, 2.0, 0.0)     # 0.15 m from the east wall
     assert cov.passive == 0.0
+
+
+def test_ray_cast_agrees_with_the_rendered_depth():
+    """The 2-D cast (usable from a pose alone, in both drivers) against the simulator's
+    rendered ground truth of the same views."""
+    from placard_discovery.sim import Simulator
+    from placard_discovery.world import load_world
+
+    world = load_world("office_small")
+    sim = Simulator(world, seed=0)
+    try:
+        cov = WallCoverage(world.grid, world.resolution, world.origin)
+        faces = cov.faces
+        x, y, _ = world.start
+        ious = []
+        for yaw in np.linspace(-math.pi, math.pi, 6, endpoint=False):
+            f = sim.render(pose=(x, y, yaw))
+            rendered = {tuple(rc) for rc in sim.seen_wall_cells(f) if faces[rc[0], rc[1]]}
+            T = f.T_map_camera
+            cast = {divmod(int(i), faces.shape[1]) for i in
+                    cov.visible(T[0, 3], T[1, 3], math.atan2(T[1, 2], T[0, 2]))}
+            if rendered or cast:
+                ious.append(len(rendered & cast) / len(rendered | cast))
+        assert np.median(ious) > 0.6, ious
+    finally:
+        sim.close()

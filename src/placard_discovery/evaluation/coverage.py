@@ -50,8 +50,9 @@ class WallCoverage:
         self.max_range = float(max_range_m)
         self.seen = np.zeros_like(self.faces)
         self.seen_active = np.zeros_like(self.faces)
-        # rays about one cell apart at max range; samples every half cell along each
-        n_rays = max(2, int(math.ceil(self.hfov * self.max_range / self.res)))
+        # rays half a cell apart at max range (walls seen at grazing angles need them);
+        # samples every half cell along each
+        n_rays = max(2, int(math.ceil(2 * self.hfov * self.max_range / self.res)))
         self._angles = np.linspace(-self.hfov / 2, self.hfov / 2, n_rays)
         self._ranges = np.arange(0.0, self.max_range, self.res / 2)
 
