@@ -6,7 +6,8 @@ frequency: 2.0                   # default: 2.0 [Hz] — loop: pose, results, ne
 min_blob_cells: 10               # default: 10 [cells] — smaller frontier blobs are pruned (paper)
 blacklist_radius: 0.5            # default: 0.5 [m] — a failed goal blocks goals this close
 goal_rule: nearest               # default: nearest — nearest centroid (paper) | path (path length)
-goal_point: centroid             # default: centroid — centroid (paper) | closest | free_centroid
+goal_point: free_centroid        # default: free_centroid — free_centroid | centroid (paper) | closest
+goal_clearance: 0.30             # default: 0.30 [m] — goal points this far from obstacles (navigator's inscribed radius)
 detector: ewfd                   # default: ewfd — ewfd | wfd (explore_lite's full search)
 free_max: 0                      # default: 0 — cells 0..free_max are free space
 traversable_max: -1              # default: -1 — cells 0..this passable for goal_rule path (-1: free_max)

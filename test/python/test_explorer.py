@@ -145,6 +145,27 @@ def test_a_goal_reached_but_not_cleared_is_not_sent_again():
     assert g.centroid == pytest.approx((-1.85, 1.0)) and not e.blacklist
 
 
+def test_goal_clearance_keeps_goals_off_walls_and_skips_narrow_blobs():
+    # Corridor walls at rows 0 and 19 (y = 0.05 and 1.95 m); the left frontier is column 1.
+    # Rows 9 and 10 are 0.9 m from the nearer wall, every other row less.
+    cells = corridor_map()
+    e = make(cells, (1.5, 1.0), goal_point="closest", goal_clearance_m=0.85)
+    g = e.next_goal()
+    assert (g.x, g.y) == pytest.approx((0.15, 0.95))
+    e = make(cells, (1.5, 1.0), goal_point="closest", goal_clearance_m=0.9)
+    assert e.next_goal() is None and e.done   # no cell is more than 0.9 m from a wall
+    # free_centroid: the centroid (0.15, 1.0) falls in cell (1, 10), free and clear.
+    e = make(cells, (1.5, 1.0), goal_point="free_centroid", goal_clearance_m=0.3)
+    g = e.next_goal()
+    assert (g.x, g.y) == pytest.approx((0.15, 1.0))
+    cells[10, 2] = 100                        # a post right beside it: not clear any more
+    e = make(cells, (1.5, 1.0), goal_point="free_centroid", goal_clearance_m=0.3)
+    g = e.next_goal()
+    assert (g.x, g.y) == pytest.approx((0.15, 0.75))   # row 7: the nearest cell > 0.3 m from it
+    with pytest.raises(ValueError):
+        Explorer(goal_clearance_m=-1.0)
+
+
 def test_small_blobs_are_pruned():
     cells = np.full((12, 12), 100, np.int8)
     cells[1:11, 1:11] = 0

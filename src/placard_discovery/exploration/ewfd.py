@@ -72,6 +72,7 @@ class FrontierDetector:
         self._robot_xy: Optional[Tuple[float, float]] = None
         self._ran_for: Optional[Tuple[int, int]] = None
         self._frontier = np.zeros(0, dtype=np.int64)
+        self.version = 0                          # bumps with every change of the map
 
     # ------------------------------------------------------------------ map input
     def set_map(self, cells: np.ndarray, resolution: float, origin_x: float, origin_y: float,
@@ -89,6 +90,7 @@ class FrontierDetector:
             self.grid = _core.Grid2D(cells, float(resolution), float(origin_x), float(origin_y))
             self.cells = cells.copy()
             self._pending = _core.CellBox(0, 0, cells.shape[1] - 1, cells.shape[0] - 1)
+            self.version += 1
             return
         box = changed if changed is not None else changed_box(self.cells, cells)
         if box is None:
@@ -107,6 +109,7 @@ class FrontierDetector:
         box = _core.patch_grid(self.grid, int(x0), int(y0), patch)
         self.cells[y0:y0 + patch.shape[0], x0:x0 + patch.shape[1]] = patch
         self._pending = box if self._pending is None else self._pending.merged(box)
+        self.version += 1
 
     def set_robot(self, x_m: float, y_m: float) -> None:
         """The robot's position in the map frame [m]."""

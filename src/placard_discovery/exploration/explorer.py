@@ -17,6 +17,11 @@ when no reachable, non-blacklisted blob remains. Goal ranking is ``goal_rule="ne
 (straight-line distance robot to centroid, the paper's rule) or ``"path"`` (path length on
 the grid over cells 0..traversable_max; blobs it cannot reach are dropped).
 
+The blob is chosen by its centroid; the point sent to navigation is by default the
+centroid when its cell is free and at least ``goal_clearance_m`` from obstacles, else the
+blob's nearest such cell (``goal_point="free_centroid"``): a navigation stack refuses goals
+in unknown space or against walls (``goal_point="centroid"`` is the paper's pure rule).
+
 No ROS here: the ``explorer`` node (scripts/explorer) wires this class to /map, move_base
 and its services.
 """
@@ -65,13 +70,16 @@ class ExplorerParams:
     min_blob_cells: int = 10          # blobs smaller than this are pruned [cells]
     blacklist_radius_m: float = 0.5   # a failed goal blocks goals this close to it [m]
     goal_rule: str = "nearest"        # "nearest" (straight line, the paper) or "path"
-    goal_point: str = "centroid"      # drive to the blob's "centroid" (paper), its "closest" cell
-                                      # to the centroid, or "free_centroid": the centroid when
-                                      # its cell is free, else the closest cell
+    goal_point: str = "free_centroid" # drive to the blob's "centroid" (the paper's, may lie in
+                                      # unknown space), its "closest" cell to the centroid, or
+                                      # "free_centroid": the centroid when its cell is free (and
+                                      # clear), else the closest (clear) cell
     detector: str = "ewfd"            # "ewfd" or "wfd" (baseline)
     free_max: int = 0                 # cells 0..free_max are free space for the detector
     traversable_max: Optional[int] = None  # cells 0..this are passable for goal_rule="path" (None: free_max)
     blacklist_uncleared: bool = True  # blacklist a reached goal whose blob is at once the best again
+    goal_clearance_m: float = 0.30    # > 0: goal points ("closest", "free_centroid") keep this far
+                                      # from obstacle cells; blobs with no such cell are skipped [m]
 
     def validate(self) -> None:
         if self.min_blob_cells < 1:
@@ -84,6 +92,8 @@ class ExplorerParams:
             raise ValueError(f"goal_point must be one of {GOAL_POINTS}, not {self.goal_point!r}")
         if not 0 <= self.free_max <= 100:
             raise ValueError("free_max must be in 0..100")
+        if not self.goal_clearance_m >= 0.0:
+            raise ValueError("goal_clearance_m must be >= 0")
 
 
 class Explorer:
@@ -111,6 +121,7 @@ class Explorer:
         self.goals_failed = 0
         self.goals_unclearable = 0         # reached, but their frontier stayed: blacklisted
         self._last_reached: Optional[Tuple[float, float]] = None
+        self._clear = None                 # (map version, clear-cell mask)
         self._robot: Optional[Tuple[float, float]] = None
 
     # ------------------------------------------------------------------ inputs
@@ -136,19 +147,53 @@ class Explorer:
         r2 = self.params.blacklist_radius_m ** 2
         return any((p[0] - b[0]) ** 2 + (p[1] - b[1]) ** 2 <= r2 for b in self.blacklist)
 
-    def _goal_point(self, blob: Blob) -> Tuple[float, float]:
+    def _clear_cells(self) -> Optional[np.ndarray]:
+        """(h, w) bool: free cells at least goal_clearance_m from every obstacle cell (cell
+        centre to cell centre, as the costmap's inscribed radius); None when not asked for."""
+        c = self.params.goal_clearance_m
+        if c <= 0.0:
+            return None
+        if self._clear is None or self._clear[0] != self.detector.version:
+            costs = _core.inflate(self.detector.grid, _core.InflationParams(
+                inscribed_radius=c, inflation_radius=c)).to_array()
+            self._clear = (self.detector.version, (costs >= 0) & (costs <= self.params.free_max))
+        return self._clear[1]
+
+    def _goal_point(self, blob: Blob) -> Optional[Tuple[float, float]]:
+        """Where to send the robot for a blob; None when the blob has no cell with the
+        clearance asked for."""
         mode = self.params.goal_point
+        if mode == "centroid":
+            return blob.centroid
+        grid, cells = self.detector.grid, self.detector.cells
+        clear = self._clear_cells()
         if mode == "free_centroid":
-            cell = self.detector.grid.world_to_cell(*blob.centroid)
-            v = None if cell is None else int(self.detector.cells[cell[1], cell[0]])
-            mode = "centroid" if v is not None and 0 <= v <= self.params.free_max else "closest"
-        return blob.centroid if mode == "centroid" else blob.closest
+            cell = grid.world_to_cell(*blob.centroid)
+            if cell is not None and 0 <= int(cells[cell[1], cell[0]]) <= self.params.free_max and (
+                    clear is None or clear[cell[1], cell[0]]):
+                return blob.centroid
+        if clear is None:
+            return blob.closest
+        ok = clear.ravel()[blob.cells]
+        if not ok.any():
+            return None
+        w, res = grid.width, grid.resolution
+        c = blob.cells[ok]
+        xs = grid.origin_x + (c % w + 0.5) * res
+        ys = grid.origin_y + (c // w + 0.5) * res
+        i = int(np.argmin((xs - blob.centroid[0]) ** 2 + (ys - blob.centroid[1]) ** 2))
+        return float(xs[i]), float(ys[i])
 
     def refresh(self) -> List[Blob]:
         """Re-detect frontiers (incrementally with EWFD) and rebuild the blob list without
         pruned and blacklisted blobs."""
         blobs = self.detector.blobs(self.params.min_blob_cells)
-        self.blobs = [b for b in blobs if not self._blacklisted(self._goal_point(b))]
+        kept = []
+        for b in blobs:
+            p = self._goal_point(b)
+            if p is not None and not self._blacklisted(p):
+                kept.append(b)
+        self.blobs = kept
         return self.blobs
 
     def _ranked(self) -> List[Tuple[float, Blob]]:

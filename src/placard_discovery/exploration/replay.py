@@ -187,8 +187,9 @@ def record_exploration(ground_truth: np.ndarray, resolution: float, origin,
     rec = RecordedExploration(shape=(h, w), resolution=resolution, origin=origin)
     # The recorder looks around on arrival and reports a frontier that survives that as a
     # failure itself, so the explorer's own rule for uncleared goals is not needed here.
+    # Its robot is a point: goals on any free frontier cell (no clearance).
     explorer = Explorer(min_blob_cells=min_blob_cells, goal_point="closest", goal_rule=goal_rule,
-                        blacklist_uncleared=False)
+                        blacklist_uncleared=False, goal_clearance_m=0.0)
     explorer.set_map(known, resolution, *origin)
     bar = None
     if progress:
