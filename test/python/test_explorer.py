@@ -248,3 +248,19 @@ def test_explores_a_building_until_done():
     seen_free = ((known == 0) & (gt == 0)).sum() / (gt == 0).sum()
     assert seen_free > 0.98
     assert not ((known == 0) & (gt != 0)).any()   # the sensor never sees through walls
+
+
+def test_goal_clearance_is_updated_incrementally_and_exactly():
+    from placard_discovery import _core
+    rng = np.random.default_rng(0)
+    cells = np.full((60, 80), -1, np.int8)
+    e = Explorer(goal_point="closest", goal_clearance_m=0.3)
+    e.set_map(cells, RES, 0.0, 0.0)
+    params = _core.InflationParams(inscribed_radius=0.3, inflation_radius=0.3)
+    for _ in range(100):
+        x0, y0 = int(rng.integers(0, 70)), int(rng.integers(0, 50))
+        patch = np.where(rng.random((8, 8)) < 0.8, 0, 100).astype(np.int8)
+        e.apply_patch(x0, y0, patch)
+        cells[y0:y0 + 8, x0:x0 + 8] = patch
+        full = _core.inflate(_core.Grid2D(cells, RES), params).to_array()
+        assert np.array_equal(e._clear_cells(), full == 0)

@@ -73,6 +73,8 @@ class FrontierDetector:
         self._ran_for: Optional[Tuple[int, int]] = None
         self._frontier = np.zeros(0, dtype=np.int64)
         self.version = 0                          # bumps with every change of the map
+        self.geometry_version = 0                 # bumps with every new geometry
+        self._unseen: Optional[_core.CellBox] = None   # changed since take_changes()
 
     # ------------------------------------------------------------------ map input
     def set_map(self, cells: np.ndarray, resolution: float, origin_x: float, origin_y: float,
@@ -91,6 +93,8 @@ class FrontierDetector:
             self.cells = cells.copy()
             self._pending = _core.CellBox(0, 0, cells.shape[1] - 1, cells.shape[0] - 1)
             self.version += 1
+            self.geometry_version += 1
+            self._unseen = None
             return
         box = changed if changed is not None else changed_box(self.cells, cells)
         if box is None:
@@ -109,7 +113,14 @@ class FrontierDetector:
         box = _core.patch_grid(self.grid, int(x0), int(y0), patch)
         self.cells[y0:y0 + patch.shape[0], x0:x0 + patch.shape[1]] = patch
         self._pending = box if self._pending is None else self._pending.merged(box)
+        self._unseen = box if self._unseen is None else self._unseen.merged(box)
         self.version += 1
+
+    def take_changes(self) -> Optional[_core.CellBox]:
+        """The box of cells changed (same geometry) since the last call, for a consumer
+        that keeps its own derived grid up to date (None: nothing changed)."""
+        box, self._unseen = self._unseen, None
+        return box
 
     def set_robot(self, x_m: float, y_m: float) -> None:
         """The robot's position in the map frame [m]."""

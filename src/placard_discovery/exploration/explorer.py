@@ -121,7 +121,9 @@ class Explorer:
         self.goals_failed = 0
         self.goals_unclearable = 0         # reached, but their frontier stayed: blacklisted
         self._last_reached: Optional[Tuple[float, float]] = None
-        self._clear = None                 # (map version, clear-cell mask)
+        self._clear = None                 # clear-cell mask of the current map
+        self._clear_costmap = None         # the map inflated by goal_clearance_m
+        self._clear_geometry = -1
         self._robot: Optional[Tuple[float, float]] = None
 
     # ------------------------------------------------------------------ inputs
@@ -148,16 +150,28 @@ class Explorer:
         return any((p[0] - b[0]) ** 2 + (p[1] - b[1]) ** 2 <= r2 for b in self.blacklist)
 
     def _clear_cells(self) -> Optional[np.ndarray]:
-        """(h, w) bool: free cells at least goal_clearance_m from every obstacle cell (cell
-        centre to cell centre, as the costmap's inscribed radius); None when not asked for."""
+        """(h, w) bool: free cells more than goal_clearance_m from every obstacle cell (cell
+        centre to cell centre, the costmap's inscribed rule); None when not asked for. The
+        inflated grid behind it is updated incrementally with the map's changed boxes."""
         c = self.params.goal_clearance_m
         if c <= 0.0:
             return None
-        if self._clear is None or self._clear[0] != self.detector.version:
-            costs = _core.inflate(self.detector.grid, _core.InflationParams(
-                inscribed_radius=c, inflation_radius=c)).to_array()
-            self._clear = (self.detector.version, (costs >= 0) & (costs <= self.params.free_max))
-        return self._clear[1]
+        d = self.detector
+        params = _core.InflationParams(inscribed_radius=c, inflation_radius=c)
+        if self._clear_costmap is None or self._clear_geometry != d.geometry_version:
+            d.take_changes()
+            self._clear_costmap = _core.inflate(d.grid, params)
+            self._clear_geometry = d.geometry_version
+            self._clear = None
+        else:
+            box = d.take_changes()
+            if box is not None:
+                _core.inflate_region(d.grid, box, self._clear_costmap, params)
+                self._clear = None
+        if self._clear is None:
+            costs = self._clear_costmap.to_array()
+            self._clear = (costs >= 0) & (costs <= self.params.free_max)
+        return self._clear
 
     def _goal_point(self, blob: Blob) -> Optional[Tuple[float, float]]:
         """Where to send the robot for a blob; None when the blob has no cell with the
