@@ -1,0 +1,180 @@
+"""Active scan on the test worlds: FCN mask, corners (both methods), C++ planar pose
+against cv2.solvePnP(SOLVEPNP_IPPE) on the same corners, OCR (issue 8)."""
+
+from __future__ import annotations
+
+import math
+import time
+
+import numpy as np
+
+DESCRIPTION = "active scan on gdc_3ne + gdc_4 views: mask IoU, corner, pose and OCR errors, pose solver vs IPPE (issue 8)"
+
+
+def add_arguments(parser) -> None:
+    parser.add_argument("--worlds", default="gdc_3ne,gdc_4", help="test worlds (default: %(default)s)")
+    parser.add_argument("--views", type=int, default=320, help="views in all (default: 320)")
+    parser.add_argument("--min-distance", type=float, default=0.6, help="[m] (default: 0.6)")
+    parser.add_argument("--max-distance", type=float, default=2.5, help="[m] (default: 2.5)")
+    parser.add_argument("--max-angle", type=float, default=50.0, help="off the normal [deg] (default: 50)")
+    parser.add_argument("--timing-reps", type=int, default=50, help="solver calls timed per view")
+    parser.add_argument("--weights", default=None, help="segmenter weights (default: models/segmenter.pt)")
+    parser.add_argument("--threads", type=int, default=2, help="torch threads")
+
+
+def active_views(sim, world, rng, n, dmin, dmax, amax_deg, max_tries=60):
+    """n (frame, placard, gt corners) from free poses at dmin..dmax [m] and up to amax_deg
+    off the placard's normal, aimed at it, fully in view and unoccluded."""
+    out, tries = [], 0
+    f_px = sim.camera.K()[1, 1]
+    while len(out) < n and tries < max_tries * n:
+        tries += 1
+        p = world.placards[int(rng.integers(len(world.placards)))]
+        d = rng.uniform(dmin, dmax)
+        a = math.radians(rng.uniform(-amax_deg, amax_deg))
+        right = np.cross([0.0, 0.0, 1.0], p.normal)[:2]
+        direction = p.normal[:2] * math.cos(a) + right * math.sin(a)
+        dz = p.centre[2] - sim.camera.z_m
+        if d * d - dz * dz < 0.09:
+            continue
+        x, y = p.centre[:2] + direction * math.sqrt(d * d - dz * dz)
+        if sim.in_collision(x, y):
+            continue
+        yaw = math.atan2(p.centre[1] - y, p.centre[0] - x) + rng.uniform(-0.2, 0.2)
+        f = sim.render(pose=(x, y, yaw), mask=True)
+        vis = [v for v in sim.visible_signs(f) if v["id"] == p.id]
+        full_px = p.width * p.height * (f_px / d) ** 2 * math.cos(a)
+        if not vis or vis[0]["pixels"] < 0.9 * full_px:
+            continue
+        c = np.array(vis[0]["corners_px"])
+        if c[:, 0].min() < 2 or c[:, 1].min() < 2 or c[:, 0].max() > f.width - 3 or c[:, 1].max() > f.height - 3:
+            continue
+        out.append((f, p, c, d, math.degrees(a)))
+    return out
+
+
+def rot_err_deg(A, B):
+    s = min(1.0, np.linalg.norm(A - B) / (2.0 * math.sqrt(2.0)))
+    return math.degrees(2.0 * math.asin(s))
+
+
+def _match(cands, gt):
+    if not cands:
+        return None
+    errs = [float(np.mean(np.linalg.norm(c - gt, axis=1))) for c in cands]
+    i = int(np.argmin(errs))
+    return cands[i], errs[i]
+
+
+def run(args) -> dict:
+    import cv2
+    from tqdm import tqdm
+    from placard_discovery import _core
+    from placard_discovery.perception.corners import DEFAULT_METHOD, METHODS, extract_corners
+    from placard_discovery.perception.ocr import PlacardReader
+    from placard_discovery.perception.scanner import Scanner, ScannerParams
+    from placard_discovery.perception.segmenter import Segmenter
+    from placard_discovery.sim import Simulator
+    from placard_discovery.world import load_world
+
+    rng = np.random.default_rng(args.seed)
+    seg = Segmenter(args.weights, threads=args.threads)
+    reader = PlacardReader()
+    scanner = Scanner(segmenter=seg, reader=reader, params=ScannerParams())
+    worlds = [w.strip() for w in args.worlds.split(",") if w.strip()]
+    per_world = int(math.ceil(args.views / len(worlds)))
+    model = _core.placard_model_corners()
+    obj = np.c_[model, np.zeros(4)]
+    opts = scanner.pose_options
+    rec = {k: [] for k in ("iou", "corner", "corner_paper", "pos", "rot", "pos_ippe", "rot_ippe",
+                           "ocr", "us", "us_ippe", "valid", "scan_found", "scan_ocr")}
+    misses = []
+    n_views = 0
+    for wname in worlds:
+        world = load_world(wname)
+        with Simulator(world, seed=args.seed + 1) as sim:
+            views = active_views(sim, world, rng, per_world, args.min_distance, args.max_distance, args.max_angle)
+            for f, p, gt, d, a in tqdm(views, desc=f"scan {wname}", unit="view"):
+                n_views += 1
+                placard_ids = [k for k, v in f.labels.items() if v.get("class") == "placard"]
+                gt_mask = np.isin(f.mask, placard_ids)
+                mask = seg(f.rgb)
+                inter = np.logical_and(mask > 0, gt_mask).sum()
+                union = np.logical_or(mask > 0, gt_mask).sum()
+                rec["iou"].append(inter / union if union else 1.0)
+                res = {}
+                for m in METHODS:
+                    res[m] = _match(extract_corners(mask, m, rgb=f.rgb), gt)
+                    key = "corner" if m == DEFAULT_METHOD else "corner_paper"
+                    if m != DEFAULT_METHOD or True:
+                        rec["corner" if m == DEFAULT_METHOD else "corner_paper"].append(
+                            res[m][1] if res[m] else float("inf"))
+                T_map_sign = p.T_map_sign()
+                T_cam_map = np.linalg.inv(f.T_map_camera)
+                T_cam_sign = T_cam_map @ T_map_sign
+                best = res[DEFAULT_METHOD]
+                if best is None:
+                    for k in ("pos", "rot", "pos_ippe", "rot_ippe"):
+                        rec[k].append(float("inf"))
+                    rec["ocr"].append(False)
+                    rec["valid"].append(False)
+                    misses.append((wname, p.text, "no corners", round(d, 2), round(a)))
+                else:
+                    c = np.ascontiguousarray(best[0], float)
+                    K = np.ascontiguousarray(f.K, float)
+                    pose = _core.solve_planar_pose(c, K, opts)
+                    rec["valid"].append(bool(pose.valid))
+                    rec["pos"].append(float(np.linalg.norm(pose.t_camera_placard - T_cam_sign[:3, 3])))
+                    rec["rot"].append(rot_err_deg(pose.R_camera_placard, T_cam_sign[:3, :3]))
+                    ok, rv, tv = cv2.solvePnP(obj, c, K, None, flags=cv2.SOLVEPNP_IPPE)
+                    rec["pos_ippe"].append(float(np.linalg.norm(tv.ravel() - T_cam_sign[:3, 3])))
+                    rec["rot_ippe"].append(rot_err_deg(cv2.Rodrigues(rv)[0], T_cam_sign[:3, :3]))
+                    # same corners, same process, interleaved: per-call medians
+                    t_ours, t_ippe = [], []
+                    for _ in range(args.timing_reps):
+                        t0 = time.perf_counter_ns()
+                        _core.solve_planar_pose(c, K, opts)
+                        t1 = time.perf_counter_ns()
+                        cv2.solvePnP(obj, c, K, None, flags=cv2.SOLVEPNP_IPPE)
+                        t2 = time.perf_counter_ns()
+                        t_ours.append(t1 - t0)
+                        t_ippe.append(t2 - t1)
+                    rec["us"].append(np.median(t_ours) / 1000.0)
+                    rec["us_ippe"].append(np.median(t_ippe) / 1000.0)
+                    reading, _ = reader.read(f.rgb, c)
+                    rec["ocr"].append(reading.text == p.text)
+                    if reading.text != p.text:
+                        misses.append((wname, p.text, reading.text, round(d, 2), round(a)))
+                # the whole Scanner on the frame (segmenter, corners, pose, depth check, OCR)
+                obs = scanner.scan(f.rgb, f.depth, f.K, f.T_map_camera, mask=mask)
+                near = [o for o in obs if np.linalg.norm(o.position - p.centre) < 0.15]
+                rec["scan_found"].append(bool(near))
+                rec["scan_ocr"].append(bool(near) and near[0].text == p.text)
+
+    def med(k):
+        v = np.asarray(rec[k], float)
+        return round(float(np.median(v)), 4) if v.size else None
+
+    us, us_ippe = med("us"), med("us_ippe")
+    out = {
+        "views": n_views,
+        "mask_iou_median": med("iou"),
+        "corner_err_px_median": med("corner"),
+        "corner_err_px_median_paper_method": med("corner_paper"),
+        "pos_err_m_median": med("pos"),
+        "rot_err_deg_median": med("rot"),
+        "ocr_exact": round(float(np.mean(rec["ocr"])), 4) if rec["ocr"] else None,
+        "pose_us_median": us,
+        "cv2_ippe_us_median": us_ippe,
+        "pose_speedup": round(us_ippe / us, 2) if us and us_ippe else None,
+        "pos_err_m_median_cv2_ippe": med("pos_ippe"),
+        "rot_err_deg_median_cv2_ippe": med("rot_ippe"),
+        "pose_valid_share": round(float(np.mean(rec["valid"])), 4) if rec["valid"] else None,
+        "corner_method_default": DEFAULT_METHOD,
+        "corner_failures": int(np.sum(~np.isfinite(np.asarray(rec["corner"], float)))),
+        "corner_failures_paper_method": int(np.sum(~np.isfinite(np.asarray(rec["corner_paper"], float)))),
+        "scanner_found_share": round(float(np.mean(rec["scan_found"])), 4) if rec["scan_found"] else None,
+        "scanner_ocr_exact": round(float(np.mean(rec["scan_ocr"])), 4) if rec["scan_ocr"] else None,
+        "ocr_misses": misses[:40],
+    }
+    return out

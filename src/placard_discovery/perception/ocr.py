@@ -1,0 +1,129 @@
+"""Rectification and text reading of a placard (paper, Sec. "Text Extraction").
+
+The homography of the four image corners to a fixed-size fronto-parallel crop
+(``cv2.warpPerspective``, 3 px per mm of the 151 x 51 mm placard) removes the
+perspective; the crop is binarized (Gaussian blur, Otsu, dark text on white) and read by
+Tesseract (pytesseract) as a single text line (``--psm 7``) with a character whitelist.
+The text is normalized (upper case, no blanks, look-alike letters mapped to digits where
+the pattern wants digits) and checked against a configurable pattern (default: room
+numbers such as ``3.414B`` or ``3.404``); the confidence is Tesseract's mean word
+confidence, halved when the text does not match the pattern.
+"""
+
+from __future__ import annotations
+
+import re
+from dataclasses import dataclass
+from typing import Optional, Tuple
+
+import cv2
+import numpy as np
+
+DEFAULT_PATTERN = r"^\d\.\d{3}[A-Z]?$"
+DEFAULT_WHITELIST = "0123456789.ABCDEFGHIJKLMNOPQRSTUVWXYZ-"
+
+
+@dataclass
+class OcrParams:
+    """Parameters of the reader."""
+    px_per_mm: float = 3.0             # rectified crop resolution [px/mm]
+    width_m: float = 0.151             # placard size [m]
+    height_m: float = 0.051
+    border_frac: Tuple[float, float] = (0.03, 0.08)  # share of width / height cut off (the frame)
+    blur_px: float = 1.5               # Gaussian sigma before Otsu [px of the crop]
+    pad_px: int = 20                   # white padding around the binarized crop [px]
+    whitelist: str = DEFAULT_WHITELIST
+    pattern: str = DEFAULT_PATTERN     # regular expression a valid text matches
+    psm: int = 7                       # Tesseract page segmentation mode: one text line
+    mismatch_factor: float = 0.5       # confidence factor for a text off the pattern
+
+    @property
+    def crop_size(self) -> Tuple[int, int]:
+        """(width, height) of the rectified crop [px]."""
+        return (int(round(self.width_m * 1000 * self.px_per_mm)),
+                int(round(self.height_m * 1000 * self.px_per_mm)))
+
+
+@dataclass
+class Reading:
+    """Text read from one placard view."""
+    text: str                # normalized text ("" when nothing was read)
+    raw: str                 # Tesseract's output
+    confidence: float        # [0, 1]
+    matches_pattern: bool
+
+
+def rectify(rgb: np.ndarray, corners_px: np.ndarray, params: OcrParams = OcrParams()) -> np.ndarray:
+    """Fronto-parallel crop (crop_size) of the placard with image corners (4, 2) [px]
+    (top-left, top-right, bottom-right, bottom-left)."""
+    w, h = params.crop_size
+    dst = np.float32([[0, 0], [w - 1, 0], [w - 1, h - 1], [0, h - 1]])
+    H = cv2.getPerspectiveTransform(np.float32(corners_px).reshape(4, 2), dst)
+    return cv2.warpPerspective(rgb, H, (w, h), flags=cv2.INTER_CUBIC, borderMode=cv2.BORDER_REPLICATE)
+
+
+def binarize(crop: np.ndarray, params: OcrParams = OcrParams()) -> np.ndarray:
+    """Dark text on white, border cut off, padded: Tesseract's preferred input."""
+    g = cv2.cvtColor(crop, cv2.COLOR_RGB2GRAY) if crop.ndim == 3 else crop
+    h, w = g.shape
+    mx, my = int(params.border_frac[0] * w), int(params.border_frac[1] * h)
+    g = g[my:h - my, mx:w - mx]
+    if params.blur_px > 0:
+        g = cv2.GaussianBlur(g, (0, 0), params.blur_px)
+    _, b = cv2.threshold(g, 0, 255, cv2.THRESH_BINARY + cv2.THRESH_OTSU)
+    if (b == 0).mean() > 0.5:  # the text is the minority class: make it black
+        b = 255 - b
+    p = params.pad_px
+    return cv2.copyMakeBorder(b, p, p, p, p, cv2.BORDER_CONSTANT, value=255)
+
+
+# letters Tesseract gives for digits in digit positions of a room number
+_TO_DIGIT = str.maketrans({"O": "0", "D": "0", "Q": "0", "I": "1", "L": "1", "Z": "2", "S": "5",
+                           "G": "6", "T": "7"})
+
+
+def normalize(raw: str, pattern: str = DEFAULT_PATTERN) -> str:
+    """Upper case, blanks and stray punctuation dropped; when the default room-number
+    pattern is used, look-alike letters in the digit part are mapped to digits
+    (``3.4I4B`` -> ``3.414B``) and a comma read for the period is fixed."""
+    t = re.sub(r"\s+", "", raw.upper()).replace(",", ".").strip(".-_")
+    if pattern == DEFAULT_PATTERN and len(t) >= 5:
+        head, tail = t[:5], t[5:]
+        if head[1] == ".":
+            head = head[0].translate(_TO_DIGIT) + "." + head[2:].translate(_TO_DIGIT)
+        t = head + tail
+    return t
+
+
+class PlacardReader:
+    """Tesseract reader of rectified placards (see module doc)."""
+
+    def __init__(self, params: Optional[OcrParams] = None):
+        import pytesseract  # imported here: only the scanner needs it
+        self._tess = pytesseract
+        self.params = params or OcrParams()
+        self._pattern = re.compile(self.params.pattern)
+        self._config = f"--psm {self.params.psm} -c tessedit_char_whitelist={self.params.whitelist}"
+
+    def read_crop(self, crop: np.ndarray) -> Reading:
+        """Read a rectified crop."""
+        img = binarize(crop, self.params)
+        data = self._tess.image_to_data(img, config=self._config, output_type=self._tess.Output.DICT)
+        words, confs = [], []
+        for word, conf in zip(data["text"], data["conf"]):
+            word = word.strip()
+            if word:
+                words.append(word)
+                confs.append(max(0.0, float(conf)))
+        raw = "".join(words)
+        text = normalize(raw, self.params.pattern)
+        ok = bool(self._pattern.match(text))
+        conf = (sum(confs) / len(confs) / 100.0) if confs else 0.0
+        if not ok:
+            conf *= self.params.mismatch_factor
+        return Reading(text=text, raw=raw, confidence=float(min(max(conf, 0.0), 1.0)), matches_pattern=ok)
+
+    def read(self, rgb: np.ndarray, corners_px: np.ndarray) -> Tuple[Reading, np.ndarray]:
+        """Rectify the placard with image corners (4, 2) [px] and read it: (reading, crop)."""
+        crop = rectify(rgb, corners_px, self.params)
+        return self.read_crop(crop), crop

@@ -1,0 +1,147 @@
+"""Active scan of one RGB-D frame (paper, Sec. "Localization" and "Text Extraction").
+
+FCN mask -> corners per mask region -> planar pose (C++ DLT homography, Zhang
+decomposition, Gauss-Newton) -> pose in ``map`` -> rectified crop -> Tesseract. A pose
+is kept only when the solver calls it valid and the depth image agrees with it (the
+median depth inside the placard's quadrilateral within ``max_depth_disagreement_m`` of
+the solver's placard depth), which rejects false segments of the right shape but the
+wrong size.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import List, Optional, Sequence, Tuple
+
+import cv2
+import numpy as np
+
+from placard_discovery.perception.corners import DEFAULT_METHOD, CornerParams, extract_corners
+from placard_discovery.perception.ocr import OcrParams, PlacardReader, Reading
+
+
+@dataclass
+class ScannerParams:
+    """Parameters of the scanner."""
+    corner_method: str = DEFAULT_METHOD     # "refined" or "paper"
+    width_m: float = 0.151                  # placard size [m]
+    height_m: float = 0.051
+    refine_pose: bool = True                # Gauss-Newton refinement of the pose
+    max_reprojection_error_px: float = 3.0  # a worse corner fit is not a placard [px]
+    max_depth_disagreement_m: float = 0.25  # |median depth - pose depth| allowed [m]
+    box_margin_px: float = 8.0              # a detection box is grown by this [px]
+    read_text: bool = True
+
+
+@dataclass
+class ScanObservation:
+    """One placard seen in one frame."""
+    text: str
+    confidence: float                 # text confidence [0, 1]
+    T_map_placard: np.ndarray         # (4, 4): x along the width, y up, z out of the wall
+    corners_px: np.ndarray            # (4, 2) image corners, TL, TR, BR, BL
+    reprojection_error_px: float
+    T_camera_placard: np.ndarray      # (4, 4) in the optical frame
+    depth_m: float = float("nan")     # median depth inside the quadrilateral [m]
+    raw_text: str = ""
+    matches_pattern: bool = False
+    crop: Optional[np.ndarray] = field(default=None, repr=False)
+
+    @property
+    def position(self) -> np.ndarray:
+        """Placard centre in map [m]."""
+        return self.T_map_placard[:3, 3].copy()
+
+    @property
+    def normal(self) -> np.ndarray:
+        """Unit normal out of the wall, in map."""
+        return self.T_map_placard[:3, 2].copy()
+
+    def to_observation(self, stamp: float = 0.0):
+        """The semantic map's :class:`Observation` of this reading."""
+        from placard_discovery.discovery.semantic_map import Observation
+        return Observation(text=self.text, confidence=self.confidence, position=self.position,
+                           normal=self.normal, stamp=stamp,
+                           reprojection_error_px=self.reprojection_error_px)
+
+
+class Scanner:
+    """(rgb, depth, K, T_map_camera, optional box) -> placard observations."""
+
+    def __init__(self, segmenter=None, reader: Optional[PlacardReader] = None,
+                 params: Optional[ScannerParams] = None, corner_params: Optional[CornerParams] = None,
+                 ocr_params: Optional[OcrParams] = None):
+        from placard_discovery import _core
+        self._core = _core
+        self.params = params or ScannerParams()
+        if segmenter is None:
+            from placard_discovery.perception.segmenter import Segmenter
+            segmenter = Segmenter()
+        self.segmenter = segmenter
+        self.reader = reader
+        if self.reader is None and self.params.read_text:
+            self.reader = PlacardReader(ocr_params)
+        self.corner_params = corner_params or CornerParams()
+        self.pose_options = _core.PlanarPoseOptions()
+        self.pose_options.width_m = self.params.width_m
+        self.pose_options.height_m = self.params.height_m
+        self.pose_options.refine = self.params.refine_pose
+        self.pose_options.max_reprojection_error_px = self.params.max_reprojection_error_px
+        self.rejected: List[Tuple[np.ndarray, str]] = []  # (corners, reason) of the last scan
+        self.last_mask: Optional[np.ndarray] = None
+
+    def solve_pose(self, corners_px: np.ndarray, K: np.ndarray):
+        """The C++ planar pose of one set of corners."""
+        return self._core.solve_planar_pose(np.asarray(corners_px, float), np.asarray(K, float),
+                                            self.pose_options)
+
+    def scan(self, rgb: np.ndarray, depth: Optional[np.ndarray], K: np.ndarray, T_map_camera: np.ndarray,
+             box: Optional[Sequence[float]] = None, mask: Optional[np.ndarray] = None) -> List[ScanObservation]:
+        """Observations of the placards in a frame (all of them, or those whose mask region
+        lies in ``box`` = (x_min, y_min, x_max, y_max) [px]). ``mask`` skips the FCN."""
+        rgb = np.asarray(rgb)
+        if rgb.ndim != 3 or rgb.shape[2] != 3 or rgb.dtype != np.uint8:
+            raise ValueError("rgb must be an (H, W, 3) uint8 image")
+        K = np.asarray(K, float).reshape(3, 3)
+        T_map_camera = np.asarray(T_map_camera, float).reshape(4, 4)
+        if mask is None:
+            mask = self.segmenter(rgb)
+        self.last_mask = mask
+        if box is not None and not any(box):
+            box = None
+        if box is not None:
+            m = self.params.box_margin_px
+            box = (box[0] - m, box[1] - m, box[2] + m, box[3] + m)
+        self.rejected = []
+        out = []
+        for corners in extract_corners(mask, self.params.corner_method, rgb=rgb,
+                                       params=self.corner_params, box=box):
+            pose = self.solve_pose(corners, K)
+            if not pose.valid:
+                self.rejected.append((corners, pose.reason))
+                continue
+            T_cp = np.eye(4)
+            T_cp[:3, :3] = pose.R_camera_placard
+            T_cp[:3, 3] = pose.t_camera_placard
+            d = self._depth_in_quad(depth, corners)
+            if np.isfinite(d) and abs(d - T_cp[2, 3]) > self.params.max_depth_disagreement_m:
+                self.rejected.append((corners, f"depth {d:.2f} m, pose {T_cp[2, 3]:.2f} m"))
+                continue
+            reading, crop = (self.reader.read(rgb, corners) if self.reader is not None
+                             else (Reading("", "", 0.0, False), None))
+            out.append(ScanObservation(
+                text=reading.text, confidence=reading.confidence, T_map_placard=T_map_camera @ T_cp,
+                corners_px=corners, reprojection_error_px=float(pose.reprojection_error_px),
+                T_camera_placard=T_cp, depth_m=d, raw_text=reading.raw,
+                matches_pattern=reading.matches_pattern, crop=crop))
+        return out
+
+    @staticmethod
+    def _depth_in_quad(depth: Optional[np.ndarray], corners: np.ndarray) -> float:
+        if depth is None:
+            return float("nan")
+        m = np.zeros(depth.shape[:2], np.uint8)
+        cv2.fillConvexPoly(m, np.round(corners).astype(np.int32), 1)
+        v = depth[m > 0]
+        v = v[np.isfinite(v)]
+        return float(np.median(v)) if v.size else float("nan")

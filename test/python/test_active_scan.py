@@ -1,0 +1,164 @@
+"""Active scan pieces: corners (paper and refined), OCR, the planar pose binding, and the
+Scanner on simulator views (with the ground-truth mask, so no trained weights are needed)."""
+
+import math
+
+import cv2
+import numpy as np
+import pytest
+
+from placard_discovery import _core
+from placard_discovery.perception.corners import extract_corners, order_corners
+from placard_discovery.perception.ocr import DEFAULT_PATTERN, normalize
+
+K = np.array([[579.4, 0, 319.5], [0, 579.4, 239.5], [0, 0, 1.0]])
+
+
+def _Ry(a):
+    c, s = math.cos(a), math.sin(a)
+    return np.array([[c, 0, s], [0, 1, 0], [-s, 0, c]])
+
+
+def _project(R, t):
+    obj = np.c_[_core.placard_model_corners(), np.zeros(4)]
+    p = (K @ (R @ obj.T + t[:, None])).T
+    return p[:, :2] / p[:, 2:]
+
+
+def _draw(corners, S=8):
+    """Anti-aliased placard (dark) on a light wall, and its binary mask."""
+    big = np.zeros((480 * S, 640 * S), np.uint8)
+    cv2.fillPoly(big, [np.round((corners + 0.5) * S - 0.5).astype(np.int32)], 255)
+    frac = cv2.resize(big, (640, 480), interpolation=cv2.INTER_AREA).astype(float) / 255
+    rgb = (200.0 * (1 - frac[..., None]) + 40.0 * frac[..., None]).astype(np.uint8).repeat(3, axis=2)
+    return rgb, (frac > 0.5).astype(np.uint8)
+
+
+def _views(n, seed=0):
+    rng = np.random.default_rng(seed)
+    for _ in range(n):
+        d, yaw = rng.uniform(0.6, 2.5), math.radians(rng.uniform(-50, 50))
+        R = np.diag([1.0, -1.0, -1.0]) @ _Ry(yaw)
+        t = np.array([rng.uniform(-0.2, 0.2), rng.uniform(-0.1, 0.1), d])
+        yield R, t, _project(R, t)
+
+
+def test_order_corners():
+    pts = np.array([[10, 20], [0, 0], [10, 0], [0, 20]], float)
+    np.testing.assert_array_equal(order_corners(pts), [[0, 0], [10, 0], [10, 20], [0, 20]])
+
+
+@pytest.mark.parametrize("method,bound_px", [("paper", 2.0), ("refined", 0.6)])
+def test_corners_on_drawn_placards(method, bound_px):
+    errs = []
+    for R, t, c in _views(40):
+        rgb, mask = _draw(c)
+        out = extract_corners(mask, method, rgb=rgb)
+        assert len(out) == 1, method
+        errs.append(np.linalg.norm(out[0] - c, axis=1).mean())
+    assert np.median(errs) < bound_px, (method, np.median(errs))
+
+
+def test_two_placards_two_regions_and_box_filter():
+    _, _, c1 = next(_views(1, seed=3))
+    c2 = c1 + [150.0, 120.0]
+    rgb1, m1 = _draw(c1)
+    _, m2 = _draw(c2)
+    mask = np.maximum(m1, m2)
+    assert len(extract_corners(mask, "refined")) == 2
+    x0, y0 = c2.min(axis=0)
+    x1, y1 = c2.max(axis=0)
+    only = extract_corners(mask, "refined", box=(x0, y0, x1, y1))
+    assert len(only) == 1 and np.abs(only[0] - c2).max() < 2.0
+    assert extract_corners(np.zeros((480, 640), np.uint8), "paper") == []
+    with pytest.raises(ValueError):
+        extract_corners(mask, "nonsense")
+
+
+def test_pose_from_drawn_corners_matches_ippe_accuracy():
+    obj = np.c_[_core.placard_model_corners(), np.zeros(4)]
+    ours, ippe = [], []
+    for R, t, c in _views(40, seed=5):
+        rgb, mask = _draw(c)
+        corners = extract_corners(mask, "refined", rgb=rgb)[0]
+        pose = _core.solve_planar_pose(corners, K)
+        assert pose.valid, pose.reason
+        ours.append(np.linalg.norm(pose.t_camera_placard - t))
+        _, _, tv = cv2.solvePnP(obj, corners, K, None, flags=cv2.SOLVEPNP_IPPE)
+        ippe.append(np.linalg.norm(tv.ravel() - t))
+    assert np.median(ours) < 0.02
+    assert np.median(ours) <= np.median(ippe) * 1.05
+
+
+def test_pose_binding_invalid_not_nan():
+    pose = _core.solve_planar_pose(np.array([[0, 0], [1, 0], [2, 0], [3, 0]], float), K)
+    assert not pose.valid and pose.reason in ("degenerate", "bad_input")
+    assert np.all(np.isfinite(pose.t_camera_placard)) and np.all(np.isfinite(pose.R_camera_placard))
+    with pytest.raises(ValueError):
+        _core.solve_planar_pose(np.zeros((4, 3)), K)
+
+
+def test_normalize_and_pattern():
+    import re
+    assert normalize(" 3.4I4B\n") == "3.414B"
+    assert normalize("3,4O4") == "3.404"
+    assert re.match(DEFAULT_PATTERN, "3.414B") and re.match(DEFAULT_PATTERN, "3.404")
+    assert not re.match(DEFAULT_PATTERN, "EXIT")
+
+
+def _warp_texture(text, corners):
+    from placard_discovery.sim.textures import placard_texture
+    from placard_discovery.world.model import PlacardStyle
+    tex = placard_texture(text, PlacardStyle())
+    h, w = tex.shape[:2]
+    M = cv2.getPerspectiveTransform(np.float32([[0, 0], [w, 0], [w, h], [0, h]]), np.float32(corners))
+    img = np.full((480, 640, 3), 190, np.uint8)
+    warped = cv2.warpPerspective(tex, M, (640, 480), flags=cv2.INTER_AREA)
+    inside = cv2.warpPerspective(np.full((h, w), 255, np.uint8), M, (640, 480)) > 127
+    img[inside] = warped[inside]
+    return img
+
+
+def test_ocr_reads_warped_placards():
+    pytest.importorskip("pytesseract")
+    from placard_discovery.perception.ocr import PlacardReader
+    reader = PlacardReader()
+    texts = ["3.414B", "2.104", "4.202A"]
+    for text, (R, t, c) in zip(texts, _views(3, seed=11)):
+        c = _project(R, np.array([0.0, 0.0, 1.0]))  # 1 m away, readable
+        reading, crop = reader.read(_warp_texture(text, c), c)
+        assert crop.shape == (153, 453, 3)
+        assert reading.text == text and reading.matches_pattern
+        assert 0.3 < reading.confidence <= 1.0
+    reading, _ = reader.read(_warp_texture("EXIT", c), c)
+    assert not reading.matches_pattern and reading.confidence <= 0.5
+
+
+def test_scanner_on_rendered_views_with_ground_truth_mask():
+    pytest.importorskip("mujoco")
+    pytest.importorskip("pytesseract")
+    from placard_discovery.perception.ocr import PlacardReader
+    from placard_discovery.perception.scanner import Scanner
+    from placard_discovery.sim import Simulator
+    from placard_discovery.world import load_world
+    world = load_world("office_small")
+    scanner = Scanner(segmenter=lambda rgb: None, reader=PlacardReader())
+    n_ok = n_text = n = 0
+    with Simulator(world, seed=1) as sim:
+        for p in world.placards[:4]:
+            right = np.cross([0.0, 0.0, 1.0], p.normal)[:2]
+            x, y = p.centre[:2] + (p.normal[:2] * math.cos(0.3) + right * math.sin(0.3)) * 1.1
+            if sim.in_collision(x, y):
+                continue
+            f = sim.render(pose=(x, y, math.atan2(p.centre[1] - y, p.centre[0] - x)), mask=True)
+            inst = [k for k, v in f.labels.items() if v.get("id") == p.id]
+            mask = np.isin(f.mask, inst).astype(np.uint8)
+            obs = scanner.scan(f.rgb, f.depth, f.K, f.T_map_camera, mask=mask)
+            n += 1
+            if obs and np.linalg.norm(obs[0].position - p.centre) < 0.03:
+                n_ok += 1
+                assert np.dot(obs[0].normal, p.normal) > math.cos(math.radians(5))
+                n_text += obs[0].text == p.text
+    assert n >= 3
+    assert n_ok == n
+    assert n_text >= n - 1
