@@ -120,7 +120,9 @@ class Trial:
         self.scanner = None  # FE never scans
         if config.strategy != "fe":
             from placard_discovery.perception.scanner import Scanner
-            self.scanner = Scanner.load(config.segmenter_weights)
+            from placard_discovery.perception.segmenter import Segmenter
+            self.scanner = Scanner(segmenter=Segmenter(config.segmenter_weights)
+                                   if config.segmenter_weights else None)
         out = config.out_dir
         self.semantic_map = SemanticMap.open(os.path.join(out, "semantic_map.yaml") if out else None,
                                              resume=config.resume)
@@ -406,11 +408,10 @@ class Trial:
     def scan(self, box=None) -> List[Observation]:
         frame = self._fresh_frame()
         t0 = time.perf_counter()
-        observations = self.scanner.scan(frame.rgb, frame.depth, frame.K, frame.T_map_camera,
-                                         box=box, stamp=frame.stamp)
+        found = self.scanner.scan(frame.rgb, frame.depth, frame.K, frame.T_map_camera, box=box)
         self.timing["scan"] += time.perf_counter() - t0
         self._hold_until = self.sim.time + self.cfg.scan_time_s
-        return [o.to_observation() if hasattr(o, "to_observation") else o for o in observations]
+        return [o.to_observation(stamp=frame.stamp) for o in found]
 
     def latest_frame(self) -> Optional[Frame]:
         return None if self.frame is None else self._port_frame()
