@@ -107,6 +107,20 @@ PD_BINDING(ewfd) {
         py::arg("grid"), py::arg("field"), py::arg("goal"),
         "Linear cells of a shortest path from the field's start to goal (empty: unreachable).");
 
+  m.def("grid_values",
+        [](const Grid2D& grid, const py::array_t<int64_t, py::array::c_style | py::array::forcecast>& cells) {
+          const std::vector<long> idx = cellVector(cells);
+          py::array_t<int8_t> out(py::ssize_t(idx.size()));
+          auto* p = out.mutable_data();
+          for (size_t i = 0; i < idx.size(); ++i) {
+            if (idx[i] < 0 || idx[i] >= long(grid.data.size()))
+              throw std::out_of_range("cell index outside the grid");
+            p[i] = grid.data[idx[i]];
+          }
+          return out;
+        },
+        py::arg("grid"), py::arg("cells"), "Values of the cells (linear indices) of a grid.");
+
   m.def("patch_grid",
         [](Grid2D& grid, int x0, int y0, const bindings::GridArray& cells) {
           if (cells.ndim() != 2) throw std::invalid_argument("patch must be a 2-D (height, width) array");

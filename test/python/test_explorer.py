@@ -263,4 +263,4 @@ def test_goal_clearance_is_updated_incrementally_and_exactly():
         e.apply_patch(x0, y0, patch)
         cells[y0:y0 + 8, x0:x0 + 8] = patch
         full = _core.inflate(_core.Grid2D(cells, RES), params).to_array()
-        assert np.array_equal(e._clear_cells(), full == 0)
+        assert np.array_equal(e._clearance_costmap().to_array(), full)

@@ -121,7 +121,6 @@ class Explorer:
         self.goals_failed = 0
         self.goals_unclearable = 0         # reached, but their frontier stayed: blacklisted
         self._last_reached: Optional[Tuple[float, float]] = None
-        self._clear = None                 # clear-cell mask of the current map
         self._clear_costmap = None         # the map inflated by goal_clearance_m
         self._clear_geometry = -1
         self._robot: Optional[Tuple[float, float]] = None
@@ -149,10 +148,10 @@ class Explorer:
         r2 = self.params.blacklist_radius_m ** 2
         return any((p[0] - b[0]) ** 2 + (p[1] - b[1]) ** 2 <= r2 for b in self.blacklist)
 
-    def _clear_cells(self) -> Optional[np.ndarray]:
-        """(h, w) bool: free cells more than goal_clearance_m from every obstacle cell (cell
-        centre to cell centre, the costmap's inscribed rule); None when not asked for. The
-        inflated grid behind it is updated incrementally with the map's changed boxes."""
+    def _clearance_costmap(self):
+        """The map inflated by goal_clearance_m (Grid2D; cost 0 = free and more than that
+        from every obstacle cell, centre to centre, the costmap's inscribed rule), kept up to
+        date incrementally with the map's changed boxes; None when not asked for."""
         c = self.params.goal_clearance_m
         if c <= 0.0:
             return None
@@ -162,16 +161,15 @@ class Explorer:
             d.take_changes()
             self._clear_costmap = _core.inflate(d.grid, params)
             self._clear_geometry = d.geometry_version
-            self._clear = None
         else:
             box = d.take_changes()
             if box is not None:
                 _core.inflate_region(d.grid, box, self._clear_costmap, params)
-                self._clear = None
-        if self._clear is None:
-            costs = self._clear_costmap.to_array()
-            self._clear = (costs >= 0) & (costs <= self.params.free_max)
-        return self._clear
+        return self._clear_costmap
+
+    def _clear(self, costmap, cells: np.ndarray) -> np.ndarray:
+        v = _core.grid_values(costmap, cells)
+        return (v >= 0) & (v <= self.params.free_max)
 
     def _goal_point(self, blob: Blob) -> Optional[Tuple[float, float]]:
         """Where to send the robot for a blob; None when the blob has no cell with the
@@ -180,15 +178,15 @@ class Explorer:
         if mode == "centroid":
             return blob.centroid
         grid, cells = self.detector.grid, self.detector.cells
-        clear = self._clear_cells()
+        costmap = self._clearance_costmap()
         if mode == "free_centroid":
             cell = grid.world_to_cell(*blob.centroid)
             if cell is not None and 0 <= int(cells[cell[1], cell[0]]) <= self.params.free_max and (
-                    clear is None or clear[cell[1], cell[0]]):
+                    costmap is None or self._clear(costmap, np.array([cell[1] * grid.width + cell[0]]))[0]):
                 return blob.centroid
-        if clear is None:
+        if costmap is None:
             return blob.closest
-        ok = clear.ravel()[blob.cells]
+        ok = self._clear(costmap, blob.cells)
         if not ok.any():
             return None
         w, res = grid.width, grid.resolution
