@@ -11,8 +11,9 @@ Every pose is rendered by the MuJoCo simulator (640 x 480, Kinect noise) and ins
 * the mapper with sensor_model/hit_offset = 0 (octomap_server's plain sensor model), for
   the accuracy it gives.
 
-Figures: insert_ms_median (the insert_depth call: back-projection, ray casting, tree update
-and the incremental projection), project_ms_median (the incremental projection inside it),
+Figures: insert_ms_median (wall time of the insert_depth call: back-projection, ray casting, tree update
+and the incremental projection; insert_cpu_ms_median: its thread CPU time, which a
+machine shared with other jobs inflates less), project_ms_median (the incremental projection inside it),
 full_project_ms_median (projectFull of the whole tree), occupied_iou (occupied cells vs the
 ground-truth walls over the cells the mapper knows, i.e. that the camera saw),
 free_precision (share of the cells called free that are free in the ground truth) and
@@ -140,6 +141,7 @@ def run(args) -> dict:
     plain = _core.OctoMapper(plain_params) if params.hit_offset != 0.0 else None
 
     insert_ms, update_ms, project_ms, full_ms, base_ms, render_ms = [], [], [], [], [], []
+    insert_cpu_ms, base_cpu_ms = [], []  # thread CPU time: what the call cost, not waiting for a core
     equal_full, equal_baseline, checked = True, True, 0
     hits = 0
     with Simulator(world, seed=args.seed) as sim:
@@ -147,16 +149,18 @@ def run(args) -> dict:
             t0 = time.perf_counter()
             frame = sim.render(pose=pose)
             render_ms.append(1e3 * (time.perf_counter() - t0))
-            t0 = time.perf_counter()
+            t0, c0 = time.perf_counter(), time.thread_time()
             r = mapper.insert_depth(frame.depth, frame.K, frame.T_map_camera)
             insert_ms.append(1e3 * (time.perf_counter() - t0))
+            insert_cpu_ms.append(1e3 * (time.thread_time() - c0))
             update_ms.append(r.update_ms)
             project_ms.append(r.project_ms)
             hits += r.points_hit
             if baseline is not None:
-                t0 = time.perf_counter()
+                t0, c0 = time.perf_counter(), time.thread_time()
                 baseline.insert_depth(frame.depth, frame.K, frame.T_map_camera)
                 base_ms.append(1e3 * (time.perf_counter() - t0))
+                base_cpu_ms.append(1e3 * (time.thread_time() - c0))
             if plain is not None:
                 plain.insert_depth(frame.depth, frame.K, frame.T_map_camera)
             if i % max(1, args.check_every) == 0 or i == len(poses) - 1:
@@ -180,6 +184,7 @@ def run(args) -> dict:
         "free_precision": round(precision, 4),
         "incremental_equals_full": bool(equal_full),
         "frames_checked": checked,
+        "insert_cpu_ms_median": round(statistics.median(insert_cpu_ms), 2),
         "update_ms_median": round(statistics.median(update_ms), 2),
         "insert_ms_p90": round(float(np.percentile(insert_ms, 90)), 2),
         "render_ms_median": round(statistics.median(render_ms), 2),
@@ -191,6 +196,7 @@ def run(args) -> dict:
     }
     if baseline is not None:
         out["baseline_insertPointCloud_ms_median"] = round(statistics.median(base_ms), 2)
+        out["baseline_insertPointCloud_cpu_ms_median"] = round(statistics.median(base_cpu_ms), 2)
         out["baseline_same_grid"] = bool(equal_baseline)
     if plain is not None:
         piou, pprec, _ = map_scores(plain.grid(), world)
