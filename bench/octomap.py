@@ -133,7 +133,7 @@ def run(args) -> dict:
     base_params = _core.OctoMapperParams()
     for name in ("pixel_stride",):
         setattr(base_params, name, getattr(params, name))
-    base_params.reference_insert = True
+    base_params.reference_insert = True   # octomap's insertPointCloud: the whole 3-D map
     baseline = None if args.no_baseline else _core.OctoMapper(base_params)
     plain_params = _core.OctoMapperParams()
     plain_params.pixel_stride = params.pixel_stride

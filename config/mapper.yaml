@@ -18,7 +18,8 @@ pixel_stride: 8                  # default: 8 [px] — use every 8th pixel along
 no_return_clears: true           # default: true — +inf or beyond-range depth clears free space up to max_range
 nan_is_no_return: false          # default: false — NaN depth clears like +inf (the simulator's NaN also means "too near")
 discretize: false                # default: false — one endpoint per voxel before ray casting (octomap's discretize)
-reference_insert: false          # default: false — use octomap's OcTree::insertPointCloud itself (slower, same map)
+reference_insert: false          # default: false — use octomap's OcTree::insertPointCloud itself (slower, whole 3-D map, same grid)
+band_only: true                  # default: true — keep only the projected z band (+1 voxel) in the tree; false: the whole 3-D map
 bounds/min_x: 0.0                # default: 0.0 [m] — fixed grid bounds in map; all four 0: the grid grows
 bounds/min_y: 0.0                # default: 0.0 [m]
 bounds/max_x: 0.0                # default: 0.0 [m]

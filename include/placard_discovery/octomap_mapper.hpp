@@ -56,6 +56,9 @@ struct OctoMapperParams {
   bool nan_is_no_return = false;    ///< treat NaN depth as "no return" too (else dropped)
   bool discretize = false;          ///< merge endpoints in one voxel before ray casting
   bool reference_insert = false;    ///< use octomap's own insertPointCloud (slower, same map)
+  /// Keep only the voxels of the projected band (one voxel margin) in the tree: the grid is
+  /// the same, the floor, the ceiling and the space above the robot are not stored.
+  bool band_only = true;
   /// Fixed grid bounds [m] (map frame); all zero: the grid grows with the map.
   double bound_min_x = 0.0, bound_min_y = 0.0, bound_max_x = 0.0, bound_max_y = 0.0;
   double grow_margin = 2.0;         ///< extra room added on each growth [m]

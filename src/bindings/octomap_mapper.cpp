@@ -71,6 +71,7 @@ PD_BINDING(octomap_mapper) {
       .def_readwrite("nan_is_no_return", &OctoMapperParams::nan_is_no_return)
       .def_readwrite("discretize", &OctoMapperParams::discretize)
       .def_readwrite("reference_insert", &OctoMapperParams::reference_insert)
+      .def_readwrite("band_only", &OctoMapperParams::band_only)
       .def_readwrite("bound_min_x", &OctoMapperParams::bound_min_x)
       .def_readwrite("bound_min_y", &OctoMapperParams::bound_min_y)
       .def_readwrite("bound_max_x", &OctoMapperParams::bound_max_x)

@@ -399,17 +399,21 @@ void OctoMapper::rayCastUpdate(const void* cloud_ptr, const Eigen::Vector3d& ori
     scan = &discrete;
   }
   const double max_range = params_.max_range;
+  // band_only: the z keys kept in the tree (else all)
+  const int z_lo = params_.band_only ? key_z_min_ - 1 : 0;
+  const int z_hi = params_.band_only ? key_z_max_ + 1 : std::numeric_limits<int>::max();
+  auto inZ = [&](const octomap::OcTreeKey& k) { return int(k[2]) >= z_lo && int(k[2]) <= z_hi; };
   auto addRay = [&](const octomap::point3d& end) {
     if (!tree_->computeRayKeys(origin, end, ws.ray)) return;
     for (const octomap::OcTreeKey& k : ws.ray)
-      if (!clampedFree(&k)) ws.free_keys.insert(packKey(k));
+      if (inZ(k) && !clampedFree(&k)) ws.free_keys.insert(packKey(k));
   };
   for (size_t i = 0; i < scan->size(); ++i) {
     const octomap::point3d& p = (*scan)[i];
     if ((p - origin).norm() <= max_range) {
       addRay(p);
       octomap::OcTreeKey key;
-      if (tree_->coordToKeyChecked(p, key)) ws.occupied_keys.insert(packKey(key));
+      if (tree_->coordToKeyChecked(p, key) && inZ(key)) ws.occupied_keys.insert(packKey(key));
     } else {
       const octomap::point3d direction = (p - origin).normalized();
       addRay(origin + direction * float(max_range));

@@ -251,6 +251,7 @@ TEST(OctoMapper, SameTreeAsOctomapInsertPointCloud) {
   for (bool discretize : {false, true}) {
     OctoMapperParams p;
     p.discretize = discretize;
+    p.band_only = false;  // the whole 3-D map, as insertPointCloud keeps it
     p.pixel_stride = 4;
     OctoMapper fast(p);
     p.reference_insert = true;
@@ -267,6 +268,35 @@ TEST(OctoMapper, SameTreeAsOctomapInsertPointCloud) {
     EXPECT_GT(compareTrees(fast, reference), 1000);
     EXPECT_GT(compareTrees(reference, fast), 1000);
   }
+}
+
+TEST(OctoMapper, BandOnlyKeepsTheGridAndTheBand) {
+  OctoMapperParams p;  // band_only by default
+  OctoMapper band(p);
+  p.band_only = false;
+  OctoMapper whole(p);
+  for (int i = 0; i < 8; ++i) {
+    const Eigen::Isometry3d T = cameraPose(0.1 * (i % 3), 0.0, 1.25, i * kPi / 4);
+    const auto depth = boxRoomDepth(T, 3.01, 2.01, 2.5);
+    band.insertDepth(depth.data(), kW, kH, kW, kinect(), T);
+    whole.insertDepth(depth.data(), kW, kH, kW, kinect(), T);
+    ASSERT_EQ(band.grid().data, whole.grid().data) << "frame " << i;
+    ASSERT_EQ(band.projectFull().data, band.grid().data);
+  }
+  // every band voxel is the same in both; nothing far outside the band is stored
+  long in_band = 0;
+  for (auto it = whole.tree().begin_leafs(), end = whole.tree().end_leafs(); it != end; ++it) {
+    const double z = it.getZ();
+    if (z < p.occupancy_min_z || z > p.occupancy_max_z || it.getSize() > p.resolution * 1.01) continue;
+    const octomap::OcTreeNode* other = band.tree().search(it.getCoordinate());
+    ASSERT_NE(other, nullptr);
+    ASSERT_EQ(other->getLogOdds(), it->getLogOdds());
+    ++in_band;
+  }
+  EXPECT_GT(in_band, 1000);
+  for (auto it = band.tree().begin_leafs(), end = band.tree().end_leafs(); it != end; ++it)
+    ASSERT_LE(it.getZ() - it.getSize() / 2, p.occupancy_max_z + 2 * p.resolution);
+  EXPECT_LT(band.numLeaves(), whole.numLeaves());
 }
 
 TEST(OctoMapper, InsertTiming) {

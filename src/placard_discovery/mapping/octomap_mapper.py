@@ -34,6 +34,7 @@ PARAM_NAMES: Dict[str, str] = {
     "nan_is_no_return": "nan_is_no_return",
     "discretize": "discretize",
     "reference_insert": "reference_insert",
+    "band_only": "band_only",
     "bounds/min_x": "bound_min_x",
     "bounds/min_y": "bound_min_y",
     "bounds/max_x": "bound_max_x",
