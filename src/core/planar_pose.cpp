@@ -102,47 +102,60 @@ bool solveCholesky6(const Eigen::Matrix<double, 6, 6>& A, const Eigen::Matrix<do
   return x.allFinite();
 }
 
+// Residuals (2n) and the normal equations J^T J, J^T r of the reprojection error at a
+// pose, for a left rotation increment and a translation increment. Returns the cost
+// (sum of squared pixel errors), infinity when a point is not in front of the camera.
+double linearize(const std::vector<Vec2>& model, const std::vector<Vec2>& image, const Mat3& K,
+                 const Mat3& R, const Eigen::Vector3d& t, Eigen::Matrix<double, 6, 6>& JtJ,
+                 Eigen::Matrix<double, 6, 1>& Jtr) {
+  const int n = int(model.size());
+  const double fx = K(0, 0), s = K(0, 1), fy = K(1, 1);
+  double cost = 0.0;
+  JtJ.setZero();
+  Jtr.setZero();
+  // Jacobian rows in blocks of 4 points (8 x 6, fixed size, so that J^T J vectorizes).
+  for (int i0 = 0; i0 < n; i0 += 4) {
+    Eigen::Matrix<double, 8, 6> J = Eigen::Matrix<double, 8, 6>::Zero();
+    Eigen::Matrix<double, 8, 1> e = Eigen::Matrix<double, 8, 1>::Zero();
+    for (int k = 0; k < 4 && i0 + k < n; ++k) {
+      const int i = i0 + k;
+      const Eigen::Vector3d Xr = R.col(0) * model[i].x() + R.col(1) * model[i].y();
+      const Eigen::Vector3d p = Xr + t;
+      if (!(p.z() > 0)) return std::numeric_limits<double>::infinity();
+      const double iz = 1.0 / p.z();
+      const double u = fx * p.x() + s * p.y(), v = fy * p.y();
+      e(2 * k) = u * iz + K(0, 2) - image[i].x();
+      e(2 * k + 1) = v * iz + K(1, 2) - image[i].y();
+      // d(pixel)/d(p_camera) for K = [fx s cx; 0 fy cy; 0 0 1]
+      Eigen::Matrix<double, 2, 3> Jp;
+      Jp << fx * iz, s * iz, -u * iz * iz, 0, fy * iz, -v * iz * iz;
+      // d(p_camera)/d(omega) = -[R X]_x, d(p_camera)/d(t) = I
+      Eigen::Matrix3d skew;
+      skew << 0, -Xr.z(), Xr.y(), Xr.z(), 0, -Xr.x(), -Xr.y(), Xr.x(), 0;
+      J.block<2, 3>(2 * k, 0).noalias() = -Jp * skew;
+      J.block<2, 3>(2 * k, 3) = Jp;
+    }
+    cost += e.squaredNorm();
+    JtJ.noalias() += J.transpose().lazyProduct(J);  // coefficient-based: no GEMM set-up
+    Jtr.noalias() += J.transpose().lazyProduct(e);
+  }
+  return cost;
+}
+
 // Gauss-Newton on the 6-DoF pose (left rotation increment, translation), with Levenberg
-// damping only when a full step fails to lower the cost. Returns the iterations run.
+// damping only when a full step fails to lower the cost. Each candidate pose is
+// linearized once: its cost decides the step, its normal equations give the next one.
+// Returns the iterations run.
 int refinePose(const std::vector<Vec2>& model, const std::vector<Vec2>& image, const Mat3& K,
                int max_iterations, Mat3& R, Eigen::Vector3d& t, double& rms) {
   const int n = int(model.size());
-  const double fx = K(0, 0), s = K(0, 1), fy = K(1, 1);
-  double cost = rms * rms * n;
+  Eigen::Matrix<double, 6, 6> JtJ, JtJ_new;
+  Eigen::Matrix<double, 6, 1> Jtr, Jtr_new;
+  double cost = linearize(model, image, K, R, t, JtJ, Jtr);
+  if (!std::isfinite(cost)) return 0;
   double lambda = 0.0;
-  Eigen::Matrix<double, 6, 6> JtJ;
-  Eigen::Matrix<double, 6, 1> Jtr;
-  bool linearize = true;
   int it = 0;
   for (; it < max_iterations; ++it) {
-    if (linearize) {
-      // Jacobian rows in blocks of 4 points (8 x 6, fixed size, so that J^T J vectorizes).
-      JtJ.setZero();
-      Jtr.setZero();
-      for (int i0 = 0; i0 < n; i0 += 4) {
-        Eigen::Matrix<double, 8, 6> J = Eigen::Matrix<double, 8, 6>::Zero();
-        Eigen::Matrix<double, 8, 1> e = Eigen::Matrix<double, 8, 1>::Zero();
-        for (int k = 0; k < 4 && i0 + k < n; ++k) {
-          const int i = i0 + k;
-          const Eigen::Vector3d Xr = R.col(0) * model[i].x() + R.col(1) * model[i].y();
-          const Eigen::Vector3d p = Xr + t;
-          const double iz = 1.0 / p.z();
-          const double u = fx * p.x() + s * p.y(), v = fy * p.y();
-          e(2 * k) = u * iz + K(0, 2) - image[i].x();
-          e(2 * k + 1) = v * iz + K(1, 2) - image[i].y();
-          // d(pixel)/d(p_camera) for K = [fx s cx; 0 fy cy; 0 0 1]
-          Eigen::Matrix<double, 2, 3> Jp;
-          Jp << fx * iz, s * iz, -u * iz * iz, 0, fy * iz, -v * iz * iz;
-          // d(p_camera)/d(omega) = -[R X]_x, d(p_camera)/d(t) = I
-          Eigen::Matrix3d skew;
-          skew << 0, -Xr.z(), Xr.y(), Xr.z(), 0, -Xr.x(), -Xr.y(), Xr.x(), 0;
-          J.block<2, 3>(2 * k, 0).noalias() = -Jp * skew;
-          J.block<2, 3>(2 * k, 3) = Jp;
-        }
-        JtJ.noalias() += J.transpose().lazyProduct(J);  // coefficient-based: no GEMM set-up
-        Jtr.noalias() += J.transpose().lazyProduct(e);
-      }
-    }
     Eigen::Matrix<double, 6, 6> A = JtJ;
     A.diagonal() *= (1.0 + lambda);
     Eigen::Matrix<double, 6, 1> delta;
@@ -152,25 +165,31 @@ int refinePose(const std::vector<Vec2>& model, const std::vector<Vec2>& image, c
     const Mat3 R_new =
         (angle > 0 ? Eigen::AngleAxisd(angle, w / angle).toRotationMatrix() : Mat3::Identity()) * R;
     const Eigen::Vector3d t_new = t + delta.tail<3>();
-    const double rms_new = rmsError(model, image, R_new, t_new, K);
-    const double cost_new = rms_new * rms_new * n;
+    const double cost_new = linearize(model, image, K, R_new, t_new, JtJ_new, Jtr_new);
+    const double step = delta.lpNorm<Eigen::Infinity>();
     if (cost_new < cost) {
       const double gain = cost - cost_new;
       R = R_new;
       t = t_new;
-      rms = rms_new;
       cost = cost_new;
+      JtJ = JtJ_new;
+      Jtr = Jtr_new;
       lambda *= 0.1;
-      linearize = true;
-      // Converged: the cost fell by less than 1e-5 of itself (plus 1e-10 px^2 for an exact
-      // fit) or the step is below 1e-8 rad / 1e-8 m, far below what corner noise moves.
-      if (gain <= 1e-5 * cost + 1e-10 || delta.lpNorm<Eigen::Infinity>() < 1e-8) return it + 1;
+      // Converged: the cost fell by less than 1e-4 of itself (plus 1e-10 px^2 for an exact
+      // fit: the RMS then moves by < 0.005 %) or the step is below 1e-8 rad / 1e-8 m.
+      if (gain <= 1e-4 * cost + 1e-10 || step < 1e-8) {
+        ++it;
+        break;
+      }
     } else {
-      if (delta.lpNorm<Eigen::Infinity>() < 1e-8) return it + 1;  // at the minimum already
+      if (step < 1e-8) {  // at the minimum already
+        ++it;
+        break;
+      }
       lambda = lambda == 0.0 ? 1e-4 : lambda * 10.0;
-      linearize = false;
     }
   }
+  rms = std::sqrt(cost / double(n));
   return it;
 }
 
@@ -356,7 +375,7 @@ PlanarPose solvePlanarPosePoints(const std::vector<Vec2>& model_m, const std::ve
       if (std::isfinite(rms_alt)) {
         // Most often the mirrored start falls back into the same basin: give it a few
         // iterations, and run it to convergence only when it is already the better fit.
-        constexpr int kProbeIterations = 3;
+        constexpr int kProbeIterations = 2;
         int it_alt = refinePose(model_m, image_px, K, std::min(kProbeIterations, options.max_iterations),
                                 R_alt, t_alt, rms_alt);
         if (rms_alt < rms && it_alt == kProbeIterations)

@@ -43,7 +43,8 @@ class CornerParams:
     approx_eps_frac: float = 0.04    # approxPolyDP tolerance, share of the contour perimeter
     side_trim_frac: float = 0.15     # share of each side dropped next to the rough corners
     snap_to_image: bool = True       # refine each side on the RGB intensity edge
-    snap_band_px: float = 2.5        # search band around the mask's side [px]
+    snap_band_px: float = 6.0        # search band around the mask's side [px]
+    snap_max_turn_deg: float = 15.0  # largest turn of a side by the snap [deg]
 
 
 def order_corners(pts: np.ndarray) -> np.ndarray:
@@ -167,11 +168,19 @@ def _snap_side(gray_grad, line, a, b, band_px):
     g = cv2.remap(gx, sx, sy, cv2.INTER_LINEAR) * n[0] + cv2.remap(gy, sx, sy, cv2.INTER_LINEAR) * n[1]
     g = np.abs(g)
     pts = []
+    centre_i = len(offs) // 2
     for k in range(len(ts)):
         row = g[k]
-        i = int(np.argmax(row))
-        if i == 0 or i == len(row) - 1 or row[i] < 8.0:
+        peak = float(row.max())
+        if peak < 8.0:
             continue
+        # local maxima at least half the strongest: the one nearest the mask's side (the
+        # placard's outer edge rather than its frame's inner edge or the text)
+        cand = [j for j in range(1, len(row) - 1)
+                if row[j] >= 0.5 * peak and row[j] >= row[j - 1] and row[j] >= row[j + 1]]
+        if not cand:
+            continue
+        i = min(cand, key=lambda j: abs(j - centre_i))
         y0, y1, y2 = row[i - 1], row[i], row[i + 1]
         den = y0 - 2 * y1 + y2
         d = 0.5 * (y0 - y2) / den if abs(den) > 1e-9 else 0.0
@@ -180,6 +189,17 @@ def _snap_side(gray_grad, line, a, b, band_px):
     if len(pts) < 5:
         return None
     return _fit_line(np.array(pts))
+
+
+def _corners_of(lines) -> Optional[np.ndarray]:
+    """Corners of four sides (side i runs from corner i to corner i + 1)."""
+    out = []
+    for i in range(4):
+        p = _intersect(lines[(i - 1) % 4], lines[i])
+        if p is None:
+            return None
+        out.append(p)
+    return np.array(out)
 
 
 def corners_refined(mask: np.ndarray, contour: np.ndarray, params: CornerParams = CornerParams(),
@@ -217,24 +237,29 @@ def corners_refined(mask: np.ndarray, contour: np.ndarray, params: CornerParams 
         if n @ (a - centre) < 0:  # outward normal
             n, rho = -n, -rho
         rho += 0.5  # contour points are boundary-pixel centres, half a pixel inside
-        if grad is not None:
-            snapped = _snap_side(grad, (n, rho), a, b, params.snap_band_px)
-            if snapped is not None:
+        lines.append((n, rho))
+    if grad is not None:
+        # Snap each side to the intensity edge next to it, twice: the second pass starts
+        # from the corners of the first (a coarse network mask can be a few px off).
+        for band in (params.snap_band_px, 0.5 * params.snap_band_px):
+            quad_now = _corners_of(lines)
+            if quad_now is None:
+                return None
+            for i in range(4):
+                n, rho = lines[i]
+                snapped = _snap_side(grad, (n, rho), quad_now[i], quad_now[(i + 1) % 4], band)
+                if snapped is None:
+                    continue
                 n2, rho2 = snapped
                 if n2 @ n < 0:
                     n2, rho2 = -n2, -rho2
-                if n2 @ n > math.cos(math.radians(5.0)):
-                    n, rho = n2, rho2
-        lines.append((n, rho))
-    out = []
-    for i in range(4):
-        p = _intersect(lines[(i - 1) % 4], lines[i])
-        if p is None:
-            return None
-        out.append(p)
-    out = np.array(out)
+                if n2 @ n > math.cos(math.radians(params.snap_max_turn_deg)):
+                    lines[i] = (n2, rho2)
+    out = _corners_of(lines)
+    if out is None:
+        return None
     # a corner may not move far from the rough quad: guards against a bad snap
-    if np.max(np.linalg.norm(out - quad, axis=1)) > max(6.0, 0.25 * np.linalg.norm(quad[1] - quad[0])):
+    if np.max(np.linalg.norm(out - quad, axis=1)) > max(10.0, 0.25 * np.linalg.norm(quad[1] - quad[0])):
         return None
     return out
 
