@@ -44,8 +44,7 @@ def run(args) -> dict:
     cache = args.cache or str(SOURCE_ROOT / "results" / "detector" / "cache")
     fs = test_set(args.frames, seed=1000 + args.seed, cache_dir=cache)
     det = Detector.load(args.weights, threads=args.threads)
-    dets = detections_at_floor(det, tqdm(fs.images, desc="detect", unit="frame"), fs.source_size,
-                               floor=0.05)
+    dets = detections_at_floor(det, fs.images, fs.source_size, floor=0.05, progress=True)
     rows = [fs.frame_boxes(i) for i in range(len(fs))]
     m = evaluate(dets, rows, det.score_threshold)
     per_world = {}
@@ -59,16 +58,28 @@ def run(args) -> dict:
     big = [cv2.resize(fs.images[i], tuple(fs.source_size), interpolation=cv2.INTER_LINEAR) for i in range(n_t)]
     for im in big[:5]:
         det.detect(im)  # warm-up (oneDNN primitive creation)
-    ms = []
+    # the reference of notes/measured-here.md (a 9-layer stride-32 conv net, width 16, ~0.44 M
+    # parameters, ~13 ms at 320 x 240 with 2 threads on an idle machine), timed interleaved
+    # with the detector in the same run, so a loaded machine shows in both
+    import torch
+    ref = _reference_net().eval()
+    ms, ms_ref = [], []
     for im in tqdm(big, desc="time", unit="frame"):
         t0 = time.perf_counter()
         det.detect(im)
         ms.append((time.perf_counter() - t0) * 1e3)
+        x = torch.from_numpy(np.ascontiguousarray(fs.images[0].transpose(2, 0, 1)[None], np.float32))
+        t0 = time.perf_counter()
+        with torch.inference_mode():
+            ref(x)
+        ms_ref.append((time.perf_counter() - t0) * 1e3)
     n_pl = int(np.sum(fs.boxes[:, 1] == 1))
     return {"frames": len(fs), "ap50": round(m["ap50"], 4), "precision": round(m["precision"], 4),
             "recall": round(m["recall"], 4), "recall_within_3m": round(m["recall_within_3m"], 4),
             "fp_per_100_frames": round(m["fp_per_100_frames"], 3), "ms_median": round(float(np.median(ms)), 2),
             "ms_p90": round(float(np.percentile(ms, 90)), 2),
+            "ms_median_reference_9layer_w16": round(float(np.median(ms_ref)), 2),
+            "reference_params": int(sum(p.numel() for p in ref.parameters())),
             "input": f"{det.input_size[0]}x{det.input_size[1]} from {fs.source_size[0]}x{fs.source_size[1]}, "
                      f"{args.threads} threads",
             "threshold": det.score_threshold, "placards_ap": m["placards_ap"],
@@ -76,3 +87,17 @@ def run(args) -> dict:
             "distractor_rows": int(np.sum(fs.boxes[:, 1] == 2)),
             "per_world": {w: {k: (round(v, 4) if isinstance(v, float) else v) for k, v in d.items()}
                           for w, d in per_world.items()}}
+
+
+def _reference_net():
+    """The timing reference: 9 conv layers (3x3, batch norm folded away, leaky ReLU),
+    width 16 doubling to 128, then 224 and 32, five 2x2 max-pools to stride 32, ~0.44 M parameters."""
+    import torch.nn as nn
+    ch = [3, 16, 32, 64, 128, 224]
+    layers = []
+    for a, b in zip(ch[:-1], ch[1:]):
+        layers += [nn.Conv2d(a, b, 3, padding=1), nn.LeakyReLU(0.1), nn.MaxPool2d(2)]
+    layers += [nn.Conv2d(224, 32, 3, padding=1), nn.LeakyReLU(0.1),
+               nn.Conv2d(32, 32, 3, padding=1), nn.LeakyReLU(0.1),
+               nn.Conv2d(32, 32, 3, padding=1), nn.LeakyReLU(0.1), nn.Conv2d(32, 15, 1)]
+    return nn.Sequential(*layers)

@@ -118,13 +118,16 @@ def evaluate(per_frame: Sequence[Tuple[np.ndarray, np.ndarray]], rows_per_frame:
             "fp_per_100_frames": 100.0 * fp_op / max(1, n_frames), "threshold": float(threshold)}
 
 
-def detections_at_floor(detector, images: Sequence[np.ndarray], source_size, floor: float = 0.05
-                        ) -> List[Tuple[np.ndarray, np.ndarray]]:
+def detections_at_floor(detector, images: Sequence[np.ndarray], source_size, floor: float = 0.05,
+                        progress: bool = False) -> List[Tuple[np.ndarray, np.ndarray]]:
     """Run ``detector`` on each image (detector input size) and return (scores, boxes) after
     NMS at score >= ``floor``, boxes scaled to ``source_size`` (w, h) pixels."""
     sx = source_size[0] / images[0].shape[1]
     sy = source_size[1] / images[0].shape[0]
     out = []
+    if progress:
+        from tqdm import tqdm
+        images = tqdm(images, desc="detect", unit="frame")
     for im in images:
         dets = detector.detect(im, score_threshold=floor)
         b = np.array([d.box for d in dets], float).reshape(-1, 4) * np.array([sx, sy, sx, sy])

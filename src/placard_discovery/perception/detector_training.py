@@ -9,8 +9,8 @@ smooth L1 on the log size ratios) on assigned anchors only; objectness on all an
 except those whose prediction overlaps a target or an ignored placard by IoU > 0.5 (the
 "ignore" rule), as a focal loss (Lin et al. 2017; the grid is ~3,600 anchors to ~1
 placard) normalised by the number of targets. The net is fully convolutional, so it
-trains on random 128 x 96 crops of the 320 x 240 frames (mostly around a placard),
-6x cheaper than whole frames; validation and the operating threshold use whole frames
+trains on random 128 x 96 crops of the 320 x 240 frames (70% around a placard or a
+distractor, frames with a placard drawn twice as often), 6x cheaper than whole frames; validation and the operating threshold use whole frames
 of held-out worlds. Seeded (numpy, torch), single-threaded data, tqdm progress, loss
 curve PNG.
 """
@@ -35,7 +35,7 @@ def add_arguments(p) -> None:
                    help="a tiny run (2 worlds, 60 frames, 3 epochs) to results/detector/quick/")
     p.add_argument("--frames", type=int, default=4500, help="training frames to render (default: 4500)")
     p.add_argument("--worlds", type=int, default=40, help="procedural training worlds (default: 40; + gdc_2)")
-    p.add_argument("--epochs", type=int, default=12, help="epochs (default: 12)")
+    p.add_argument("--epochs", type=int, default=7, help="epochs (default: 7)")
     p.add_argument("--crop", default="128x96", help="training crop WxH of the 320x240 frames (default: 128x96)")
     p.add_argument("--batch", type=int, default=32, help="batch size (default: 32)")
     p.add_argument("--lr", type=float, default=3e-3, help="peak learning rate, AdamW (default: 3e-3)")
@@ -123,6 +123,23 @@ def yolo_loss(raw, anchors: np.ndarray, targets, ignored, stride: int = STRIDE,
 
 
 # ---------------------------------------------------------------- data
+def distractor_boxes(fs: FrameSet, i: int) -> np.ndarray:
+    """Distractor boxes of frame i in input px (hard negatives to aim crops at)."""
+    from placard_discovery.perception.detector_data import CLASS_DISTRACTOR
+    b = fs.frame_boxes(i)
+    b = b[b[:, 1] == CLASS_DISTRACTOR, 2:6]
+    s = np.array([fs.images.shape[2] / fs.source_size[0], fs.images.shape[1] / fs.source_size[1]] * 2, np.float32)
+    return b * s
+
+
+def epoch_order(fs: FrameSet, rng: np.random.Generator, positive_weight: float = 2.0) -> np.ndarray:
+    """len(fs) frame indices for one epoch, frames with a placard target drawn
+    ``positive_weight`` times as often as the others."""
+    has = np.array([len(fs.targets(i)[0]) > 0 for i in range(len(fs))], bool)
+    p = np.where(has, positive_weight, 1.0)
+    return rng.choice(len(fs), size=len(fs), replace=True, p=p / p.sum())
+
+
 def input_boxes(fs: FrameSet, i: int):
     """(targets, ignored) of frame i in input px."""
     sx = fs.images.shape[2] / fs.source_size[0]
@@ -141,8 +158,9 @@ def crop_batch(fs: FrameSet, idx, rng: np.random.Generator, crop_wh=(128, 96), a
     tg, ig = [], []
     for k, i in enumerate(idx):
         t, g = input_boxes(fs, int(i))
-        if len(t) and rng.random() < aim:
-            b = t[int(rng.integers(len(t)))]
+        signs = np.concatenate([t, distractor_boxes(fs, int(i))])
+        if len(signs) and rng.random() < aim:
+            b = signs[int(rng.integers(len(signs)))]
             cx = rng.uniform(b[2] - cw + 8, b[0] - 8) if b[2] - b[0] < cw - 16 else (b[0] + b[2]) / 2 - cw / 2
             cy = rng.uniform(b[3] - ch + 8, b[1] - 8) if b[3] - b[1] < ch - 16 else (b[1] + b[3]) / 2 - ch / 2
             x0 = int(np.clip(round(cx), 0, W - cw))
@@ -199,7 +217,7 @@ def train(train_fs: FrameSet, config: dict, epochs: int, batch: int, lr: float, 
     net.train()
     with tqdm(total=total, desc=desc, unit="step", dynamic_ncols=True) as bar:
         for epoch in range(epochs):
-            order = rng.permutation(len(train_fs))
+            order = epoch_order(train_fs, rng)
             for s in range(steps_per_epoch):
                 for gparam in opt.param_groups:
                     gparam["lr"] = lr_at(step)
@@ -221,19 +239,22 @@ def train(train_fs: FrameSet, config: dict, epochs: int, batch: int, lr: float, 
     return net, history
 
 
-def choose_threshold(detector: Detector, val_fs: FrameSet, fp_budget_per_100: float = 0.2) -> dict:
-    """Operating threshold on held-out frames: the lowest in a grid whose false positives
-    stay within ``fp_budget_per_100`` per 100 frames; with its validation metrics."""
+def choose_threshold(detector: Detector, val_fs: FrameSet) -> dict:
+    """Operating threshold on held-out frames: the score in 0.20, 0.225, ..., 0.95 of best
+    F1 (precision and recall over placards >= 12 px high; ties: the higher threshold);
+    with its validation metrics and the curve."""
     from placard_discovery.perception.detector_metrics import detections_at_floor, evaluate
     dets = detections_at_floor(detector, val_fs.images, val_fs.source_size, floor=0.05)
     rows = [val_fs.frame_boxes(i) for i in range(len(val_fs))]
-    best = None
-    for thr in np.round(np.arange(0.20, 0.96, 0.025), 3):
+    best, best_f1, curve = None, -1.0, []
+    for thr in np.round(np.arange(0.20, 0.951, 0.025), 3):
         m = evaluate(dets, rows, float(thr))
-        if m["fp_per_100_frames"] <= fp_budget_per_100:
-            best = m
-            break
-    return best or evaluate(dets, rows, 0.95)
+        f1 = 2 * m["precision"] * m["recall"] / max(1e-9, m["precision"] + m["recall"])
+        curve.append({k: round(float(m[k]), 4) for k in ("threshold", "precision", "recall",
+                                                         "recall_within_3m", "fp_per_100_frames")})
+        if f1 >= best_f1:
+            best, best_f1 = m, f1
+    return {**best, "f1": best_f1, "curve": curve}
 
 
 def save_loss_curve(history: List[dict], path: Path) -> Path:

@@ -1,0 +1,134 @@
+"""The passive placard detector: its parts (anchors, NMS, loss targets, metrics), a short
+training that lowers the loss, and the committed weights on a freshly rendered frame."""
+
+import math
+
+import numpy as np
+import pytest
+
+from placard_discovery.perception.detector import (Detector, box_iou, build_model, decode,
+                                                   default_config, kmeans_anchors, nms, preprocess)
+from placard_discovery.perception.detector_metrics import average_precision, evaluate, match_frame
+
+
+def test_kmeans_anchors_find_the_box_shapes():
+    rng = np.random.default_rng(0)
+    shapes = np.array([[6.0, 2.0], [20.0, 7.0], [45.0, 15.0]])
+    wh = np.concatenate([s * rng.uniform(0.92, 1.08, size=(200, 2)) for s in shapes])
+    a = kmeans_anchors(wh, 3, seed=1)
+    assert np.allclose(a, shapes, rtol=0.08)
+
+
+def test_nms_keeps_the_best_of_overlapping_boxes():
+    boxes = np.array([[0, 0, 10, 4], [1, 0, 11, 4], [30, 30, 40, 34], [0.5, 0.2, 10, 4.2]], float)
+    scores = np.array([0.9, 0.8, 0.7, 0.95])
+    assert nms(boxes, scores, 0.4, 10) == [3, 2]
+    assert nms(boxes, scores, 0.99, 2) == [3, 0]
+    assert box_iou(boxes[:1], boxes[:1])[0, 0] == pytest.approx(1.0)
+
+
+def test_decode_puts_a_zero_prediction_at_the_cell_centre_with_the_anchor_size():
+    import torch
+    cfg = default_config([[10.0, 4.0], [30.0, 10.0]])
+    raw = torch.zeros(1, 10, 3, 4)
+    boxes, logits = decode(raw, cfg["anchors_px"], 8)
+    assert boxes.shape == (1, 3 * 4 * 2, 4)
+    # cell (row 1, col 2), anchor 1
+    b = boxes[0, (1 * 4 + 2) * 2 + 1].numpy()
+    assert np.allclose(b, [20 - 15, 12 - 5, 20 + 15, 12 + 5])
+
+
+def test_metrics_count_tp_fp_and_ignored():
+    gt = np.array([[100, 100, 140, 112]], float)
+    ign = np.array([[300, 300, 310, 304]], float)
+    det = np.array([[101, 100, 141, 112], [102, 101, 140, 112], [300, 300, 311, 304], [500, 50, 530, 60]], float)
+    lab, matched = match_frame(det, np.array([0.9, 0.8, 0.7, 0.6]), gt, ign)
+    assert lab.tolist() == [1, -1, -1, 0] and matched.tolist() == [True]
+    assert average_precision(np.array([0.9, 0.6]), np.array([True, False]), 1) == pytest.approx(1.0)
+    assert average_precision(np.array([0.9, 0.6]), np.array([False, True]), 1) == pytest.approx(0.5)
+    # rows: frame, cls, box, occluded, distance, visible
+    rows = np.array([[0, 1, 100, 100, 140, 112, 0, 2.0, 1.0], [0, 1, 300, 300, 310, 304, 0, 6.0, 1.0]], float)
+    m = evaluate([(np.array([0.9, 0.6]), det[[0, 3]])], [rows], threshold=0.5)
+    assert m["ap50"] == pytest.approx(1.0)
+    assert m["recall"] == 1.0 and m["recall_within_3m"] == 1.0 and m["fp_per_100_frames"] == 100.0
+
+
+def test_preprocess_downscales_to_the_input():
+    x = preprocess(np.full((480, 640, 3), 255, np.uint8))
+    assert x.shape == (1, 3, 240, 320) and x.dtype == np.float32 and np.allclose(x, 1.0)
+    with pytest.raises(ValueError):
+        preprocess(np.zeros((480, 640), np.uint8))
+
+
+@pytest.fixture(scope="module")
+def tiny_set():
+    from placard_discovery.perception.detector_data import render_dataset, training_worlds
+    worlds = training_worlds(1, seed=3)[:1]
+    fs = render_dataset(worlds, [16], seed=3)
+    assert not any(n in ("gdc_3ne", "gdc_4") for n in fs.meta["worlds"])
+    return fs
+
+
+def test_the_data_generator_refuses_test_worlds():
+    from placard_discovery.perception.detector_data import render_dataset
+    from placard_discovery.world import load_world
+    with pytest.raises(ValueError, match="never"):
+        render_dataset([("gdc_4", lambda: load_world("gdc_4"))], [1], seed=0)
+
+
+def test_labels_come_from_the_mask(tiny_set):
+    fs = tiny_set
+    assert fs.images.shape == (16, 240, 320, 3)
+    pl = fs.boxes[fs.boxes[:, 1] == 1]
+    assert len(pl) >= 4  # aimed frames see placards
+    assert np.all(pl[:, 4] > pl[:, 2]) and np.all(pl[:, 5] > pl[:, 3])
+    assert np.all((pl[:, 2] >= 0) & (pl[:, 4] <= 640) & (pl[:, 3] >= 0) & (pl[:, 5] <= 480))
+
+
+def test_a_short_training_lowers_the_loss(tiny_set):
+    import torch
+    from placard_discovery.perception.detector_training import crop_batch, input_boxes, train, yolo_loss
+    wh = []
+    for i in range(len(tiny_set)):
+        t, _ = input_boxes(tiny_set, i)
+        wh += [(b[2] - b[0], b[3] - b[1]) for b in t]
+    cfg = default_config(kmeans_anchors(np.array(wh), 2, seed=0).tolist())
+    anchors = np.array(cfg["anchors_px"])
+    # a fixed batch of crops of the training frames, scored before and after training
+    xs, tg, ig = crop_batch(tiny_set, np.arange(len(tiny_set)), np.random.default_rng(5), jitter=False)
+    assert sum(len(t) for t in tg) >= 3
+
+    def loss_of(net):
+        net.train()  # batch statistics: 50 steps are too few for batch norm's running means
+        with torch.no_grad():
+            return float(yolo_loss(net(torch.from_numpy(xs)), anchors, tg, ig)["total"])
+
+    torch.manual_seed(0)
+    before = loss_of(build_model(cfg))
+    net, hist = train(tiny_set, cfg, epochs=25, batch=8, lr=5e-3, seed=0, desc="test train")
+    assert len(hist) == 50
+    after = loss_of(net)
+    assert after < 0.8 * before, (before, after)
+
+
+def test_committed_weights_detect_a_placard_in_a_fresh_frame():
+    import torch
+    from placard_discovery.perception.detector_data import label_frame
+    from placard_discovery.sim import Simulator
+    from placard_discovery.world import load_world
+    ckpt = torch.load(Detector.default_path(), map_location="cpu", weights_only=True)
+    assert set(ckpt) >= {"state_dict", "config"}
+    assert Detector.default_path().stat().st_size <= 20 * 2 ** 20
+    det = Detector.load(threads=2)
+    world = load_world("office_small")
+    p = world.placards[0]
+    with Simulator(world, seed=11) as sim:
+        x, y = p.centre[:2] + p.normal[:2] * 1.6
+        yaw = math.atan2(-p.normal[1], -p.normal[0]) + 0.2
+        frame = sim.render(mask=True, pose=(x, y, yaw))
+        rows = [r for r in label_frame(sim, frame) if r[0] == 1]
+    assert rows
+    gt = np.array([r[1:5] for r in rows], float)
+    dets = det.detect(frame.rgb)
+    assert dets, "no detection"
+    assert box_iou(np.array([d.box for d in dets]), gt).max() >= 0.5
