@@ -14,8 +14,8 @@
 
   <node pkg="placard_discovery" type="mapper" name="mapper" output="screen" respawn="true">
     <rosparam command="load" file="$(find placard_discovery)/config/mapper.yaml"/>
-    <remap from="depth/image" to="$(arg depth_topic)"/>
-    <remap from="depth/camera_info" to="$(arg depth_info_topic)"/>
+    <remap from="camera/depth/image" to="$(arg depth_topic)"/>
+    <remap from="camera/depth/camera_info" to="$(arg depth_info_topic)"/>
   </node>
 
   <node pkg="placard_discovery" type="explorer" name="explorer" output="screen" respawn="true">
@@ -32,9 +32,9 @@
   </node>
 
   <node pkg="placard_discovery" type="scanner" name="scanner" output="screen" respawn="true">
-    <remap from="rgb/image" to="$(arg rgb_topic)"/>
-    <remap from="rgb/camera_info" to="$(arg rgb_info_topic)"/>
-    <remap from="depth/image" to="$(arg depth_topic)"/>
+    <remap from="camera/rgb/image_raw" to="$(arg rgb_topic)"/>
+    <remap from="camera/rgb/camera_info" to="$(arg rgb_info_topic)"/>
+    <remap from="camera/depth/image" to="$(arg depth_topic)"/>
   </node>
 
   <node pkg="placard_discovery" type="discovery" name="discovery" output="screen" respawn="true">
