@@ -45,6 +45,9 @@ class CornerParams:
     snap_to_image: bool = True       # refine each side on the RGB intensity edge
     snap_band_px: float = 6.0        # search band around the mask's side [px]
     snap_max_turn_deg: float = 15.0  # largest turn of a side by the snap [deg]
+    complete_by_colour: bool = True  # grow a partial network mask over the placard's colour
+    colour_tol: float = 28.0         # Lab distance to the region's median colour still placard
+    grow_frac: float = 0.6           # search box growth, share of the region's larger side
 
 
 def order_corners(pts: np.ndarray) -> np.ndarray:
@@ -202,10 +205,51 @@ def _corners_of(lines) -> Optional[np.ndarray]:
     return np.array(out)
 
 
+def complete_region(rgb: np.ndarray, contour: np.ndarray, params: CornerParams = CornerParams()
+                    ) -> np.ndarray:
+    """The region grown over the pixels of its own colour: a network mask that covers only
+    part of a placard (a close, large one) is completed to the whole face. The median Lab
+    colour of the region's pixels; pixels within ``colour_tol`` of it in a box grown by
+    ``grow_frac``; closed (the text is another colour), the component that holds most of
+    the region, holes filled. Returns its outer contour (the input one when growing fails
+    or leaks far)."""
+    x, y, w, h = cv2.boundingRect(contour)
+    g = int(params.grow_frac * max(w, h)) + 4
+    H, W = rgb.shape[:2]
+    x0, y0, x1, y1 = max(0, x - g), max(0, y - g), min(W, x + w + g), min(H, y + h + g)
+    lab = cv2.cvtColor(np.ascontiguousarray(rgb[y0:y1, x0:x1]), cv2.COLOR_RGB2LAB).astype(np.float32)
+    region = np.zeros((y1 - y0, x1 - x0), np.uint8)
+    cv2.drawContours(region, [contour - [x0, y0]], -1, 1, thickness=cv2.FILLED)
+    inside = lab[region > 0]
+    if len(inside) < 10:
+        return contour
+    ref = np.median(inside, axis=0)
+    near = (np.linalg.norm(lab - ref, axis=2) < params.colour_tol).astype(np.uint8)
+    k = max(3, int(0.25 * min(w, h)) | 1)
+    near = cv2.morphologyEx(near | region, cv2.MORPH_CLOSE, cv2.getStructuringElement(cv2.MORPH_ELLIPSE, (k, k)))
+    n, lbl = cv2.connectedComponents(near)
+    if n < 2:
+        return contour
+    counts = np.bincount(lbl[region > 0], minlength=n)
+    counts[0] = 0
+    comp = (lbl == int(np.argmax(counts))).astype(np.uint8)
+    cs, _ = cv2.findContours(comp, cv2.RETR_EXTERNAL, cv2.CHAIN_APPROX_NONE)
+    if not cs:
+        return contour
+    c = max(cs, key=cv2.contourArea) + [x0, y0]
+    bx, by, bw, bh = cv2.boundingRect(c)
+    # leaked into the wall (same colour) or the box edge: keep the network's region
+    if bx <= x0 or by <= y0 or bx + bw >= x1 or by + bh >= y1 or cv2.contourArea(c) > 6.0 * cv2.contourArea(contour):
+        return contour
+    return c
+
+
 def corners_refined(mask: np.ndarray, contour: np.ndarray, params: CornerParams = CornerParams(),
                     rgb: Optional[np.ndarray] = None) -> Optional[np.ndarray]:
     """Line fits to the region's contour (and, with ``rgb``, to the image edge next to
     each side), sub-pixel intersections of consecutive sides. None on failure."""
+    if rgb is not None and params.complete_by_colour:
+        contour = complete_region(rgb, contour, params)
     quad = _rough_quad(contour, params.approx_eps_frac)
     if quad is None:
         return None
