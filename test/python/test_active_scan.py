@@ -102,6 +102,8 @@ def test_normalize_and_pattern():
     import re
     assert normalize(" 3.4I4B\n") == "3.414B"
     assert normalize("3,4O4") == "3.404"
+    assert normalize("3.4148") == "3.414B" and normalize("V3.512") == "3.512"
+    assert normalize("13.512") == "3.512" and normalize("EXIT") == "EXIT"
     assert re.match(DEFAULT_PATTERN, "3.414B") and re.match(DEFAULT_PATTERN, "3.404")
     assert not re.match(DEFAULT_PATTERN, "EXIT")
 

@@ -82,16 +82,29 @@ _TO_DIGIT = str.maketrans({"O": "0", "D": "0", "Q": "0", "I": "1", "L": "1", "Z"
                            "G": "6", "T": "7"})
 
 
+# digits Tesseract gives for the letter suffix of a room number (small text: B -> 8)
+_TO_LETTER = {"8": "B", "4": "A", "0": "D", "6": "G", "5": "S", "2": "Z", "1": "I", "7": "T"}
+_ROOM_CORE = re.compile(r"\d\.\d{3}[A-Z]?")
+
+
 def normalize(raw: str, pattern: str = DEFAULT_PATTERN) -> str:
-    """Upper case, blanks and stray punctuation dropped; when the default room-number
-    pattern is used, look-alike letters in the digit part are mapped to digits
-    (``3.4I4B`` -> ``3.414B``) and a comma read for the period is fixed."""
+    """Upper case, blanks and stray punctuation dropped. With the default room-number
+    pattern, where the pattern fixes a character's kind: look-alike letters in the digit
+    part become digits (``3.4I4B`` -> ``3.414B``), a comma read for the period is fixed, a
+    fourth digit after the three (impossible in a room number) becomes its look-alike
+    letter (``3.4148`` -> ``3.414B``), and stray characters around the number are dropped
+    (``V3.512`` -> ``3.512``)."""
     t = re.sub(r"\s+", "", raw.upper()).replace(",", ".").strip(".-_")
-    if pattern == DEFAULT_PATTERN and len(t) >= 5:
-        head, tail = t[:5], t[5:]
-        if head[1] == ".":
-            head = head[0].translate(_TO_DIGIT) + "." + head[2:].translate(_TO_DIGIT)
-        t = head + tail
+    if pattern != DEFAULT_PATTERN:
+        return t
+    if len(t) >= 5 and t[1] == ".":
+        t = t[0].translate(_TO_DIGIT) + "." + t[2:5].translate(_TO_DIGIT) + t[5:]
+    if re.fullmatch(r"\d\.\d{4}", t) and t[-1] in _TO_LETTER:
+        t = t[:-1] + _TO_LETTER[t[-1]]
+    if not re.fullmatch(pattern, t):
+        m = _ROOM_CORE.search(t)
+        if m:
+            t = m.group(0)
     return t
 
 
