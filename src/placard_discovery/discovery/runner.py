@@ -67,11 +67,19 @@ class RunConfig:
     inflation_radius_m: float = 0.9
     cost_scaling_factor: float = 5.0
     free_threshold: int = 60          # cells below this cost are free for viewpoints and WD
+    # Register only readings whose text matches the room-number pattern: a quad that
+    # reads "EXIT" or "JWT" is a sign, not a placard. A placard read wrongly once is
+    # retried (IFE's bounded attempts).
+    register_off_pattern: bool = False
     ife: IFEParams = field(default_factory=IFEParams)
     wd: WallScanParams = field(default_factory=WallScanParams)
     detector: str = "yolo"            # "yolo" (trained) or "oracle" (ground-truth boxes)
     detector_weights: Optional[str] = None   # None: models/detector.pt
     segmenter_weights: Optional[str] = None  # None: models/segmenter.pt
+    # One torch thread: the trial is one process doing one thing at a time, and with two
+    # OpenMP threads on a busy 2-core machine the spinning workers cost 20x (measured:
+    # detector 24 ms with 1 thread, 600 ms with 2 while another process ran).
+    torch_threads: int = 1
     progress: bool = True
 
     def limit_s(self) -> float:
@@ -114,15 +122,15 @@ class Trial:
             self.detector = GroundTruthDetector(self.sim)
         elif config.detector == "yolo":
             from placard_discovery.perception.detector import Detector
-            self.detector = Detector.load(config.detector_weights)
+            self.detector = Detector.load(config.detector_weights, threads=config.torch_threads)
         else:
             raise ValueError(f"detector must be 'yolo' or 'oracle', got {config.detector!r}")
         self.scanner = None  # FE never scans
         if config.strategy != "fe":
             from placard_discovery.perception.scanner import Scanner
             from placard_discovery.perception.segmenter import Segmenter
-            self.scanner = Scanner(segmenter=Segmenter(config.segmenter_weights)
-                                   if config.segmenter_weights else None)
+            self.scanner = Scanner(segmenter=Segmenter(config.segmenter_weights,
+                                                       threads=config.torch_threads))
         out = config.out_dir
         self.semantic_map = SemanticMap.open(os.path.join(out, "semantic_map.yaml") if out else None,
                                              resume=config.resume)
@@ -411,7 +419,8 @@ class Trial:
         found = self.scanner.scan(frame.rgb, frame.depth, frame.K, frame.T_map_camera, box=box)
         self.timing["scan"] += time.perf_counter() - t0
         self._hold_until = self.sim.time + self.cfg.scan_time_s
-        return [o.to_observation(stamp=frame.stamp) for o in found]
+        return [o.to_observation(stamp=frame.stamp) for o in found
+                if o.matches_pattern or self.cfg.register_off_pattern]
 
     def latest_frame(self) -> Optional[Frame]:
         return None if self.frame is None else self._port_frame()

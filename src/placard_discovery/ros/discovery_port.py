@@ -19,6 +19,7 @@ from __future__ import annotations
 
 import collections
 import math
+import re
 import threading
 from typing import List, Optional
 
@@ -254,7 +255,11 @@ class RosDiscoveryPort:
             return []
         finally:
             self.active_pub.publish(Bool(data=False))
-        return [observation_from_msg(o) for o in r.observations] if r.success else []
+        if not r.success:
+            return []
+        # as the runner: only readings that match the room-number pattern are placards
+        return [observation_from_msg(o) for o in r.observations
+                if self.p.get("register_off_pattern") or re.fullmatch(self.p["text_pattern"], o.text)]
 
     def detect(self) -> List[Detection]:
         """Detections of an image taken after this call (waits up to 2 s)."""
