@@ -175,9 +175,9 @@ int refinePose(const std::vector<Vec2>& model, const std::vector<Vec2>& image, c
       JtJ = JtJ_new;
       Jtr = Jtr_new;
       lambda *= 0.1;
-      // Converged: the cost fell by less than 1e-4 of itself (plus 1e-10 px^2 for an exact
-      // fit: the RMS then moves by < 0.005 %) or the step is below 1e-8 rad / 1e-8 m.
-      if (gain <= 1e-4 * cost + 1e-10 || step < 1e-8) {
+      // Converged: the cost fell by less than 1e-3 of itself (plus 1e-10 px^2 for an exact
+      // fit: the RMS then moves by < 0.05 %) or the step is below 1e-8 rad / 1e-8 m.
+      if (gain <= 1e-3 * cost + 1e-10 || step < 1e-8) {
         ++it;
         break;
       }
@@ -375,7 +375,7 @@ PlanarPose solvePlanarPosePoints(const std::vector<Vec2>& model_m, const std::ve
       if (std::isfinite(rms_alt)) {
         // Most often the mirrored start falls back into the same basin: give it a few
         // iterations, and run it to convergence only when it is already the better fit.
-        constexpr int kProbeIterations = 2;
+        constexpr int kProbeIterations = 1;
         int it_alt = refinePose(model_m, image_px, K, std::min(kProbeIterations, options.max_iterations),
                                 R_alt, t_alt, rms_alt);
         if (rms_alt < rms && it_alt == kProbeIterations)
