@@ -19,7 +19,7 @@ def add_arguments(parser) -> None:
     parser.add_argument("--max-angle", type=float, default=50.0, help="off the normal [deg] (default: 50)")
     parser.add_argument("--timing-reps", type=int, default=50, help="solver calls timed per view")
     parser.add_argument("--weights", default=None, help="segmenter weights (default: models/segmenter.pt)")
-    parser.add_argument("--threads", type=int, default=2, help="torch threads")
+    parser.add_argument("--threads", type=int, default=1, help="torch threads (default: 1)")
 
 
 def active_views(sim, world, rng, n, dmin, dmax, amax_deg, max_tries=60):
