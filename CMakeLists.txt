@@ -58,7 +58,7 @@ set_target_properties(_core PROPERTIES
 
 # ---------------------------------------------------------------------------
 # Executables: rospy nodes and the placard-discovery command (no .py suffix).
-file(GLOB PD_SCRIPTS ${CMAKE_CURRENT_SOURCE_DIR}/scripts/*)
+file(GLOB PD_SCRIPTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/scripts/*)
 catkin_install_python(PROGRAMS ${PD_SCRIPTS} DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 catkin_install_python(PROGRAMS scripts/placard-discovery DESTINATION ${CATKIN_GLOBAL_BIN_DESTINATION})
 
