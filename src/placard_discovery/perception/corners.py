@@ -26,7 +26,7 @@ import cv2
 import numpy as np
 
 METHODS = ("paper", "refined")
-DEFAULT_METHOD = "refined"   # the better one in `placard-discovery bench scan` (docs/parts/8-active-scan.md)
+DEFAULT_METHOD = "refined"   # the better one in `placard-discovery bench scan` (docs/active_scan.md)
 
 
 @dataclass
