@@ -146,3 +146,14 @@ def test_fe_never_interrupts():
     port.done = True
     fe.tick()
     assert fe.finished
+
+
+def test_ife_confirmation_needs_two_frames():
+    port = ScriptedPort()
+    ife = InterruptableFrontierExploration(port, IFEParams(confirm_frames=2, confirm_window_s=1.0))
+    ife.on_detections(frame_facing_wall(stamp=0.0), [Detection(PLACARD_BOX, 0.9)])
+    assert port.calls == []                           # one sighting
+    ife.on_detections(frame_facing_wall(stamp=5.0), [Detection(PLACARD_BOX, 0.9)])
+    assert port.calls == []                           # the first one is too old
+    ife.on_detections(frame_facing_wall(stamp=5.4), [Detection(PLACARD_BOX, 0.9)])
+    assert port.calls[0][0] == "interrupt"

@@ -22,6 +22,10 @@ def register_group(p) -> None:
     p.add_argument("--detector", choices=("yolo", "oracle"), default="yolo",
                    help="yolo: the trained detector (default); oracle: ground-truth boxes, to "
                         "measure exploration and scanning without detection errors")
+    p.add_argument("--detector-threshold", type=float, default=None, metavar="T",
+                   help="detector score threshold (default: the model's operating threshold)")
+    p.add_argument("--confirm-frames", type=int, default=None, metavar="N",
+                   help="IFE: frames that must see a placard before it interrupts (default: 1)")
     p.add_argument("--no-progress", action="store_true", help="no progress bar")
     p.set_defaults(func=_run)
 
@@ -32,7 +36,9 @@ def _run(args) -> int:
 
     cfg = RunConfig(world=args.world, strategy=args.strategy, seed=args.seed, out_dir=args.out,
                     resume=args.resume, time_limit_s=args.time_limit, detector=args.detector,
-                    progress=not args.no_progress)
+                    detector_threshold=args.detector_threshold, progress=not args.no_progress)
+    if args.confirm_frames is not None:
+        cfg.ife.confirm_frames = args.confirm_frames
     try:
         trial = Trial(cfg)
     except WorldError as e:

@@ -13,7 +13,10 @@ Beyond the paper, so that the robot does not loop on one placard:
 - nor does one near a placard already attempted ``max_attempts`` times (a failed drive or
   an unreadable scan may be retried once from a later, different view);
 - detections farther than ``max_range_m`` (depth too noisy to fit a plane) wait until the
-  robot is closer.
+  robot is closer;
+- with ``confirm_frames`` > 1, a placard must be detected at the same place in that many
+  frames within ``confirm_window_s`` before it interrupts (a detector run at a low
+  threshold for recall then costs few false interrupts).
 """
 
 from __future__ import annotations
@@ -36,6 +39,8 @@ class IFEParams:
     max_attempts: int = 2            # interrupts per placard at most
     max_range_m: float = 4.0         # detections farther than this wait [m]
     min_inlier_ratio: float = 0.5    # plane fit quality needed to trust the box's depth
+    confirm_frames: int = 1          # frames that must see a placard (within revisit_radius_m)
+    confirm_window_s: float = 2.0    # ... within this time before it interrupts [s]
 
 
 @dataclass
@@ -61,6 +66,7 @@ class InterruptableFrontierExploration:
         self.n_interrupts = 0
         self.n_scans = 0
         self.scan_times: List[float] = []  # [s] at each active scan
+        self._sightings: List[tuple] = []  # (stamp, plane centre) of recent candidates
         self._target: Optional[Attempt] = None
         self._viewpoint: Optional[Viewpoint] = None
 
@@ -92,6 +98,8 @@ class InterruptableFrontierExploration:
                 continue
             attempt = self._attempt_near(plane.centre)
             if attempt is not None and (attempt.registered or attempt.count >= p.max_attempts):
+                continue
+            if not self._confirmed(frame.stamp, plane.centre):
                 continue
             if attempt is None:
                 attempt = Attempt(position=plane.centre.copy())
@@ -127,6 +135,17 @@ class InterruptableFrontierExploration:
         self.port.resume_exploration()
 
     # -- internals ------------------------------------------------------------------------
+    def _confirmed(self, stamp: float, centre: np.ndarray) -> bool:
+        """Record a sighting; True once confirm_frames sightings (this one included) of
+        frames within the window lie within revisit_radius_m of each other."""
+        p = self.params
+        if p.confirm_frames <= 1:
+            return True
+        self._sightings = [(t, c) for t, c in self._sightings if stamp - t <= p.confirm_window_s]
+        frames = {t for t, c in self._sightings if np.linalg.norm(c - centre) < p.revisit_radius_m}
+        self._sightings.append((stamp, centre.copy()))
+        return len(frames - {stamp}) + 1 >= p.confirm_frames
+
     def _attempt_near(self, position: np.ndarray) -> Optional[Attempt]:
         best, best_d = None, self.params.revisit_radius_m
         for a in self.attempts:

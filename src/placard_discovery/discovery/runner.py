@@ -74,6 +74,7 @@ class RunConfig:
     ife: IFEParams = field(default_factory=IFEParams)
     wd: WallScanParams = field(default_factory=WallScanParams)
     detector: str = "yolo"            # "yolo" (trained) or "oracle" (ground-truth boxes)
+    detector_threshold: Optional[float] = None  # None: the model's operating threshold
     detector_weights: Optional[str] = None   # None: models/detector.pt
     segmenter_weights: Optional[str] = None  # None: models/segmenter.pt
     # One torch thread: the trial is one process doing one thing at a time, and with two
@@ -122,7 +123,8 @@ class Trial:
             self.detector = GroundTruthDetector(self.sim)
         elif config.detector == "yolo":
             from placard_discovery.perception.detector import Detector
-            self.detector = Detector.load(config.detector_weights, threads=config.torch_threads)
+            self.detector = Detector.load(config.detector_weights, threads=config.torch_threads,
+                                          score_threshold=config.detector_threshold)
         else:
             raise ValueError(f"detector must be 'yolo' or 'oracle', got {config.detector!r}")
         self.scanner = None  # FE never scans
