@@ -8,23 +8,15 @@ seconds" per placard).
 
 from __future__ import annotations
 
-from typing import List
+from placard_discovery.discovery.port import Strategy
 
 
-class FrontierExploration:
+class FrontierExploration(Strategy):
     name = "fe"
 
     def __init__(self, port, params=None):
-        self.port = port
-        self.state = "exploring"
-        self.n_interrupts = 0
-        self.n_scans = 0
-        self.scan_times: List[float] = []
+        super().__init__(port)
         self.n_detection_frames = 0       # frames with at least one passive detection
-
-    @property
-    def finished(self) -> bool:
-        return self.state == "done"
 
     def tick(self) -> None:
         if self.state == "exploring" and self.port.exploration_done():

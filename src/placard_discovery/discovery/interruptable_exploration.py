@@ -27,7 +27,7 @@ from typing import List, Optional
 
 import numpy as np
 
-from placard_discovery.discovery.port import Detection, DiscoveryPort, Frame
+from placard_discovery.discovery.port import Detection, DiscoveryPort, Frame, Strategy
 from placard_discovery.discovery.viewpoint import Viewpoint, box_cloud, choose_viewpoint, fit_plane
 
 
@@ -52,27 +52,19 @@ class Attempt:
     registered: bool = False
 
 
-class InterruptableFrontierExploration:
+class InterruptableFrontierExploration(Strategy):
     """The IFE strategy; see the module docstring. Drive it with on_detections,
     on_drive_result and tick (port.py)."""
 
     name = "ife"
 
     def __init__(self, port: DiscoveryPort, params: Optional[IFEParams] = None):
-        self.port = port
+        super().__init__(port)           # states: exploring | approaching | done
         self.params = params or IFEParams()
-        self.state = "exploring"         # exploring | approaching | done
         self.attempts: List[Attempt] = []
-        self.n_interrupts = 0
-        self.n_scans = 0
-        self.scan_times: List[float] = []  # [s] at each active scan
         self._sightings: List[tuple] = []  # (stamp, plane centre) of recent candidates
         self._target: Optional[Attempt] = None
         self._viewpoint: Optional[Viewpoint] = None
-
-    @property
-    def finished(self) -> bool:
-        return self.state == "done"
 
     # -- events ---------------------------------------------------------------------------
     def tick(self) -> None:
@@ -118,11 +110,7 @@ class InterruptableFrontierExploration:
             return
         target = self._target
         if success:
-            observations = self.port.scan()
-            self.n_scans += 1
-            self.scan_times.append(self.port.now())
-            if observations:
-                self.port.register(observations)
+            observations = self.scan_and_register()
             near = [o for o in observations
                     if np.linalg.norm(o.position - target.position) < self.params.revisit_radius_m]
             target.registered = bool(near)

@@ -89,3 +89,30 @@ class DiscoveryPort(Protocol):
 
     def log(self, message: str) -> None:
         """An info line for the run's log."""
+
+
+class Strategy:
+    """What IFE, WD and FE share: the port, the state name ("done" when finished) and
+    the counters the metrics report."""
+
+    name = ""
+
+    def __init__(self, port: DiscoveryPort):
+        self.port = port
+        self.state = "exploring"
+        self.n_interrupts = 0
+        self.n_scans = 0
+        self.scan_times: List[float] = []   # [s] at each active scan
+
+    @property
+    def finished(self) -> bool:
+        return self.state == "done"
+
+    def scan_and_register(self) -> List[Observation]:
+        """An active scan of the current view; its observations go to the semantic map."""
+        observations = self.port.scan()
+        self.n_scans += 1
+        self.scan_times.append(self.port.now())
+        if observations:
+            self.port.register(observations)
+        return observations

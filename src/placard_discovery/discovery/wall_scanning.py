@@ -27,6 +27,8 @@ from typing import List, Optional, Tuple
 import cv2
 import numpy as np
 
+from placard_discovery.discovery.port import Strategy
+
 
 @dataclass
 class WallWaypoint:
@@ -140,7 +142,7 @@ def nearest(waypoints: List[WallWaypoint], x: float, y: float) -> int:
     return int(np.argmin([math.hypot(w.x - x, w.y - y) for w in waypoints]))
 
 
-class WallScanningDiscovery:
+class WallScanningDiscovery(Strategy):
     """The WD strategy (Algorithm 1, WallScanningDiscovery): explore fully without
     interrupts, then visit the GetWaypoints of the final costmap nearest first, removing
     each after success or failure, and at each reached one run ScanImage (the passive
@@ -149,20 +151,12 @@ class WallScanningDiscovery:
     name = "wd"
 
     def __init__(self, port, params: WallScanParams = None):
-        self.port = port
+        super().__init__(port)            # states: exploring | scanning | done
         self.params = params or WallScanParams()
-        self.state = "exploring"          # exploring | scanning | done
         self.waypoints: List[WallWaypoint] = []
         self.n_waypoints = 0
-        self.n_reached = 0
-        self.n_scans = 0
-        self.n_interrupts = 0             # WD never interrupts exploration
-        self.scan_times: List[float] = []
+        self.n_reached = 0                # (n_interrupts stays 0: WD never interrupts)
         self._current: Optional[WallWaypoint] = None
-
-    @property
-    def finished(self) -> bool:
-        return self.state == "done"
 
     def tick(self) -> None:
         if self.state == "exploring" and self.port.exploration_done():
@@ -182,11 +176,7 @@ class WallScanningDiscovery:
         if success:
             self.n_reached += 1
             if self.port.detect():
-                observations = self.port.scan()
-                self.n_scans += 1
-                self.scan_times.append(self.port.now())
-                if observations:
-                    self.port.register(observations)
+                self.scan_and_register()
         self.waypoints.remove(self._current)
         self._current = None
         self._next()
