@@ -191,8 +191,10 @@ class Trial:
         bar = None
         if cfg.progress:
             from tqdm import tqdm
+            # No ETA: the total is only the time limit; a run ends when the strategy is done.
             bar = tqdm(total=int(limit), unit="sim s", desc=f"{cfg.strategy} {self.world.name} seed {cfg.seed}",
-                       dynamic_ncols=True)
+                       dynamic_ncols=True,
+                       bar_format="{desc}: {n_fmt} sim s (limit {total_fmt}) [{elapsed}, {rate_fmt}{postfix}]")
         traj_file = self._open_trajectory()
         self._start_look_around(None)   # a camera sees ahead only: look around before exploring
         wall0 = time.perf_counter()
