@@ -121,6 +121,8 @@ class ExpandingWavefrontFrontierDetector {
   void searchFrom(long start);
   void handleLoss(long start);
   void expand(const CellBox& ring);
+  /// The wavefront from the cells queued (already marked reached); tests every cell reached.
+  void runWavefront();
   void setReached(long i, bool on);
   void retest(long i);
   bool hasUnknownNeighbour(long i) const;

@@ -168,16 +168,7 @@ void ExpandingWavefrontFrontierDetector::searchFrom(long start) {
   queue_.clear();
   setReached(start, true);
   queue_.push_back(start);
-  for (size_t head = 0; head < queue_.size(); ++head) {
-    forNeighbours4(queue_[head], width_, height_, [&](long nb) {
-      if (class_[nb] == CellClass::kFree && !reached_flag_[nb]) {
-        setReached(nb, true);
-        queue_.push_back(nb);
-      }
-    });
-  }
-  for (long i : queue_) retest(i);
-  searched_ += long(queue_.size());
+  runWavefront();
 }
 
 // The wavefront restarts from the reached cells (the old frontier, in a growing map)
@@ -196,6 +187,11 @@ void ExpandingWavefrontFrontierDetector::expand(const CellBox& box) {
         queue_.push_back(i);
       }
     }
+  runWavefront();
+}
+
+// Grows the queued, reached seeds over free, unreached cells; tests every cell reached.
+void ExpandingWavefrontFrontierDetector::runWavefront() {
   for (size_t head = 0; head < queue_.size(); ++head) {
     forNeighbours4(queue_[head], width_, height_, [&](long nb) {
       if (class_[nb] == CellClass::kFree && !reached_flag_[nb]) {
