@@ -85,6 +85,56 @@ def test_labels_come_from_the_mask(tiny_set):
     assert np.all((pl[:, 2] >= 0) & (pl[:, 4] <= 640) & (pl[:, 3] >= 0) & (pl[:, 5] <= 480))
 
 
+def test_other_looks_render_other_appearances_and_concatenate(tiny_set):
+    from placard_discovery.perception.detector_data import (concat_framesets, render_dataset,
+                                                             training_worlds)
+    worlds = training_worlds(1, seed=3)[:1]
+    other = render_dataset(worlds, [4], seed=3, appearance=1)
+    again = render_dataset(worlds, [4], seed=3, appearance=0)
+    assert np.array_equal(again.images, tiny_set.images[:4])   # look 0: the same frames
+    assert not np.array_equal(other.images, again.images)        # look 1: another appearance
+    both = concat_framesets([tiny_set, other])
+    assert len(both) == 20 and both.meta["appearance"] == [0, 1]
+    assert np.array_equal(both.frame_boxes(16)[:, 1:], other.frame_boxes(0)[:, 1:])
+    assert np.array_equal(both.images[16:], other.images)
+
+
+def test_scale_jitter_keeps_boxes_on_their_placards(tiny_set):
+    """A box of a zoomed crop, scaled back and matched against its source frame, lands on
+    one of the frame's placard boxes."""
+    import cv2
+    from placard_discovery.perception.detector_training import crop_batch, input_boxes
+    rng = np.random.default_rng(0)
+    idx = [i for i in range(len(tiny_set)) if len(tiny_set.targets(i)[0])][:4]
+    checked = 0
+    for _ in range(4):
+        xs, tg, _ = crop_batch(tiny_set, idx, rng, (128, 96), aim=1.0, scale=(0.6, 1.6))
+        for i, x, boxes in zip(idx, xs, tg):
+            src = cv2.cvtColor(tiny_set.images[i], cv2.COLOR_RGB2GRAY).astype(np.float32)
+            crop = cv2.cvtColor(np.ascontiguousarray(x.transpose(1, 2, 0)), cv2.COLOR_RGB2GRAY)
+            truth = input_boxes(tiny_set, i)[0]
+            for x0, y0, x1, y1 in boxes:
+                if x1 - x0 < 8 or y1 - y0 < 4:
+                    continue
+                # the box with a margin, brought back to the source frame's scale
+                m = 3
+                a0, b0 = int(max(0, x0 - m)), int(max(0, y0 - m))
+                a1, b1 = int(min(128, x1 + m)), int(min(96, y1 + m))
+                t = crop[b0:b1, a0:a1]
+                th, tw = t.shape
+                best = None
+                for (u0, v0, u1, v1) in truth:
+                    s = (u1 - u0) / (x1 - x0)
+                    tt = cv2.resize(t, (max(3, round(tw * s)), max(3, round(th * s))))
+                    r = cv2.matchTemplate(src, tt, cv2.TM_CCOEFF_NORMED)
+                    _, score, _, loc = cv2.minMaxLoc(r)
+                    err = abs(loc[0] + (x0 - a0) * s - u0) + abs(loc[1] + (y0 - b0) * s - v0)
+                    best = err if best is None else min(best, err)
+                assert best is not None and best < 3.0
+                checked += 1
+    assert checked >= 4
+
+
 def test_a_short_training_lowers_the_loss(tiny_set):
     import torch
     from placard_discovery.perception.detector_training import crop_batch, input_boxes, train, yolo_loss

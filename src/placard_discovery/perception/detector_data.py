@@ -207,10 +207,10 @@ def training_worlds(n_procedural: int, seed: int) -> List[Tuple[str, Callable]]:
 
 def render_dataset(worlds: Iterable[Tuple[str, Callable]], frames_per_world: Sequence[int],
                    seed: int, spec: Optional[RenderSpec] = None, test: bool = False,
-                   desc: str = "render") -> FrameSet:
+                   desc: str = "render", appearance: int = 0, position: int = 0) -> FrameSet:
     """Render a labelled :class:`FrameSet` over ``worlds`` (one simulator appearance seed
-    per world; ``frames_per_world[k]`` frames from world k). Test worlds only when
-    ``test`` (and then only them)."""
+    per world, drawn from ``seed`` and ``appearance``; ``frames_per_world[k]`` frames from
+    world k). Test worlds only when ``test`` (and then only them)."""
     from tqdm import tqdm
     from placard_discovery.sim import Simulator
     spec = spec or RenderSpec()
@@ -218,15 +218,17 @@ def render_dataset(worlds: Iterable[Tuple[str, Callable]], frames_per_world: Seq
     total = int(sum(frames_per_world))
     all_images, all_rows, names = [], [], []
     offset = 0
-    with tqdm(total=total, desc=desc, unit="frame", dynamic_ncols=True) as bar:
+    # appearance 0 keeps the seeds of the first release (its cached frames stay valid)
+    key = (lambda *k: [seed, *k]) if appearance == 0 else (lambda *k: [seed, *k, appearance])
+    with tqdm(total=total, desc=desc, unit="frame", dynamic_ncols=True, position=position) as bar:
         for k, ((name, factory), n) in enumerate(zip(worlds, frames_per_world)):
             if (name in TEST_WORLDS) != test:
                 raise ValueError(f"world {name}: test worlds {TEST_WORLDS} are "
                                  f"{'the only' if test else 'never'} {'test' if test else 'training'} worlds")
             world = factory()
-            sim = Simulator(world, seed=int(np.random.default_rng([seed, k]).integers(1 << 30)))
+            sim = Simulator(world, seed=int(np.random.default_rng(key(k)).integers(1 << 30)))
             try:
-                rng = np.random.default_rng([seed, k, 7])
+                rng = np.random.default_rng(key(k, 7))
                 imgs, rows, _ = render_frames(sim, int(n), rng, spec, progress=bar.update)
             finally:
                 sim.close()
@@ -236,28 +238,76 @@ def render_dataset(worlds: Iterable[Tuple[str, Callable]], frames_per_world: Seq
             offset += int(n)
     boxes = np.array(all_rows, np.float32).reshape(-1, len(COLUMNS))
     meta = {"worlds": [w[0] for w in worlds], "frames_per_world": [int(v) for v in frames_per_world],
-            "frame_world": names, "seed": seed, "spec": asdict(spec), "columns": list(COLUMNS)}
+            "frame_world": names, "seed": seed, "appearance": appearance, "spec": asdict(spec), "columns": list(COLUMNS)}
     return FrameSet(np.concatenate(all_images), boxes, (640, 480), meta)
 
 
-def training_set(n_frames: int, n_procedural: int, seed: int, gdc_share: float = 0.15,
-                 cache_dir: Optional[Path] = None) -> FrameSet:
-    """The training frames (cached as ``cache_dir/detector_train_<n>_<worlds>_<seed>.npz``)."""
-    worlds = training_worlds(n_procedural, seed)
+def _frames_per_world(n_frames: int, n_procedural: int, gdc_share: float) -> List[int]:
     n_gdc = int(round(n_frames * gdc_share)) if TRAIN_GDC_WORLDS else 0
     per = [(n_frames - n_gdc) // n_procedural] * n_procedural
     per[-1] += n_frames - n_gdc - sum(per)
     per += [n_gdc // len(TRAIN_GDC_WORLDS)] * len(TRAIN_GDC_WORLDS)
     per[-1] += n_frames - sum(per)
-    path = None
-    if cache_dir is not None:
-        path = Path(cache_dir) / f"detector_train_{n_frames}_{n_procedural}_{seed}.npz"
-        if path.is_file():
-            return FrameSet.load(path)
-    fs = render_dataset(worlds, per, seed, desc="render train")
+    return per
+
+
+def _render_part(n_procedural: int, per: List[int], seed: int, look: int,
+                 path: Optional[str]) -> FrameSet:
+    """One part of the training set (see :func:`training_set`), saved to ``path``."""
+    fs = render_dataset(training_worlds(n_procedural, seed), per, seed, appearance=look,
+                        desc=f"render train (look {look})", position=look)
     if path is not None:
         fs.save(path)
     return fs
+
+
+def _render_part_to_file(args) -> str:   # a spawned worker's entry point
+    _render_part(*args)
+    return args[-1]
+
+
+def concat_framesets(parts: Sequence[FrameSet]) -> FrameSet:
+    """One :class:`FrameSet` of ``parts`` in order (frame indices renumbered)."""
+    rows, offset = [], 0
+    for fs in parts:
+        b = fs.boxes.copy()
+        b[:, 0] += offset
+        rows.append(b)
+        offset += len(fs)
+    meta = dict(parts[0].meta)
+    meta["frame_world"] = [n for fs in parts for n in fs.meta["frame_world"]]
+    meta["appearance"] = [fs.meta.get("appearance", 0) for fs in parts]
+    return FrameSet(np.concatenate([fs.images for fs in parts]), np.concatenate(rows),
+                    parts[0].source_size, meta)
+
+
+def training_set(n_frames: int, n_procedural: int, seed: int, gdc_share: float = 0.15,
+                 cache_dir: Optional[Path] = None, looks: int = 1, extra_gdc_share: float = 0.3,
+                 jobs: int = 1) -> FrameSet:
+    """The training frames: ``n_frames`` over the training worlds with one simulator
+    appearance ("look": materials, lights, placard style) each, then ``looks - 1`` more
+    parts of ``n_frames // 2`` frames over the same worlds with other looks
+    (``extra_gdc_share`` of them in gdc_2, the building most like the test worlds). Each
+    part is cached as ``cache_dir/detector_train_<n>_<worlds>_<seed>[_look<a>].npz``;
+    missing parts are rendered in ``jobs`` processes."""
+    parts = [(0, n_frames, gdc_share)] + [(a, n_frames // 2, extra_gdc_share) for a in range(1, looks)]
+    paths = []
+    for a, _, _ in parts:
+        name = f"detector_train_{n_frames}_{n_procedural}_{seed}" + (f"_look{a}" if a else "") + ".npz"
+        paths.append(None if cache_dir is None else str(Path(cache_dir) / name))
+    todo = [(n_procedural, _frames_per_world(n, n_procedural, g), seed, a, path)
+            for (a, n, g), path in zip(parts, paths) if path is None or not Path(path).is_file()]
+    done = {}
+    if jobs > 1 and len(todo) > 1 and cache_dir is not None:
+        import multiprocessing as mp
+        from concurrent.futures import ProcessPoolExecutor
+        with ProcessPoolExecutor(min(jobs, len(todo)), mp_context=mp.get_context("spawn")) as pool:
+            list(pool.map(_render_part_to_file, todo))
+    else:
+        for t in todo:
+            done[t[3]] = _render_part(*t)
+    return concat_framesets([done[a] if a in done else FrameSet.load(path)
+                             for (a, _, _), path in zip(parts, paths)])
 
 
 def test_set(n_frames: int, seed: int, cache_dir: Optional[Path] = None) -> FrameSet:

@@ -35,7 +35,12 @@ def add_arguments(p) -> None:
                    help="a tiny run (2 worlds, 60 frames, 3 epochs) to results/detector/quick/")
     p.add_argument("--frames", type=int, default=4500, help="training frames to render (default: 4500)")
     p.add_argument("--worlds", type=int, default=40, help="procedural training worlds (default: 40; + gdc_2)")
-    p.add_argument("--epochs", type=int, default=7, help="epochs (default: 7)")
+    p.add_argument("--looks", type=int, default=3,
+                   help="appearances per training world: the first over --frames, each other "
+                        "over --frames/2 with 30%% of them in gdc_2 (default: 3)")
+    p.add_argument("--jobs", type=int, default=2, help="processes rendering the looks (default: 2)")
+    p.add_argument("--width", type=int, default=16, help="network width (default: 16)")
+    p.add_argument("--epochs", type=int, default=20, help="epochs (default: 20)")
     p.add_argument("--crop", default="128x96", help="training crop WxH of the 320x240 frames (default: 128x96)")
     p.add_argument("--batch", type=int, default=32, help="batch size (default: 32)")
     p.add_argument("--lr", type=float, default=3e-3, help="peak learning rate, AdamW (default: 3e-3)")
@@ -150,40 +155,48 @@ def input_boxes(fs: FrameSet, i: int):
 
 
 def crop_batch(fs: FrameSet, idx, rng: np.random.Generator, crop_wh=(128, 96), aim: float = 0.7,
-               jitter: bool = True):
-    """Images (B, 3, ch, cw) float32 and boxes for random crops of frames ``idx``."""
+               jitter: bool = True, scale=(0.75, 1.33)):
+    """Images (B, 3, ch, cw) float32 and boxes for random crops of frames ``idx``: a window
+    of (cw, ch) / s with s log-uniform in ``scale`` (placards nearer or farther than
+    rendered), resized to (cw, ch)."""
+    import cv2
     cw, ch = crop_wh
     H, W = fs.images.shape[1:3]
     xs = np.empty((len(idx), 3, ch, cw), np.float32)
     tg, ig = [], []
     for k, i in enumerate(idx):
         t, g = input_boxes(fs, int(i))
+        s = math.exp(rng.uniform(math.log(scale[0]), math.log(scale[1]))) if jitter else 1.0
+        sw, sh = min(W, int(round(cw / s))), min(H, int(round(ch / s)))
         signs = np.concatenate([t, distractor_boxes(fs, int(i))])
         if len(signs) and rng.random() < aim:
             b = signs[int(rng.integers(len(signs)))]
-            cx = rng.uniform(b[2] - cw + 8, b[0] - 8) if b[2] - b[0] < cw - 16 else (b[0] + b[2]) / 2 - cw / 2
-            cy = rng.uniform(b[3] - ch + 8, b[1] - 8) if b[3] - b[1] < ch - 16 else (b[1] + b[3]) / 2 - ch / 2
-            x0 = int(np.clip(round(cx), 0, W - cw))
-            y0 = int(np.clip(round(cy), 0, H - ch))
+            cx = rng.uniform(b[2] - sw + 8, b[0] - 8) if b[2] - b[0] < sw - 16 else (b[0] + b[2]) / 2 - sw / 2
+            cy = rng.uniform(b[3] - sh + 8, b[1] - 8) if b[3] - b[1] < sh - 16 else (b[1] + b[3]) / 2 - sh / 2
+            x0 = int(np.clip(round(cx), 0, W - sw))
+            y0 = int(np.clip(round(cy), 0, H - sh))
         else:
-            x0, y0 = int(rng.integers(0, W - cw + 1)), int(rng.integers(0, H - ch + 1))
-        im = fs.images[int(i), y0:y0 + ch, x0:x0 + cw].astype(np.float32) * (1.0 / 255.0)
+            x0, y0 = int(rng.integers(0, W - sw + 1)), int(rng.integers(0, H - sh + 1))
+        im = fs.images[int(i), y0:y0 + sh, x0:x0 + sw]
+        if (sw, sh) != (cw, ch):
+            im = cv2.resize(im, (cw, ch), interpolation=cv2.INTER_AREA if sw > cw else cv2.INTER_LINEAR)
+        im = im.astype(np.float32) * (1.0 / 255.0)
         if jitter:
             im = (im - 0.5) * rng.uniform(0.7, 1.3) + 0.5 + rng.uniform(-0.12, 0.12)
             im = im * rng.uniform(0.9, 1.1, size=3)
             im = np.clip(im, 0.0, 1.0)
         xs[k] = im.transpose(2, 0, 1)
         off = np.array([x0, y0, x0, y0], np.float32)
+        fac = np.array([cw / sw, ch / sh, cw / sw, ch / sh], np.float32)
         lim = np.array([cw, ch, cw, ch], np.float32)
 
         def clip(b):
-            b = np.clip(b - off, 0, lim)
-            return b
+            return np.clip((b - off) * fac, 0, lim)
 
         tc = clip(t)
         # a target cut by the crop to under half its area is ignored rather than learnt
         keep = ((tc[:, 2] - tc[:, 0]) * (tc[:, 3] - tc[:, 1])
-                >= 0.5 * (t[:, 2] - t[:, 0]) * (t[:, 3] - t[:, 1])) & (tc[:, 3] - tc[:, 1] >= 3)
+                >= 0.5 * (t[:, 2] - t[:, 0]) * (t[:, 3] - t[:, 1]) * fac[0] * fac[1]) & (tc[:, 3] - tc[:, 1] >= 3)
         gc = np.concatenate([clip(g), tc[~keep]])
         gc = gc[(gc[:, 2] > gc[:, 0]) & (gc[:, 3] > gc[:, 1])]
         tg.append(tc[keep])
@@ -288,13 +301,13 @@ def main(args) -> int:
     results = SOURCE_ROOT / "results" / "detector"
     cache = Path(args.cache) if args.cache else results / "cache"
     if args.quick:
-        frames, worlds, epochs = 60, 2, 3
+        frames, worlds, epochs, looks = 60, 2, 3, 1
         out = Path(args.out) if args.out else results / "quick" / "detector.pt"
     else:
-        frames, worlds, epochs = args.frames, args.worlds, args.epochs
+        frames, worlds, epochs, looks = args.frames, args.worlds, args.epochs, args.looks
         out = Path(args.out) if args.out else data_path("models", "detector.pt")
     t0 = time.perf_counter()
-    fs = dd.training_set(frames, worlds, args.seed, cache_dir=cache)
+    fs = dd.training_set(frames, worlds, args.seed, cache_dir=cache, looks=looks, jobs=args.jobs)
     render_s = time.perf_counter() - t0
     # hold out whole worlds: every 10th procedural world (never fewer than one)
     names = fs.meta["frame_world"]
@@ -309,6 +322,7 @@ def main(args) -> int:
         wh += [(b[2] - b[0], b[3] - b[1]) for b in t]
     anchors = kmeans_anchors(np.array(wh), args.anchors, seed=args.seed)
     config = default_config(anchors.round(2).tolist())
+    config["width"] = int(args.width)
     print(f"train detector: {len(train_fs)} train frames ({len(wh)} placard boxes), {len(val_fs)} "
           f"validation frames ({', '.join(sorted(val_worlds))}); anchors {anchors.round(1).tolist()} px")
     t1 = time.perf_counter()
@@ -320,7 +334,7 @@ def main(args) -> int:
     val = choose_threshold(det, val_fs)
     config["score_threshold"] = float(val["threshold"])
     info = {"frames_train": len(train_fs), "frames_val": len(val_fs), "boxes_train": len(wh),
-            "worlds": world_names, "val_worlds": sorted(val_worlds), "epochs": epochs,
+            "worlds": world_names, "looks": looks, "width": int(args.width), "val_worlds": sorted(val_worlds), "epochs": epochs,
             "epochs_done": int(history[-1]["epoch"]) + 1 if history else 0, "batch": args.batch,
             "crop": list(crop_wh), "steps": len(history),
             "lr": args.lr, "seed": args.seed, "render_s": round(render_s, 1), "train_s": round(train_s, 1),
