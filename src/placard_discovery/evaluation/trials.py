@@ -66,6 +66,9 @@ def run_evaluation(base, strategies: List[str], trials: int, jobs: int, out_dir:
     configs = [replace(base, strategy=s, seed=k, out_dir=os.path.join(out_dir, s, f"seed_{k}"),
                        progress=False)
                for k in range(trials) for s in strategies]
+    # longest first (WD explores fully, then visits every wall waypoint): the pool's last
+    # trials are then short ones, and the whole evaluation ends sooner
+    configs.sort(key=lambda c: c.strategy != "wd")
     results: Dict[str, List[Dict]] = {s: [] for s in strategies}
     t0 = time.perf_counter()
     ctx = mp.get_context("spawn")
