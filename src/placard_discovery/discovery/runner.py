@@ -43,6 +43,7 @@ from placard_discovery.discovery.semantic_map import Observation, SemanticMap
 from placard_discovery.discovery.wall_scanning import WallScanningDiscovery, WallScanParams
 from placard_discovery.evaluation.coverage import WallCoverage
 from placard_discovery.evaluation.metrics import score_placards
+from placard_discovery.exploration.look_around import LookAround
 
 STRATEGIES = {"ife": InterruptableFrontierExploration, "wd": WallScanningDiscovery,
               "fe": FrontierExploration}
@@ -147,8 +148,7 @@ class Trial:
         self._costmap_view: Optional[_Costmap] = None
         self.frame = None                              # latest simulator frame
         self._nav_owner: Optional[str] = None          # None | "explorer" | "strategy" | "look"
-        self._look_until = 0.0                         # end of the current look-around [s]
-        self._look_goal = None                         # the frontier goal it was for (None: start)
+        self.look = LookAround(self.explorer, rate_rad_s=config.look_around_rad_s)
         self._pending_result = None                    # strategy drive result for next tick
         self._hold_until = -1.0                        # robot held still until [s] (scans)
         self.trajectory: List[Sequence[float]] = []
@@ -302,42 +302,26 @@ class Trial:
             self._nav_owner = "explorer"
 
     def _frontier_goal_result(self, ok: bool) -> None:
-        """A frontier goal ended. The camera sees only ahead, so a reached goal whose
-        frontier is still there (it lay beside or behind the robot) earns one
-        look-around; a frontier that survives the look-around cannot be seen from there
-        and is reported as failed, which blacklists it (no endless re-visits)."""
+        """A frontier goal ended: a reached goal whose frontier is still there earns one
+        look-around (exploration.look_around), else the explorer gets the result."""
         x, y, _ = self.sim.pose
         self.explorer.set_robot(x, y)
-        goal = self.explorer.goal
-        if ok and goal is not None and self._frontier_persists(goal):
-            self._start_look_around(goal)
-            return
-        self.explorer.on_goal_result(ok)
-
-    def _frontier_persists(self, goal, radius_m: float = 0.75) -> bool:
-        self.explorer.refresh()
-        return any(math.hypot(b.centroid[0] - goal.centroid[0], b.centroid[1] - goal.centroid[1]) < radius_m
-                   for b in self.explorer.blobs)
+        if self.look.on_goal_result(ok, self.sim.time):
+            self._nav_owner = "look"
 
     def _start_look_around(self, goal) -> None:
         self._nav_owner = "look"
-        self._look_goal = goal
-        self._look_until = self.sim.time + 2 * math.pi / self.cfg.look_around_rad_s + 1.0
-
-    def _end_look_around(self) -> None:
-        self._nav_owner = None
-        goal, self._look_goal = self._look_goal, None
-        if goal is not None and self.explorer.goal is goal:
-            self.explorer.on_goal_result(not self._frontier_persists(goal))
+        self.look.start(self.sim.time, goal)
 
     def _control(self, dt: float):
         if self.sim.time < self._hold_until or self._nav_owner is None:
             return 0.0, 0.0
         if self._nav_owner == "look":
-            if self.sim.time >= self._look_until:
-                self._end_look_around()
+            w = self.look.step(self.sim.time)
+            if w is None:
+                self._nav_owner = None
                 return 0.0, 0.0
-            return 0.0, self.cfg.look_around_rad_s
+            return 0.0, w
         t0 = time.perf_counter()
         cmd = self.navigator.step(self.sim.time, self.sim.pose, self.costmap_grid, self.sim.v, self.sim.omega)
         self.timing["plan_control"] += time.perf_counter() - t0
@@ -379,7 +363,8 @@ class Trial:
             self.navigator.cancel()
             self._nav_owner = None
         elif self._nav_owner == "look":
-            self._nav_owner, self._look_goal = None, None
+            self._nav_owner = None
+            self.look.cancel()
         return True
 
     def resume_exploration(self) -> bool:
@@ -392,7 +377,7 @@ class Trial:
         if self._nav_owner == "explorer":
             self.navigator.cancel()
         if self._nav_owner == "look":
-            self._look_goal = None
+            self.look.cancel()
         status = self.navigator.set_goal((x, y, yaw), self.sim.pose, self.costmap_grid, self.sim.time)
         if status.name == "ABORTED":
             self._nav_owner = None
