@@ -5,12 +5,14 @@
   <arg name="world" default="office_small"/>
   <arg name="seed" default="0"/>
   <arg name="real_time_factor" default="1.0"/>
+  <arg name="camera_rate" default="10.0"/>   <!-- [Hz] simulated -->
   <param name="/use_sim_time" value="true"/>
   <node pkg="placard_discovery" type="sim" name="sim" output="screen" required="true">
     <rosparam command="load" file="$(find placard_discovery)/config/sim.yaml"/>
     <param name="world" value="$(arg world)"/>
     <param name="seed" value="$(arg seed)"/>
     <param name="real_time_factor" value="$(arg real_time_factor)"/>
+    <param name="camera_rate" value="$(arg camera_rate)"/>
     <env name="MUJOCO_GL" value="egl"/>
   </node>
 </launch>

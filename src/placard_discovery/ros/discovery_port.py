@@ -29,6 +29,7 @@ import rospy
 import tf2_ros
 from actionlib_msgs.msg import GoalStatus
 from move_base_msgs.msg import MoveBaseAction, MoveBaseGoal
+from map_msgs.msg import OccupancyGridUpdate
 from nav_msgs.msg import OccupancyGrid
 from sensor_msgs.msg import CameraInfo, Image
 from std_msgs.msg import Bool
@@ -36,6 +37,7 @@ from std_msgs.msg import Bool
 from placard_discovery import _core
 from placard_discovery.discovery.port import Detection, Frame
 from placard_discovery.discovery.semantic_map import Observation
+from placard_discovery.mapping.octomap_mapper import DepthFrameError, depth_to_metres, intrinsics
 from placard_discovery.msg import ExplorationStatus, PlacardArray, PlacardDetectionArray
 from placard_discovery.ros.conversions import observation_from_msg, observation_to_msg
 from placard_discovery.srv import InterruptExploration, ScanPlacard
@@ -53,19 +55,6 @@ def transform_to_matrix(t) -> np.ndarray:
     return T
 
 
-def depth_from_msg(msg: Image) -> Optional[np.ndarray]:
-    """float32 metres from a 32FC1 (m) or 16UC1 (mm) image; None for another encoding."""
-    if msg.encoding == "32FC1":
-        a = np.frombuffer(msg.data, dtype=np.float32).reshape(msg.height, msg.step // 4)[:, :msg.width]
-        return a.astype(np.float32, copy=True)
-    if msg.encoding == "16UC1":
-        a = np.frombuffer(msg.data, dtype=np.uint16).reshape(msg.height, msg.step // 2)[:, :msg.width]
-        out = a.astype(np.float32) / 1000.0
-        out[a == 0] = np.nan
-        return out
-    return None
-
-
 class RosDiscoveryPort:
     """DiscoveryPort over topics, services, an action and tf (module docstring)."""
 
@@ -80,10 +69,12 @@ class RosDiscoveryPort:
                                                cost_scaling_factor=params["cost_scaling_factor"])
         self._costmap = None
         self._costmap_cells = None
+        self._raw = None                              # /map cells with /map_updates applied
+        self._raw_info = None                         # (resolution, origin x, origin y)
         self._explorer_state = None
         self._registered: List[np.ndarray] = []
         self._depth = collections.deque(maxlen=30)    # (stamp, depth array, frame_id)
-        self._K = None
+        self._info = None                             # latest depth camera_info
         self._latest_detections = (rospy.Time(0), [])
         self._drive_active = False
         self._drive_seq = 0
@@ -100,6 +91,7 @@ class RosDiscoveryPort:
         rospy.Subscriber(ns + "/status", ExplorationStatus, self._on_status, queue_size=1)
         rospy.Subscriber("/placards", PlacardArray, self._on_placards, queue_size=1)
         rospy.Subscriber("/map", OccupancyGrid, self._on_map, queue_size=1)
+        rospy.Subscriber("/map_updates", OccupancyGridUpdate, self._on_map_update, queue_size=10)
         rospy.Subscriber("depth/image", Image, self._on_depth, queue_size=2, buff_size=2 ** 24)
         rospy.Subscriber("depth/camera_info", CameraInfo, self._on_info, queue_size=1)
         rospy.Subscriber("/placards/detections", PlacardDetectionArray, self._on_detections, queue_size=5)
@@ -116,21 +108,48 @@ class RosDiscoveryPort:
                                       p.pose.pose.position.z]) for p in msg.placards]
 
     def _on_map(self, msg):
-        cells = np.asarray(msg.data, dtype=np.int8).reshape(msg.info.height, msg.info.width)
+        cells = np.asarray(msg.data, dtype=np.int8)
+        if cells.size != msg.info.width * msg.info.height:
+            rospy.logwarn_throttle(10.0, "discovery: /map ignored: %d cells, info says %d x %d",
+                                   cells.size, msg.info.width, msg.info.height)
+            return
+        cells = cells.reshape(msg.info.height, msg.info.width)
         o = msg.info.origin.position
         grid = _core.Grid2D(cells, msg.info.resolution, o.x, o.y)
         costmap = _core.inflate(grid, self.inflation)
         with self.lock:
+            self._raw, self._raw_info = cells, (msg.info.resolution, o.x, o.y)
+            self._costmap, self._costmap_cells = costmap, None
+
+    def _on_map_update(self, msg):
+        """The mapper's changed box between full maps (as the navigator's costmap and the
+        runner's, which update every map frame): re-inflate only around it."""
+        with self.lock:
+            if self._raw is None:
+                return
+            h, w = self._raw.shape
+            x0, y0, uw, uh = int(msg.x), int(msg.y), int(msg.width), int(msg.height)
+            if uw * uh != len(msg.data) or uw <= 0 or uh <= 0 or x0 < 0 or y0 < 0 \
+                    or x0 + uw > w or y0 + uh > h:
+                rospy.logwarn_throttle(10.0, "discovery: /map_updates box does not fit the map; ignored")
+                return
+            self._raw = self._raw.copy()
+            self._raw[y0:y0 + uh, x0:x0 + uw] = np.asarray(msg.data, np.int8).reshape(uh, uw)
+            grid = _core.Grid2D(self._raw, *self._raw_info)
+            costmap = _core.Grid2D(self._costmap.to_array(), *self._raw_info)
+            _core.inflate_region(grid, _core.CellBox(x0, y0, x0 + uw - 1, y0 + uh - 1), costmap,
+                                 self.inflation)
             self._costmap, self._costmap_cells = costmap, None
 
     def _on_info(self, msg):
-        self._K = np.array(msg.K, dtype=float).reshape(3, 3)
+        self._info = msg
 
     def _on_depth(self, msg):
-        depth = depth_from_msg(msg)
-        if depth is None:
-            rospy.logwarn_throttle(10.0, "discovery: depth encoding %r not supported (32FC1 or 16UC1)",
-                                   msg.encoding)
+        try:
+            depth = depth_to_metres(msg.data, msg.width, msg.height, msg.step, msg.encoding,
+                                    bool(msg.is_bigendian))
+        except DepthFrameError as e:
+            rospy.logwarn_throttle(10.0, "discovery: depth frame ignored: %s", e)
             return
         self._depth.append((msg.header.stamp, depth, msg.header.frame_id))
 
@@ -148,7 +167,8 @@ class RosDiscoveryPort:
     def _frame_at(self, stamp) -> Optional[Frame]:
         """The depth frame of the detections' image (nearest stamp within 0.15 s) with the
         camera pose from tf at that stamp."""
-        if self._K is None or not self._depth:
+        info = self._info
+        if info is None or not self._depth:
             rospy.logwarn_throttle(10.0, "discovery: no depth image or camera_info yet")
             return None
         best = min(self._depth, key=lambda d: abs((d[0] - stamp).to_sec()))
@@ -158,13 +178,18 @@ class RosDiscoveryPort:
             tf = self.tf_buffer.lookup_transform(self.p["global_frame"], best[2], best[0],
                                                  rospy.Duration(0.2))
         except (tf2_ros.LookupException, tf2_ros.ExtrapolationException,
-                tf2_ros.ConnectivityException) as e:
+                tf2_ros.ConnectivityException, tf2_ros.InvalidArgumentException) as e:
             rospy.logwarn_throttle(10.0, "discovery: no transform %s -> %s: %s",
                                    self.p["global_frame"], best[2], e)
             return None
         depth = best[1]
+        try:
+            K = intrinsics(info.K, (info.width, info.height), (depth.shape[1], depth.shape[0]))
+        except DepthFrameError as e:
+            rospy.logwarn_throttle(10.0, "discovery: depth frame ignored: %s", e)
+            return None
         return Frame(stamp=best[0].to_sec(), rgb=None,  # the strategies use depth only
-                     depth=depth, K=self._K, T_map_camera=transform_to_matrix(tf.transform))
+                     depth=depth, K=K, T_map_camera=transform_to_matrix(tf.transform))
 
     # ------------------------------------------------------------------ DiscoveryPort
     def now(self) -> float:
