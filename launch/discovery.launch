@@ -47,5 +47,7 @@
   <node pkg="placard_discovery" type="semantic_map" name="semantic_map" output="screen" respawn="true">
     <param name="file" value="$(arg semantic_map_file)"/>
     <param name="resume" value="$(arg resume)"/>
+    <!-- unique to this roslaunch: a respawned semantic_map reloads its file -->
+    <param name="launch_id" value="$(anon launch)"/>
   </node>
 </launch>
