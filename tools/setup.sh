@@ -30,6 +30,7 @@ DEB_PACKAGES=(
   tesseract-ocr tesseract-ocr-eng
   libegl1 libegl-mesa0 libgl1-mesa-dri libgles2 libglvnd0
   python3-numpy python3-scipy python3-yaml python3-pytest python3-matplotlib python3-pil python3-tqdm
+  rviz xvfb xauth imagemagick xdotool
 )
 missing=()
 while read -r pkg status; do
