@@ -52,7 +52,7 @@ class LookAround:
         """Begin a turn now, for ``goal`` (its result waits for the turn) or for the start."""
         self.active = True
         self.goal = goal
-        self.until_s = now_s + 2 * math.pi / self.rate_rad_s + self.settle_s
+        self.until_s = now_s + self.duration_s
         self.n_turns += 1
 
     def cancel(self) -> None:
