@@ -1,7 +1,8 @@
 // Planar pose of a placard from its four image corners (paper: "Homography Computation").
 //
-// A DLT homography with Hartley normalization maps the placard model plane (metres, z = 0)
-// to the image (pixels); Zhang's decomposition K^-1 H = lambda [r1 r2 t] gives the pose,
+// A homography maps the placard model plane (metres, z = 0) to the image (pixels): for the
+// four corners of the rectangle in closed form (Heckbert's square-to-quad map), for N points
+// by the DLT with Hartley normalization; Zhang's decomposition K^-1 H = lambda [r1 r2 t] gives the pose,
 // R is orthonormalized by SVD and the sign of lambda puts the placard in front of the camera.
 // An optional Gauss-Newton refinement minimizes the reprojection error of the corners.
 //
@@ -75,6 +76,11 @@ bool homographyDLT(const std::vector<Eigen::Vector2d>& src, const std::vector<Ei
 /// through solvePlanarPosePoints) and the camera matrix K. Never throws, never NaN: an
 /// unusable input gives a status other than kValid.
 PlanarPose solvePlanarPose(const std::vector<Eigen::Vector2d>& corners_px, const Eigen::Matrix3d& K,
+                           const PlanarPoseOptions& options = {});
+
+/// The same for exactly 4 corners in a caller's array (no allocation): the homography of
+/// the width x height rectangle to the corners in closed form (exact, like the DLT).
+PlanarPose solvePlanarPose(const Eigen::Vector2d* corners_px, const Eigen::Matrix3d& K,
                            const PlanarPoseOptions& options = {});
 
 /// General form: any >= 4 model points (placard frame, z = 0) [m] and their image points [px].

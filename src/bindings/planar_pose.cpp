@@ -74,11 +74,18 @@ PD_BINDING(planar_pose) {
                "], reprojection_error_px=" + std::to_string(p.reprojection_error_px) + ")";
       });
 
+  // A few microseconds per call: the corners are read from the numpy buffer into a stack
+  // array (no std::vector), and the GIL is kept (releasing and re-taking it costs more
+  // than the solve could overlap).
   m.def("solve_planar_pose",
         [](const PointArray& corners_px, const PointArray& K, const PlanarPoseOptions* options) {
-          const auto corners = pointsFromArray(corners_px, "corners_px");
-          const PlanarPoseOptions opt = options ? *options : PlanarPoseOptions{};
-          py::gil_scoped_release release;
+          if (corners_px.ndim() != 2 || corners_px.shape(1) != 2)
+            throw std::invalid_argument("corners_px must be an (N, 2) array");
+          static const PlanarPoseOptions kDefaults{};
+          const PlanarPoseOptions& opt = options ? *options : kDefaults;
+          if (corners_px.shape(0) != 4) return PlanarPose{};  // bad_input
+          const double* d = corners_px.data();
+          const Eigen::Vector2d corners[4] = {{d[0], d[1]}, {d[2], d[3]}, {d[4], d[5]}, {d[6], d[7]}};
           return placard_discovery::solvePlanarPose(corners, matrixFromArray(K), opt);
         },
         py::arg("corners_px"), py::arg("K"), py::arg("options") = nullptr,

@@ -1,4 +1,5 @@
-// Planar pose from a homography: normalized DLT, Zhang's decomposition, Gauss-Newton refinement.
+// Planar pose from a homography: closed-form rectangle homography (4 corners) or normalized DLT
+// (N points), Zhang's decomposition, Gauss-Newton refinement.
 // GCC 12 reports false -Wmaybe-uninitialized inside Eigen 3.4's fixed-size eigen solver.
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
 
@@ -38,7 +39,7 @@ bool normalization(const std::vector<Vec2>& pts, Mat3& T) {
 // Sine of the angle at each corner of a quad, signed (positive: counter-clockwise in a
 // y-up frame). Returns false when the quad has a (near) straight or reflex corner, i.e. it
 // is collinear or not convex.
-bool convexQuad(const std::vector<Vec2>& q, double min_abs_sine) {
+bool convexQuad(const Vec2* q, double min_abs_sine) {
   int sign = 0;
   for (int i = 0; i < 4; ++i) {
     const Vec2 a = q[(i + 1) % 4] - q[i];
@@ -59,15 +60,22 @@ Vec2 project(const Mat3& K, const Eigen::Vector3d& p) {
   return Vec2(q.x() / q.z(), q.y() / q.z());
 }
 
-double rmsError(const std::vector<Vec2>& model, const std::vector<Vec2>& image, const Mat3& R,
-                const Eigen::Vector3d& t, const Mat3& K) {
+// Sum of squared reprojection errors [px^2] of n planar points; infinity when a point is
+// not in front of the camera.
+double reprojectionCost(const Vec2* model, const Vec2* image, int n, const Mat3& R,
+                        const Eigen::Vector3d& t, const Mat3& K) {
   double sum = 0.0;
-  for (size_t i = 0; i < model.size(); ++i) {
+  for (int i = 0; i < n; ++i) {
     const Eigen::Vector3d p = R.col(0) * model[i].x() + R.col(1) * model[i].y() + t;
     if (!(p.z() > 0)) return std::numeric_limits<double>::infinity();
     sum += (project(K, p) - image[i]).squaredNorm();
   }
-  return std::sqrt(sum / double(model.size()));
+  return sum;
+}
+
+double rmsError(const Vec2* model, const Vec2* image, int n, const Mat3& R, const Eigen::Vector3d& t,
+                const Mat3& K) {
+  return std::sqrt(reprojectionCost(model, image, n, R, t, K) / double(n));
 }
 
 // Solves A x = b for a symmetric positive definite 6 x 6 A by an unrolled Cholesky
@@ -105,91 +113,86 @@ bool solveCholesky6(const Eigen::Matrix<double, 6, 6>& A, const Eigen::Matrix<do
 // Residuals (2n) and the normal equations J^T J, J^T r of the reprojection error at a
 // pose, for a left rotation increment and a translation increment. Returns the cost
 // (sum of squared pixel errors), infinity when a point is not in front of the camera.
-double linearize(const std::vector<Vec2>& model, const std::vector<Vec2>& image, const Mat3& K,
-                 const Mat3& R, const Eigen::Vector3d& t, Eigen::Matrix<double, 6, 6>& JtJ,
+// Each point gives two Jacobian rows [X_r x a, a] with a a row of d(pixel)/d(p_camera)
+// (d p / d omega = -[X_r]_x, so a (-[X_r]_x) = X_r x a); only the upper triangle of J^T J
+// is accumulated (symmetric), 2 x 21 products per point.
+double linearize(const Vec2* model, const Vec2* image, int n, const Mat3& K, const Mat3& R,
+                 const Eigen::Vector3d& t, Eigen::Matrix<double, 6, 6>& JtJ,
                  Eigen::Matrix<double, 6, 1>& Jtr) {
-  const int n = int(model.size());
-  const double fx = K(0, 0), s = K(0, 1), fy = K(1, 1);
+  const double fx = K(0, 0), s = K(0, 1), fy = K(1, 1), cx = K(0, 2), cy = K(1, 2);
+  double A[21] = {}, g[6] = {};
   double cost = 0.0;
-  JtJ.setZero();
-  Jtr.setZero();
-  // Jacobian rows in blocks of 4 points (8 x 6, fixed size, so that J^T J vectorizes).
-  for (int i0 = 0; i0 < n; i0 += 4) {
-    Eigen::Matrix<double, 8, 6> J = Eigen::Matrix<double, 8, 6>::Zero();
-    Eigen::Matrix<double, 8, 1> e = Eigen::Matrix<double, 8, 1>::Zero();
-    for (int k = 0; k < 4 && i0 + k < n; ++k) {
-      const int i = i0 + k;
-      const Eigen::Vector3d Xr = R.col(0) * model[i].x() + R.col(1) * model[i].y();
-      const Eigen::Vector3d p = Xr + t;
-      if (!(p.z() > 0)) return std::numeric_limits<double>::infinity();
-      const double iz = 1.0 / p.z();
-      const double u = fx * p.x() + s * p.y(), v = fy * p.y();
-      e(2 * k) = u * iz + K(0, 2) - image[i].x();
-      e(2 * k + 1) = v * iz + K(1, 2) - image[i].y();
-      // d(pixel)/d(p_camera) for K = [fx s cx; 0 fy cy; 0 0 1]
-      Eigen::Matrix<double, 2, 3> Jp;
-      Jp << fx * iz, s * iz, -u * iz * iz, 0, fy * iz, -v * iz * iz;
-      // d(p_camera)/d(omega) = -[R X]_x, d(p_camera)/d(t) = I
-      Eigen::Matrix3d skew;
-      skew << 0, -Xr.z(), Xr.y(), Xr.z(), 0, -Xr.x(), -Xr.y(), Xr.x(), 0;
-      J.block<2, 3>(2 * k, 0).noalias() = -Jp * skew;
-      J.block<2, 3>(2 * k, 3) = Jp;
+  for (int i = 0; i < n; ++i) {
+    const Eigen::Vector3d Xr = R.col(0) * model[i].x() + R.col(1) * model[i].y();
+    const Eigen::Vector3d p = Xr + t;
+    if (!(p.z() > 0)) return std::numeric_limits<double>::infinity();
+    const double iz = 1.0 / p.z();
+    const double u = fx * p.x() + s * p.y(), v = fy * p.y();
+    const double eu = u * iz + cx - image[i].x(), ev = v * iz + cy - image[i].y();
+    cost += eu * eu + ev * ev;
+    // d(pixel)/d(p_camera) rows for K = [fx s cx; 0 fy cy; 0 0 1]
+    const Eigen::Vector3d a(fx * iz, s * iz, -u * iz * iz), b(0.0, fy * iz, -v * iz * iz);
+    const Eigen::Vector3d wa = Xr.cross(a), wb = Xr.cross(b);
+    const double ja[6] = {wa.x(), wa.y(), wa.z(), a.x(), a.y(), a.z()};
+    const double jb[6] = {wb.x(), wb.y(), wb.z(), b.x(), b.y(), b.z()};
+    for (int r = 0, k = 0; r < 6; ++r) {
+      g[r] += ja[r] * eu + jb[r] * ev;
+      for (int c = r; c < 6; ++c, ++k) A[k] += ja[r] * ja[c] + jb[r] * jb[c];
     }
-    cost += e.squaredNorm();
-    JtJ.noalias() += J.transpose().lazyProduct(J);  // coefficient-based: no GEMM set-up
-    Jtr.noalias() += J.transpose().lazyProduct(e);
+  }
+  for (int r = 0, k = 0; r < 6; ++r) {
+    Jtr(r) = g[r];
+    for (int c = r; c < 6; ++c, ++k) JtJ(r, c) = JtJ(c, r) = A[k];
   }
   return cost;
 }
 
 // Gauss-Newton on the 6-DoF pose (left rotation increment, translation), with Levenberg
-// damping only when a full step fails to lower the cost. Each candidate pose is
-// linearized once: its cost decides the step, its normal equations give the next one.
-// Returns the iterations run.
-int refinePose(const std::vector<Vec2>& model, const std::vector<Vec2>& image, const Mat3& K,
-               int max_iterations, Mat3& R, Eigen::Vector3d& t, double& rms) {
-  const int n = int(model.size());
+// damping only when a full step fails to lower the cost. A candidate pose is linearized
+// (its normal equations give the next step) only while the quadratic model predicts a
+// gain of more than 1e-3 of the cost; a last, smaller step is checked by its cost alone
+// and the iteration stops: the RMS then moves by < 0.05 %. Returns the iterations run;
+// cost = the final sum of squared errors [px^2].
+int refinePose(const Vec2* model, const Vec2* image, int n, const Mat3& K, int max_iterations,
+               Mat3& R, Eigen::Vector3d& t, double& cost) {
   Eigen::Matrix<double, 6, 6> JtJ, JtJ_new;
   Eigen::Matrix<double, 6, 1> Jtr, Jtr_new;
-  double cost = linearize(model, image, K, R, t, JtJ, Jtr);
+  cost = linearize(model, image, n, K, R, t, JtJ, Jtr);
   if (!std::isfinite(cost)) return 0;
   double lambda = 0.0;
   int it = 0;
-  for (; it < max_iterations; ++it) {
+  while (it < max_iterations) {
     Eigen::Matrix<double, 6, 6> A = JtJ;
     A.diagonal() *= (1.0 + lambda);
     Eigen::Matrix<double, 6, 1> delta;
     if (!solveCholesky6(A, -Jtr, delta)) break;
+    ++it;
     const Eigen::Vector3d w = delta.head<3>();
     const double angle = w.norm();
     const Mat3 R_new =
         (angle > 0 ? Eigen::AngleAxisd(angle, w / angle).toRotationMatrix() : Mat3::Identity()) * R;
     const Eigen::Vector3d t_new = t + delta.tail<3>();
-    const double cost_new = linearize(model, image, K, R_new, t_new, JtJ_new, Jtr_new);
     const double step = delta.lpNorm<Eigen::Infinity>();
+    // gain the linearized model predicts: -(2 Jtr.delta + delta' JtJ delta)
+    const double predicted = -(2.0 * Jtr.dot(delta) + delta.dot(JtJ * delta));
+    const bool last = predicted <= 1e-3 * cost + 1e-10 || step < 1e-8 || it == max_iterations;
+    const double cost_new = last ? reprojectionCost(model, image, n, R_new, t_new, K)
+                                 : linearize(model, image, n, K, R_new, t_new, JtJ_new, Jtr_new);
     if (cost_new < cost) {
       const double gain = cost - cost_new;
       R = R_new;
       t = t_new;
       cost = cost_new;
+      if (last || gain <= 1e-3 * cost + 1e-10) break;  // converged
       JtJ = JtJ_new;
       Jtr = Jtr_new;
       lambda *= 0.1;
-      // Converged: the cost fell by less than 1e-3 of itself (plus 1e-10 px^2 for an exact
-      // fit: the RMS then moves by < 0.05 %) or the step is below 1e-8 rad / 1e-8 m.
-      if (gain <= 1e-3 * cost + 1e-10 || step < 1e-8) {
-        ++it;
-        break;
-      }
     } else {
-      if (step < 1e-8) {  // at the minimum already
-        ++it;
-        break;
-      }
+      if (last && lambda == 0.0 && predicted <= 1e-3 * cost + 1e-10) break;  // at the minimum
+      if (step < 1e-8) break;
       lambda = lambda == 0.0 ? 1e-4 : lambda * 10.0;
     }
   }
-  rms = std::sqrt(cost / double(n));
   return it;
 }
 
@@ -309,32 +312,93 @@ std::vector<Vec2> projectPlanar(const std::vector<Vec2>& model_m, const Mat3& R_
   return out;
 }
 
+namespace {
+
+bool badCameraOrOptions(const Mat3& K, const PlanarPoseOptions& options) {
+  return !K.allFinite() || !(K(0, 0) > 0 && K(1, 1) > 0) || K(1, 0) != 0 || K(2, 0) != 0 ||
+         K(2, 1) != 0 || K(2, 2) != 1 || !(options.width_m > 0 && options.height_m > 0);
+}
+
+// Homography of the width x height rectangle centred at the origin (the placard model,
+// corners TL, TR, BR, BL = (-w/2, h/2), (w/2, h/2), (w/2, -h/2), (-w/2, -h/2)) to a convex
+// image quad q, in closed form: the projective map of the unit square to q (Heckbert,
+// "Fundamentals of Texture Mapping and Image Warping", 1989, Sec. 2.2.3) after the affine
+// map of the rectangle to the unit square. Exact for 4 points, like the DLT, without its
+// 8 x 8 solve. False when the result is not finite or rank deficient.
+bool rectangleHomography(const Vec2* q, double width_m, double height_m, Mat3& H) {
+  const double x0 = q[0].x(), y0 = q[0].y(), x1 = q[1].x(), y1 = q[1].y();
+  const double x2 = q[2].x(), y2 = q[2].y(), x3 = q[3].x(), y3 = q[3].y();
+  const double sx = x0 - x1 + x2 - x3, sy = y0 - y1 + y2 - y3;
+  const double dx1 = x1 - x2, dx2 = x3 - x2, dy1 = y1 - y2, dy2 = y3 - y2;
+  const double den = dx1 * dy2 - dx2 * dy1;
+  if (!(std::abs(den) > 0)) return false;
+  const double g = (sx * dy2 - dx2 * sy) / den, h = (dx1 * sy - sx * dy1) / den;
+  Mat3 S;  // unit square (u, v) -> q: (0,0) -> q0, (1,0) -> q1, (1,1) -> q2, (0,1) -> q3
+  S << x1 - x0 + g * x1, x3 - x0 + h * x3, x0,
+       y1 - y0 + g * y1, y3 - y0 + h * y3, y0,
+       g, h, 1.0;
+  Mat3 A;  // rectangle (X, Y) -> unit square: u = X / w + 1/2, v = 1/2 - Y / h
+  A << 1.0 / width_m, 0, 0.5, 0, -1.0 / height_m, 0.5, 0, 0, 1;
+  Mat3 Hd = S * A;
+  if (!(std::abs(Hd(2, 2)) > 1e-12 * Hd.norm())) return false;
+  Hd /= Hd(2, 2);
+  if (!Hd.allFinite()) return false;
+  if (!(std::abs(Hd.determinant()) > 1e-12 * std::pow(Hd.norm(), 3))) return false;
+  H = Hd;
+  return true;
+}
+
+PlanarPose poseFromHomography(const Vec2* model_m, const Vec2* image_px, int n, const Mat3& H,
+                              const Mat3& K, const PlanarPoseOptions& options);
+
+}  // namespace
+
 PlanarPose solvePlanarPose(const std::vector<Vec2>& corners_px, const Mat3& K,
                            const PlanarPoseOptions& options) {
   PlanarPose pose;
   if (corners_px.size() != 4) return pose;  // kBadInput
-  for (const auto& p : corners_px)
-    if (!finite(p)) return pose;
+  return solvePlanarPose(corners_px.data(), K, options);
+}
+
+PlanarPose solvePlanarPose(const Vec2* corners_px, const Mat3& K, const PlanarPoseOptions& options) {
+  PlanarPose pose;
+  for (int i = 0; i < 4; ++i)
+    if (!finite(corners_px[i])) return pose;  // kBadInput
+  if (badCameraOrOptions(K, options)) return pose;
   if (!convexQuad(corners_px, 5e-3)) {
     pose.status = PlanarPoseStatus::kDegenerate;
     return pose;
   }
-  return solvePlanarPosePoints(placardModelCorners(options.width_m, options.height_m), corners_px,
-                               K, options);
+  Mat3 H;
+  if (!rectangleHomography(corners_px, options.width_m, options.height_m, H)) {
+    pose.status = PlanarPoseStatus::kDegenerate;
+    return pose;
+  }
+  const double w = 0.5 * options.width_m, h = 0.5 * options.height_m;
+  const Vec2 model[4] = {Vec2(-w, h), Vec2(w, h), Vec2(w, -h), Vec2(-w, -h)};
+  return poseFromHomography(model, corners_px, 4, H, K, options);
 }
 
 PlanarPose solvePlanarPosePoints(const std::vector<Vec2>& model_m, const std::vector<Vec2>& image_px,
                                  const Mat3& K, const PlanarPoseOptions& options) {
   PlanarPose pose;
-  if (model_m.size() < 4 || image_px.size() != model_m.size() || !K.allFinite() ||
-      !(K(0, 0) > 0 && K(1, 1) > 0) || K(1, 0) != 0 || K(2, 0) != 0 || K(2, 1) != 0 ||
-      K(2, 2) != 1 || !(options.width_m > 0 && options.height_m > 0))
+  if (model_m.size() < 4 || image_px.size() != model_m.size() || badCameraOrOptions(K, options))
     return pose;  // kBadInput
   Mat3 H;
   if (!homographyDLT(model_m, image_px, H)) {
     pose.status = PlanarPoseStatus::kDegenerate;
     return pose;
   }
+  return poseFromHomography(model_m.data(), image_px.data(), int(model_m.size()), H, K, options);
+}
+
+namespace {
+
+// Zhang's decomposition of H, the optional refinement (both branches) and the validity
+// checks, for n model points [m] and their pixels.
+PlanarPose poseFromHomography(const Vec2* model_m, const Vec2* image_px, int n, const Mat3& H,
+                              const Mat3& K, const PlanarPoseOptions& options) {
+  PlanarPose pose;
   pose.H = H;
 
   // Zhang: K^-1 H = lambda [r1 r2 t]
@@ -359,28 +423,33 @@ PlanarPose solvePlanarPosePoints(const std::vector<Vec2>& model_m, const std::ve
     return pose;
   }
 
-  double rms = rmsError(model_m, image_px, R, t, K);
+  double rms = rmsError(model_m, image_px, n, R, t, K);
   if (options.refine && std::isfinite(rms)) {
-    pose.iterations = refinePose(model_m, image_px, K, options.max_iterations, R, t, rms);
+    double cost = 0.0;
+    pose.iterations = refinePose(model_m, image_px, n, K, options.max_iterations, R, t, cost);
+    rms = std::sqrt(cost / double(n));
     // A small or distant plane has two poses that fit its corners about equally well
     // (the normal mirrored about the line of sight); Gauss-Newton can stop in the other
     // one's basin. Refine from the mirrored normal too and keep the better fit.
     const Eigen::Vector3d v = t.normalized();
-    const Eigen::Vector3d n = R.col(2);
-    const Eigen::Vector3d n_alt = 2.0 * n.dot(v) * v - n;
-    if ((n_alt - n).norm() > 1e-6) {
-      Mat3 R_alt = Eigen::Quaterniond::FromTwoVectors(n, n_alt).toRotationMatrix() * R;
+    const Eigen::Vector3d normal = R.col(2);
+    const Eigen::Vector3d normal_alt = 2.0 * normal.dot(v) * v - normal;
+    if ((normal_alt - normal).norm() > 1e-6) {
+      Mat3 R_alt = Eigen::Quaterniond::FromTwoVectors(normal, normal_alt).toRotationMatrix() * R;
       Eigen::Vector3d t_alt = t;
-      double rms_alt = rmsError(model_m, image_px, R_alt, t_alt, K);
-      if (std::isfinite(rms_alt)) {
+      double cost_alt = reprojectionCost(model_m, image_px, n, R_alt, t_alt, K);
+      if (std::isfinite(cost_alt)) {
         // Most often the mirrored start falls back into the same basin: give it a few
         // iterations, and run it to convergence only when it is already the better fit.
         constexpr int kProbeIterations = 1;
-        int it_alt = refinePose(model_m, image_px, K, std::min(kProbeIterations, options.max_iterations),
-                                R_alt, t_alt, rms_alt);
-        if (rms_alt < rms && it_alt == kProbeIterations)
-          it_alt += refinePose(model_m, image_px, K, options.max_iterations - kProbeIterations, R_alt,
-                               t_alt, rms_alt);
+        int it_alt = refinePose(model_m, image_px, n, K, std::min(kProbeIterations, options.max_iterations),
+                                R_alt, t_alt, cost_alt);
+        double rms_alt = std::sqrt(cost_alt / double(n));
+        if (rms_alt < rms && it_alt == kProbeIterations) {
+          it_alt += refinePose(model_m, image_px, n, K, options.max_iterations - kProbeIterations, R_alt,
+                               t_alt, cost_alt);
+          rms_alt = std::sqrt(cost_alt / double(n));
+        }
         pose.iterations += it_alt;
         if (rms_alt < rms) {
           R = R_alt;
@@ -395,8 +464,8 @@ PlanarPose solvePlanarPosePoints(const std::vector<Vec2>& model_m, const std::ve
   pose.reprojection_error_px = std::isfinite(rms) ? rms : -1.0;
 
   // Every point in front of the camera, and the placard's front (+z) facing it.
-  for (const auto& X : model_m) {
-    const Eigen::Vector3d p = R.col(0) * X.x() + R.col(1) * X.y() + t;
+  for (int i = 0; i < n; ++i) {
+    const Eigen::Vector3d p = R.col(0) * model_m[i].x() + R.col(1) * model_m[i].y() + t;
     if (!(p.z() > 0)) {
       pose.status = PlanarPoseStatus::kBehindCamera;
       return pose;
@@ -418,5 +487,7 @@ PlanarPose solvePlanarPosePoints(const std::vector<Vec2>& model_m, const std::ve
   pose.status = PlanarPoseStatus::kValid;
   return pose;
 }
+
+}  // namespace
 
 }  // namespace placard_discovery

@@ -80,6 +80,31 @@ TEST(PlanarPose, HomographyMapsModelToImage) {
   }
 }
 
+// The 4-corner solver's closed-form rectangle homography (no DLT) agrees with the
+// normalized DLT on noisy, non-exact quads, and the pointer overload with the vector one.
+TEST(PlanarPose, ClosedFormHomographyMatchesDLT) {
+  const auto K = kinectK();
+  const auto model = placardModelCorners(0.151, 0.051);
+  std::mt19937 rng(3);
+  std::normal_distribution<double> noise(0.0, 1.0);  // [px]
+  std::uniform_real_distribution<double> u_dist(0.6, 2.5), u_yaw(-50, 50);
+  for (int trial = 0; trial < 100; ++trial) {
+    Eigen::Matrix3d R;
+    Eigen::Vector3d t;
+    viewPose(u_dist(rng), u_yaw(rng), Eigen::Vector3d(0.1, 0.05, 0), R, t);
+    auto corners = projectPlanar(model, R, t, K);
+    for (auto& c : corners) c += Eigen::Vector2d(noise(rng), noise(rng));
+    Eigen::Matrix3d H_dlt;
+    ASSERT_TRUE(homographyDLT(model, corners, H_dlt));
+    const PlanarPose pose = solvePlanarPose(corners, K);
+    ASSERT_NE(pose.status, PlanarPoseStatus::kDegenerate);
+    EXPECT_LT((pose.H - H_dlt).norm(), 1e-9 * H_dlt.norm());
+    const PlanarPose same = solvePlanarPose(corners.data(), K);
+    EXPECT_EQ(same.status, pose.status);
+    EXPECT_EQ((same.t_camera_placard - pose.t_camera_placard).norm(), 0.0);
+  }
+}
+
 TEST(PlanarPose, NoisyCornersGiveBoundedError) {
   const auto K = kinectK();
   const auto model = placardModelCorners(0.151, 0.051);
