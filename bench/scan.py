@@ -20,13 +20,16 @@ def add_arguments(parser) -> None:
     parser.add_argument("--timing-reps", type=int, default=50, help="solver calls timed per view")
     parser.add_argument("--weights", default=None, help="segmenter weights (default: models/segmenter.pt)")
     parser.add_argument("--threads", type=int, default=1, help="torch threads (default: 1)")
+    parser.add_argument("--min-visible", type=float, default=0.97,
+                        help="visible share of the placard's image area for an unoccluded view (default: 0.97)")
 
 
-def active_views(sim, world, rng, n, dmin, dmax, amax_deg, max_tries=60):
+def active_views(sim, world, rng, n, dmin, dmax, amax_deg, max_tries=60, min_visible=0.97):
     """n (frame, placard, gt corners) from free poses at dmin..dmax [m] and up to amax_deg
-    off the placard's normal, aimed at it, fully in view and unoccluded."""
+    off the placard's normal, aimed at it, fully in view and unoccluded (visible pixels
+    >= min_visible of the projected quadrilateral's area)."""
+    import cv2
     out, tries = [], 0
-    f_px = sim.camera.K()[1, 1]
     while len(out) < n and tries < max_tries * n:
         tries += 1
         p = world.placards[int(rng.integers(len(world.placards)))]
@@ -43,10 +46,14 @@ def active_views(sim, world, rng, n, dmin, dmax, amax_deg, max_tries=60):
         yaw = math.atan2(p.centre[1] - y, p.centre[0] - x) + rng.uniform(-0.2, 0.2)
         f = sim.render(pose=(x, y, yaw), mask=True)
         vis = [v for v in sim.visible_signs(f) if v["id"] == p.id]
-        full_px = p.width * p.height * (f_px / d) ** 2 * math.cos(a)
-        if not vis or vis[0]["pixels"] < 0.9 * full_px:
+        if not vis:
             continue
+        # unoccluded: the visible pixels fill the projected quadrilateral (unoccluded views
+        # measure 0.98-1.04 of its area; a share estimated from d and a let 10-18 %
+        # occluded placards through, e.g. with the first digit behind a door frame)
         c = np.array(vis[0]["corners_px"])
+        if vis[0]["pixels"] < min_visible * cv2.contourArea(np.float32(c)):
+            continue
         if c[:, 0].min() < 2 or c[:, 1].min() < 2 or c[:, 0].max() > f.width - 3 or c[:, 1].max() > f.height - 3:
             continue
         out.append((f, p, c, d, math.degrees(a)))
@@ -70,7 +77,7 @@ def run(args) -> dict:
     import cv2
     from tqdm import tqdm
     from placard_discovery import _core
-    from placard_discovery.perception.corners import DEFAULT_METHOD, METHODS, extract_corners
+    from placard_discovery.perception.corners import DEFAULT_METHOD, METHODS, extract_corners, vertical_vanishing_point
     from placard_discovery.perception.ocr import PlacardReader
     from placard_discovery.perception.scanner import Scanner, ScannerParams
     from placard_discovery.perception.segmenter import Segmenter
@@ -87,13 +94,15 @@ def run(args) -> dict:
     obj = np.c_[model, np.zeros(4)]
     opts = scanner.pose_options
     rec = {k: [] for k in ("iou", "corner", "corner_paper", "pos", "rot", "pos_ippe", "rot_ippe",
-                           "ocr", "us", "us_ippe", "valid", "scan_found", "scan_ocr")}
+                           "ocr", "us", "us_ippe", "valid", "scan_found", "scan_ocr",
+                           "corner_free", "ocr_ms", "scan_ms")}
     misses = []
     n_views = 0
     for wname in worlds:
         world = load_world(wname)
         with Simulator(world, seed=args.seed + 1) as sim:
-            views = active_views(sim, world, rng, per_world, args.min_distance, args.max_distance, args.max_angle)
+            views = active_views(sim, world, rng, per_world, args.min_distance, args.max_distance, args.max_angle,
+                                 min_visible=args.min_visible)
             for f, p, gt, d, a in tqdm(views, desc=f"scan {wname}", unit="view"):
                 n_views += 1
                 placard_ids = [k for k, v in f.labels.items() if v.get("class") == "placard"]
@@ -103,12 +112,14 @@ def run(args) -> dict:
                 union = np.logical_or(mask > 0, gt_mask).sum()
                 rec["iou"].append(inter / union if union else 1.0)
                 res = {}
+                vertical = vertical_vanishing_point(f.K, f.T_map_camera)
                 for m in METHODS:
-                    res[m] = _match(extract_corners(mask, m, rgb=f.rgb), gt)
-                    key = "corner" if m == DEFAULT_METHOD else "corner_paper"
-                    if m != DEFAULT_METHOD or True:
-                        rec["corner" if m == DEFAULT_METHOD else "corner_paper"].append(
-                            res[m][1] if res[m] else float("inf"))
+                    res[m] = _match(extract_corners(mask, m, rgb=f.rgb, vertical=vertical), gt)
+                    rec["corner" if m == DEFAULT_METHOD else "corner_paper"].append(
+                        res[m][1] if res[m] else float("inf"))
+                # the refined method without the vertical-sides constraint
+                r0 = _match(extract_corners(mask, DEFAULT_METHOD, rgb=f.rgb), gt)
+                rec["corner_free"].append(r0[1] if r0 else float("inf"))
                 T_map_sign = p.T_map_sign()
                 T_cam_map = np.linalg.inv(f.T_map_camera)
                 T_cam_sign = T_cam_map @ T_map_sign
@@ -141,12 +152,16 @@ def run(args) -> dict:
                         t_ippe.append(t2 - t1)
                     rec["us"].append(np.median(t_ours) / 1000.0)
                     rec["us_ippe"].append(np.median(t_ippe) / 1000.0)
+                    t0 = time.perf_counter()
                     reading, _ = reader.read(f.rgb, c)
+                    rec["ocr_ms"].append(1000.0 * (time.perf_counter() - t0))
                     rec["ocr"].append(reading.text == p.text)
                     if reading.text != p.text:
                         misses.append((wname, p.text, reading.text, round(d, 2), round(a)))
                 # the whole Scanner on the frame (segmenter, corners, pose, depth check, OCR)
+                t0 = time.perf_counter()
                 obs = scanner.scan(f.rgb, f.depth, f.K, f.T_map_camera, mask=mask)
+                rec["scan_ms"].append(1000.0 * (time.perf_counter() - t0))
                 near = [o for o in obs if np.linalg.norm(o.position - p.centre) < 0.15]
                 rec["scan_found"].append(bool(near))
                 rec["scan_ocr"].append(bool(near) and near[0].text == p.text)
@@ -161,6 +176,9 @@ def run(args) -> dict:
         "mask_iou_median": med("iou"),
         "corner_err_px_median": med("corner"),
         "corner_err_px_median_paper_method": med("corner_paper"),
+        "corner_err_px_p90": round(float(np.percentile(rec["corner"], 90)), 4) if rec["corner"] else None,
+        "corner_err_px_p90_without_vertical": round(float(np.percentile(rec["corner_free"], 90)), 4)
+        if rec["corner_free"] else None,
         "pos_err_m_median": med("pos"),
         "rot_err_deg_median": med("rot"),
         "ocr_exact": round(float(np.mean(rec["ocr"])), 4) if rec["ocr"] else None,
@@ -175,6 +193,8 @@ def run(args) -> dict:
         "corner_failures_paper_method": int(np.sum(~np.isfinite(np.asarray(rec["corner_paper"], float)))),
         "scanner_found_share": round(float(np.mean(rec["scan_found"])), 4) if rec["scan_found"] else None,
         "scanner_ocr_exact": round(float(np.mean(rec["scan_ocr"])), 4) if rec["scan_ocr"] else None,
+        "ocr_ms_median": med("ocr_ms"),
+        "scan_ms_median": med("scan_ms"),
         "ocr_misses": misses[:40],
     }
     return out

@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 
 from placard_discovery import _core
-from placard_discovery.perception.corners import extract_corners, order_corners
+from placard_discovery.perception.corners import extract_corners, order_corners, vertical_vanishing_point
 from placard_discovery.perception.ocr import DEFAULT_PATTERN, normalize
 
 K = np.array([[579.4, 0, 319.5], [0, 579.4, 239.5], [0, 0, 1.0]])
@@ -75,6 +75,26 @@ def test_two_placards_two_regions_and_box_filter():
         extract_corners(mask, "nonsense")
 
 
+def test_vertical_sides_fix_a_sheared_mask():
+    """A distant placard's mask sheared by +-3 px (top right, bottom left): the short sides
+    fitted to it slant; through the vertical vanishing point of a level camera they do not."""
+    T_map_camera = np.eye(4)
+    T_map_camera[:3, :3] = [[1, 0, 0], [0, 0, 1], [0, -1, 0]]  # optical frame, level camera
+    v = vertical_vanishing_point(K, T_map_camera)
+    assert abs(v[2]) < 1e-12 and abs(v[0]) < 1e-12  # image vertical, at infinity
+    free, fixed = [], []
+    for d, yaw, x in ((2.2, 0.0, 0.0), (2.0, 0.4, -0.3), (2.4, -0.5, 0.25)):
+        R = np.diag([1.0, -1.0, -1.0]) @ _Ry(yaw)
+        c = _project(R, np.array([x, 0.0, d]))
+        _, mask = _draw(c + np.array([[3.0, 0], [3.0, 0], [-3.0, 0], [-3.0, 0]]))
+        (a,) = extract_corners(mask, "refined")
+        (b,) = extract_corners(mask, "refined", vertical=v)
+        free.append(np.linalg.norm(a - c, axis=1).mean())
+        fixed.append(np.linalg.norm(b - c, axis=1).mean())
+    assert min(free) > 2.0, free
+    assert max(fixed) < 1.5 and all(b < 0.5 * a for a, b in zip(free, fixed)), (free, fixed)
+
+
 def test_pose_from_drawn_corners_matches_ippe_accuracy():
     obj = np.c_[_core.placard_model_corners(), np.zeros(4)]
     ours, ippe = [], []
@@ -134,6 +154,17 @@ def test_ocr_reads_warped_placards():
         assert 0.3 < reading.confidence <= 1.0
     reading, _ = reader.read(_warp_texture("EXIT", c), c)
     assert not reading.matches_pattern and reading.confidence <= 0.5
+
+
+def test_binarize_resolution():
+    from placard_discovery.perception.ocr import OcrParams, binarize
+    crop = np.full((153, 453, 3), 200, np.uint8)
+    cv2.putText(crop, "3.414B", (40, 110), cv2.FONT_HERSHEY_SIMPLEX, 3.0, (30, 30, 30), 8)
+    full, half = binarize(crop), binarize(crop, OcrParams(), px_per_mm=1.5)
+    assert full.shape[0] > 1.8 * half.shape[0] and set(np.unique(half)) <= {0, 255}
+    assert (half == 0).mean() < 0.5  # dark text on white
+    with pytest.raises(ValueError):
+        binarize(crop, OcrParams(), px_per_mm=0.0)
 
 
 def test_scanner_on_rendered_views_with_ground_truth_mask():

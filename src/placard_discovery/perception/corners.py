@@ -9,7 +9,11 @@ Two methods, both per contiguous mask region (``cv2.findContours``):
   a least-squares line fitted to the contour points of each side (half a pixel outward:
   contour points are the centres of the boundary pixels), optionally snapped to the
   intensity edge of the RGB image next to it, and the sub-pixel intersections of
-  consecutive sides.
+  consecutive sides. Given the camera matrix K and the world's up direction in the camera
+  frame (from the camera pose: placards hang on vertical walls), the two short sides
+  (the placard's vertical edges, a few pixels long on a distant placard, so their
+  directions are the least certain) are turned about their midpoints to pass through the
+  vertical vanishing point ``K up`` (Hartley & Zisserman, Sec. 8.6).
 
 Corners are returned as (4, 2) float arrays [px] in the order top-left, top-right,
 bottom-right, bottom-left as seen in the image (the order of
@@ -48,6 +52,7 @@ class CornerParams:
     complete_by_colour: bool = True  # grow a partial network mask over the placard's colour
     colour_tol: float = 28.0         # Lab distance to the region's median colour still placard
     grow_frac: float = 0.6           # search box growth, share of the region's larger side
+    vertical_max_turn_deg: float = 60.0  # largest turn of a short side onto the vertical
 
 
 def order_corners(pts: np.ndarray) -> np.ndarray:
@@ -244,10 +249,50 @@ def complete_region(rgb: np.ndarray, contour: np.ndarray, params: CornerParams =
     return c
 
 
+def vertical_vanishing_point(K: np.ndarray, T_map_camera: np.ndarray) -> np.ndarray:
+    """Homogeneous image point (3,) where the images of vertical lines meet: ``K up`` with
+    ``up`` the map's z axis in the (optical) camera frame."""
+    K = np.asarray(K, float).reshape(3, 3)
+    R_map_camera = np.asarray(T_map_camera, float).reshape(4, 4)[:3, :3]
+    return K @ (R_map_camera.T @ np.array([0.0, 0.0, 1.0]))
+
+
+def _vertical_sides(lines, vertical: np.ndarray, params: CornerParams):
+    """The short sides of a quad of lines (n, rho) (n . p = rho, outward n; top, right,
+    bottom, left) turned about their midpoints to pass through the homogeneous vanishing
+    point ``vertical``; a side that would turn by more than ``vertical_max_turn_deg`` is
+    left as it is. None when the quad has no corners."""
+    quad = _corners_of(lines)
+    if quad is None:
+        return None
+    side_len = [float(np.linalg.norm(quad[(i + 1) % 4] - quad[i])) for i in range(4)]
+    short = (1, 3) if side_len[0] + side_len[2] >= side_len[1] + side_len[3] else (0, 2)
+    v = np.asarray(vertical, float).ravel()
+    out = list(lines)
+    for i in short:
+        mid = 0.5 * (quad[i] + quad[(i + 1) % 4])
+        # direction from the midpoint to v (v[2] ~ 0: a point at infinity, a direction)
+        d = v[:2] - mid * v[2]
+        norm = float(np.linalg.norm(d))
+        if not np.isfinite(norm) or norm < 1e-12:
+            continue
+        n_new = np.array([-d[1], d[0]]) / norm
+        n_old = lines[i][0]
+        if n_new @ n_old < 0:
+            n_new = -n_new
+        if n_new @ n_old < math.cos(math.radians(params.vertical_max_turn_deg)):
+            continue
+        out[i] = (n_new, float(n_new @ mid))
+    return out
+
+
 def corners_refined(mask: np.ndarray, contour: np.ndarray, params: CornerParams = CornerParams(),
-                    rgb: Optional[np.ndarray] = None) -> Optional[np.ndarray]:
+                    rgb: Optional[np.ndarray] = None,
+                    vertical: Optional[np.ndarray] = None) -> Optional[np.ndarray]:
     """Line fits to the region's contour (and, with ``rgb``, to the image edge next to
-    each side), sub-pixel intersections of consecutive sides. None on failure."""
+    each side), with ``vertical`` (the homogeneous vertical vanishing point, see
+    :func:`vertical_vanishing_point`) the short sides through it, sub-pixel intersections
+    of consecutive sides. None on failure."""
     if rgb is not None and params.complete_by_colour:
         contour = complete_region(rgb, contour, params)
     quad = _rough_quad(contour, params.approx_eps_frac)
@@ -305,15 +350,22 @@ def corners_refined(mask: np.ndarray, contour: np.ndarray, params: CornerParams 
     # a corner may not move far from the rough quad: guards against a bad snap
     if np.max(np.linalg.norm(out - quad, axis=1)) > max(10.0, 0.25 * np.linalg.norm(quad[1] - quad[0])):
         return None
+    if vertical is not None:  # (bounded by its own turn limit: it corrects a sheared mask)
+        lines = _vertical_sides(lines, vertical, params)
+        if lines is None:
+            return None
+        out = _corners_of(lines)
     return out
 
 
 def extract_corners(mask: np.ndarray, method: str = DEFAULT_METHOD, rgb: Optional[np.ndarray] = None,
                     params: CornerParams = CornerParams(),
-                    box: Optional[Tuple[float, float, float, float]] = None) -> List[np.ndarray]:
+                    box: Optional[Tuple[float, float, float, float]] = None,
+                    vertical: Optional[np.ndarray] = None) -> List[np.ndarray]:
     """Corners (4, 2) [px] of every placard region of a binary mask (largest first);
     regions where the method fails are left out. ``box`` = (x_min, y_min, x_max, y_max)
-    keeps only regions whose centre lies in it."""
+    keeps only regions whose centre lies in it; ``vertical`` (the vertical vanishing
+    point, :func:`vertical_vanishing_point`) puts the refined method's short sides on it."""
     if method not in METHODS:
         raise ValueError(f"unknown corner method {method!r} (one of {', '.join(METHODS)})")
     out = []
@@ -323,7 +375,7 @@ def extract_corners(mask: np.ndarray, method: str = DEFAULT_METHOD, rgb: Optiona
             if not (box[0] <= m[0] <= box[2] and box[1] <= m[1] <= box[3]):
                 continue
         c = corners_paper(mask, contour, params) if method == "paper" else \
-            corners_refined(mask, contour, params, rgb)
+            corners_refined(mask, contour, params, rgb, vertical)
         if c is not None and np.all(np.isfinite(c)):
             out.append(c)
     return out

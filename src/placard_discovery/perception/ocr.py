@@ -1,9 +1,14 @@
 """Rectification and text reading of a placard (paper, Sec. "Text Extraction").
 
 The homography of the four image corners to a fixed-size fronto-parallel crop
-(``cv2.warpPerspective``, 3 px per mm of the 151 x 51 mm placard) removes the
-perspective; the crop is binarized (Gaussian blur, Otsu, dark text on white) and read by
-Tesseract (pytesseract) as a single text line (``--psm 7``) with a character whitelist.
+(``cv2.warpPerspective`` from the full-resolution frame, bicubic, 3 px per mm of the
+151 x 51 mm placard) removes the perspective; for Tesseract the crop is area-averaged
+down to 1.5 px per mm (text about 50 px high, near Tesseract's preferred size; the
+bicubic 3 px/mm crop averaged down is smoother than a direct 1.5 px/mm warp), its frame
+cut off, binarized (Gaussian blur, Otsu, dark text on white) and read as a single text
+line (``--psm 7``) with a character whitelist. A reading off the pattern is retried on
+the next preprocessing variant (``OcrParams.variants``: the 3 px/mm crop itself), and
+the first reading that matches is kept (else the most confident one).
 The text is normalized (upper case, no blanks, look-alike letters mapped to digits where
 the pattern wants digits) and checked against a configurable pattern (default: room
 numbers such as ``3.414B`` or ``3.404``); the confidence is Tesseract's mean word
@@ -30,8 +35,10 @@ class OcrParams:
     width_m: float = 0.151             # placard size [m]
     height_m: float = 0.051
     border_frac: Tuple[float, float] = (0.03, 0.08)  # share of width / height cut off (the frame)
-    blur_px: float = 1.5               # Gaussian sigma before Otsu [px of the crop]
-    pad_px: int = 20                   # white padding around the binarized crop [px]
+    blur_px: float = 1.5               # Gaussian sigma before Otsu [px of the 3 px/mm crop]
+    pad_px: int = 20                   # white padding around the binarized crop [px of the 3 px/mm crop]
+    # Tesseract input resolutions tried in turn [px/mm] (the crop is area-averaged down)
+    variants: Tuple[float, ...] = (1.5, 3.0)
     whitelist: str = DEFAULT_WHITELIST
     pattern: str = DEFAULT_PATTERN     # regular expression a valid text matches
     psm: int = 7                       # Tesseract page segmentation mode: one text line
@@ -62,18 +69,25 @@ def rectify(rgb: np.ndarray, corners_px: np.ndarray, params: OcrParams = OcrPara
     return cv2.warpPerspective(rgb, H, (w, h), flags=cv2.INTER_CUBIC, borderMode=cv2.BORDER_REPLICATE)
 
 
-def binarize(crop: np.ndarray, params: OcrParams = OcrParams()) -> np.ndarray:
-    """Dark text on white, border cut off, padded: Tesseract's preferred input."""
+def binarize(crop: np.ndarray, params: OcrParams = OcrParams(), px_per_mm: Optional[float] = None) -> np.ndarray:
+    """Dark text on white, border cut off, padded: Tesseract's preferred input, at
+    ``px_per_mm`` (default: the crop's own resolution; lower ones are area-averaged)."""
     g = cv2.cvtColor(crop, cv2.COLOR_RGB2GRAY) if crop.ndim == 3 else crop
     h, w = g.shape
     mx, my = int(params.border_frac[0] * w), int(params.border_frac[1] * h)
     g = g[my:h - my, mx:w - mx]
+    scale = 1.0 if px_per_mm is None else px_per_mm / params.px_per_mm
+    if scale <= 0:
+        raise ValueError(f"px_per_mm must be positive, got {px_per_mm}")
+    if scale != 1.0:
+        g = cv2.resize(g, None, fx=scale, fy=scale,
+                       interpolation=cv2.INTER_AREA if scale < 1.0 else cv2.INTER_CUBIC)
     if params.blur_px > 0:
-        g = cv2.GaussianBlur(g, (0, 0), params.blur_px)
+        g = cv2.GaussianBlur(g, (0, 0), params.blur_px * scale)
     _, b = cv2.threshold(g, 0, 255, cv2.THRESH_BINARY + cv2.THRESH_OTSU)
     if (b == 0).mean() > 0.5:  # the text is the minority class: make it black
         b = 255 - b
-    p = params.pad_px
+    p = max(1, int(round(params.pad_px * scale)))
     return cv2.copyMakeBorder(b, p, p, p, p, cv2.BORDER_CONSTANT, value=255)
 
 
@@ -119,8 +133,18 @@ class PlacardReader:
         self._config = f"--psm {self.params.psm} -c tessedit_char_whitelist={self.params.whitelist}"
 
     def read_crop(self, crop: np.ndarray) -> Reading:
-        """Read a rectified crop."""
-        img = binarize(crop, self.params)
+        """Read a rectified crop: each of ``params.variants`` in turn until a reading
+        matches the pattern; else the most confident reading."""
+        best = None
+        for ppm in self.params.variants or (self.params.px_per_mm,):
+            reading = self._read_binary(binarize(crop, self.params, ppm))
+            if reading.matches_pattern:
+                return reading
+            if best is None or reading.confidence > best.confidence:
+                best = reading
+        return best
+
+    def _read_binary(self, img: np.ndarray) -> Reading:
         data = self._tess.image_to_data(img, config=self._config, output_type=self._tess.Output.DICT)
         words, confs = [], []
         for word, conf in zip(data["text"], data["conf"]):

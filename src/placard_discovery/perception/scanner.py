@@ -1,6 +1,7 @@
 """Active scan of one RGB-D frame (paper, Sec. "Localization" and "Text Extraction").
 
-FCN mask -> corners per mask region -> planar pose (C++ DLT homography, Zhang
+FCN mask -> corners per mask region (the short sides through the vertical vanishing
+point of the camera pose: placards hang on vertical walls) -> planar pose (C++ DLT homography, Zhang
 decomposition, Gauss-Newton) -> pose in ``map`` -> rectified crop -> Tesseract. A pose
 is kept only when the solver calls it valid and the depth image agrees with it (the
 median depth inside the placard's quadrilateral within ``max_depth_disagreement_m`` of
@@ -16,7 +17,8 @@ from typing import List, Optional, Sequence, Tuple
 import cv2
 import numpy as np
 
-from placard_discovery.perception.corners import DEFAULT_METHOD, CornerParams, extract_corners
+from placard_discovery.perception.corners import (DEFAULT_METHOD, CornerParams, extract_corners,
+                                                  vertical_vanishing_point)
 from placard_discovery.perception.ocr import OcrParams, PlacardReader, Reading
 
 
@@ -30,6 +32,7 @@ class ScannerParams:
     max_reprojection_error_px: float = 3.0  # a worse corner fit is not a placard [px]
     max_depth_disagreement_m: float = 0.25  # |median depth - pose depth| allowed [m]
     box_margin_px: float = 8.0              # a detection box is grown by this [px]
+    vertical_sides: bool = True             # short sides through the vertical vanishing point
     read_text: bool = True
 
 
@@ -114,8 +117,9 @@ class Scanner:
             box = (box[0] - m, box[1] - m, box[2] + m, box[3] + m)
         self.rejected = []
         out = []
+        vertical = vertical_vanishing_point(K, T_map_camera) if self.params.vertical_sides else None
         for corners in extract_corners(mask, self.params.corner_method, rgb=rgb,
-                                       params=self.corner_params, box=box):
+                                       params=self.corner_params, box=box, vertical=vertical):
             pose = self.solve_pose(corners, K)
             if not pose.valid:
                 self.rejected.append((corners, pose.reason))
