@@ -16,6 +16,7 @@ max_dist: 1.6                    # default: 1.6 [m] — farthest viewing distanc
 revisit_radius: 0.6              # default: 0.6 [m] — detections this close to a known placard are ignored
 max_attempts: 2                  # default: 2 — interrupts per placard at most
 max_range: 4.0                   # default: 4.0 [m] — farther detections wait until the robot is closer
+viewpoint_retry: 3.0             # default: 3.0 [s] — no free viewpoint yet (not an attempt): look again after
 # WD (Algorithm 1)
 wd:
   threshold: 65                  # default: 65 — costmap value at or above which a cell is occupied

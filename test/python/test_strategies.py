@@ -99,6 +99,23 @@ def test_ife_bounded_attempts_when_the_scan_reads_nothing():
     assert sum(c[0] == "scan" for c in port.calls) == 2
 
 
+def test_ife_no_free_viewpoint_is_not_an_attempt_and_is_retried_later():
+    port = ScriptedPort()
+    mapped = {"yet": False}
+    port.is_free = lambda x, y: mapped["yet"] and x < WALL_X - 0.3   # nothing free yet
+    ife = InterruptableFrontierExploration(port, IFEParams(max_attempts=2, viewpoint_retry_s=3.0))
+    for k in range(5):                 # five frames in 1 s: one search, then the wait
+        ife.on_detections(frame_facing_wall(stamp=0.2 * k), [Detection(PLACARD_BOX, 0.9)])
+    assert port.calls == [] and ife.state == "exploring"
+    assert len(ife.attempts) == 1 and ife.attempts[0].searches == 1 and ife.attempts[0].count == 0
+    mapped["yet"] = True               # the space in front of the placard is mapped now
+    ife.on_detections(frame_facing_wall(stamp=2.0), [Detection(PLACARD_BOX, 0.9)])
+    assert port.calls == []            # still inside the retry wait
+    ife.on_detections(frame_facing_wall(stamp=3.2), [Detection(PLACARD_BOX, 0.9)])
+    assert port.calls[0][0] == "interrupt" and ife.state == "approaching"
+    assert ife.attempts[0].count == 1 and ife.n_interrupts == 1
+
+
 def test_ife_failed_drive_resumes_and_far_detections_wait():
     port = ScriptedPort()
     ife = InterruptableFrontierExploration(port, IFEParams(max_range_m=2.0))

@@ -12,6 +12,10 @@ Beyond the paper, so that the robot does not loop on one placard:
   not interrupt again;
 - nor does one near a placard already attempted ``max_attempts`` times (a failed drive or
   an unreadable scan may be retried once from a later, different view);
+- a placard for which no viewpoint is free yet (seen from afar, the space in front of it
+  not mapped yet) is not an attempt: it is looked at again ``viewpoint_retry_s`` later,
+  when the robot has come nearer (counting it as an attempt lost 5 of 25 placards on
+  gdc_3ne, seed 0: two detections 0.2 s apart spent both attempts);
 - detections farther than ``max_range_m`` (depth too noisy to fit a plane) wait until the
   robot is closer;
 - with ``confirm_frames`` > 1, a placard must be detected at the same place in that many
@@ -41,6 +45,7 @@ class IFEParams:
     min_inlier_ratio: float = 0.5    # plane fit quality needed to trust the box's depth
     confirm_frames: int = 1          # frames that must see a placard (within revisit_radius_m)
     confirm_window_s: float = 2.0    # ... within this time before it interrupts [s]
+    viewpoint_retry_s: float = 3.0   # no free viewpoint yet: look at that placard again after [s]
 
 
 @dataclass
@@ -48,8 +53,10 @@ class Attempt:
     """A placard the strategy interrupted for (or could find no viewpoint for)."""
 
     position: np.ndarray             # plane centre, map [m]
-    count: int = 0
+    count: int = 0                   # interrupts for it
     registered: bool = False
+    searches: int = 0                # viewpoint searches that found none
+    retry_at: float = -math.inf      # no viewpoint search before this stamp [s]
 
 
 class InterruptableFrontierExploration(Strategy):
@@ -89,19 +96,22 @@ class InterruptableFrontierExploration(Strategy):
             if any(np.linalg.norm(plane.centre - r) < p.revisit_radius_m for r in registered):
                 continue
             attempt = self._attempt_near(plane.centre)
-            if attempt is not None and (attempt.registered or attempt.count >= p.max_attempts):
+            if attempt is not None and (attempt.registered or attempt.count >= p.max_attempts
+                                        or frame.stamp < attempt.retry_at):
                 continue
             if not self._confirmed(frame.stamp, plane.centre):
                 continue
             if attempt is None:
                 attempt = Attempt(position=plane.centre.copy())
                 self.attempts.append(attempt)
-            attempt.count += 1
             viewpoint = choose_viewpoint(plane, self.port.is_free, p.min_dist_m, p.max_dist_m)
             if viewpoint is None:
-                self.port.log(f"ife: no free viewpoint for the placard at "
-                              f"({plane.centre[0]:.2f}, {plane.centre[1]:.2f})")
+                attempt.searches += 1
+                attempt.retry_at = frame.stamp + p.viewpoint_retry_s
+                self.port.log(f"ife: no free viewpoint yet for the placard at "
+                              f"({plane.centre[0]:.2f}, {plane.centre[1]:.2f}) (search {attempt.searches})")
                 continue
+            attempt.count += 1
             self._interrupt(attempt, viewpoint)
             return
 
