@@ -47,3 +47,20 @@ def test_short_segment_gets_its_midpoint():
                         WallScanParams(spacing_m=1.0, distance_m=0.5, min_segment_m=0.3))
     assert wps
     assert all(abs(w.x - 1.3) < 0.2 for w in wps)
+
+
+def test_a_narrow_corridor_brings_the_waypoints_nearer_their_wall():
+    """Across a 0.9 m corridor, 1.0 m in front of one wall is inside the other: the
+    waypoint comes nearer its wall until its cell is free (down to min_distance_m)."""
+    cells = np.full((80, 120), -1, dtype=np.int8)
+    cells[20:60, 10:110] = 100
+    cells[32:50, 12:108] = 0          # free band y in [1.6, 2.5): 0.9 m wide
+    p = WallScanParams(spacing_m=1.0, distance_m=1.0, min_distance_m=0.5)
+    wps = get_waypoints(cells, 0.05, (0.0, 0.0), p)
+    along_corridor = [w for w in wps if abs(math.sin(w.yaw)) > 0.99]   # facing +-y
+    assert len(along_corridor) >= 8
+    for w in along_corridor:
+        r, c = int(w.y / 0.05), int(w.x / 0.05)
+        assert 0 <= cells[r, c] < p.threshold, w
+        wall_y = 1.6 if math.sin(w.yaw) < 0 else 2.5     # the face it looks at
+        assert p.min_distance_m - 0.06 <= abs(w.y - wall_y) < p.distance_m, w

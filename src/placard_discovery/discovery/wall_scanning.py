@@ -43,6 +43,7 @@ class WallScanParams:
     threshold: int = 65            # costmap value at or above which a cell is occupied
     spacing_m: float = 1.0         # waypoint spacing along a wall [m]
     distance_m: float = 1.0        # distance from the wall to scan from [m]
+    min_distance_m: float = 0.5    # a waypoint not free at distance_m comes nearer, down to this [m]
     canny_low: int = 50
     canny_high: int = 150
     hough_threshold: int = 8       # accumulator votes
@@ -121,8 +122,28 @@ def get_waypoints(cells: np.ndarray, resolution: float, origin_xy: Tuple[float, 
             first = (length - (count - 1) * params.spacing_m) / 2
             points = [a_s + (first + i * params.spacing_m) * u for i in range(count)]
         seg_m = (float(a[0]), float(a[1]), float(b[0]), float(b[1]))
-        out += [WallWaypoint(float(p[0]), float(p[1]), yaw, seg_m) for p in points]
+        for q in points:
+            q = _free_along_normal(cells, resolution, origin_xy, q, n, params)
+            if q is not None:
+                out.append(WallWaypoint(float(q[0]), float(q[1]), yaw, seg_m))
     return merge_duplicates(out, params.spacing_m / 2)
+
+
+def _free_along_normal(cells: np.ndarray, resolution: float, origin_xy, q: np.ndarray,
+                       n: np.ndarray, params: WallScanParams) -> Optional[np.ndarray]:
+    """``q`` (distance_m in front of the wall) when its cell is known and below the
+    threshold; else the first such point nearer the wall in 0.1 m steps down to
+    min_distance_m (across a narrow corridor the shifted point lands in the opposite
+    wall); None when none is."""
+    h, w = cells.shape
+    k_max = int(round((params.distance_m - params.min_distance_m) / 0.1))
+    for k in range(max(0, k_max) + 1):
+        p = q - 0.1 * k * n
+        c = int(math.floor((p[0] - origin_xy[0]) / resolution))
+        r = int(math.floor((p[1] - origin_xy[1]) / resolution))
+        if 0 <= r < h and 0 <= c < w and 0 <= int(cells[r, c]) < params.threshold:
+            return p
+    return None
 
 
 def merge_duplicates(waypoints: List[WallWaypoint], radius_m: float,
