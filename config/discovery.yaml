@@ -22,3 +22,4 @@ wd:
   threshold: 65                  # default: 65 — costmap value at or above which a cell is occupied
   spacing: 1.0                   # default: 1.0 [m] — waypoint spacing along a wall
   distance: 1.0                  # default: 1.0 [m] — scanning distance from the wall
+  min_distance: 0.5              # default: 0.5 [m] — a waypoint not free at distance comes nearer, down to this
