@@ -90,3 +90,20 @@ def test_cancel_drops_the_held_goal_result():
     e.interrupt("placard seen")                 # the explorer abandons its goal
     look.cancel()
     assert look.step(100.0) is None and not e.blacklist and e.goals_failed == 0
+
+
+def test_an_interrupted_start_turn_is_owed_until_resume():
+    e = explorer_at(corridor_map(), (1.5, 1.0))
+    look = LookAround(e, rate_rad_s=0.5, settle_s=0.0)
+    look.start(0.0)                       # the start turn ...
+    look.cancel()                         # ... cut short by an interrupt
+    assert not look.active and look.start_pending
+    assert look.resume(5.0) and look.active and look.until_s == pytest.approx(5.0 + look.duration_s)
+    assert not look.start_pending and not look.resume(6.0)   # owed once
+    # a goal's turn cut short is not owed (the goal is abandoned, as an interrupted goal)
+    e.next_goal()
+    goal = e.goal
+    look = LookAround(e, rate_rad_s=0.5)
+    look.start(0.0, goal)
+    look.cancel()
+    assert not look.start_pending and not look.resume(1.0)

@@ -368,7 +368,11 @@ class Trial:
         return True
 
     def resume_exploration(self) -> bool:
-        return self.explorer.resume()
+        if not self.explorer.resume():
+            return False
+        if self._nav_owner is None and self.look.resume(self.sim.time):
+            self._nav_owner = "look"      # the start turn an interrupt cut short
+        return True
 
     def exploration_done(self) -> bool:
         return self.explorer.done and self._nav_owner is None

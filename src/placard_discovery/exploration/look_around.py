@@ -42,6 +42,7 @@ class LookAround:
         self.until_s = 0.0                    # end of the current turn [s]
         self.goal: Optional[FrontierGoal] = None
         self.n_turns = 0
+        self.start_pending = False            # the start turn was cancelled: do it on resume
 
     @property
     def duration_s(self) -> float:
@@ -57,9 +58,23 @@ class LookAround:
 
     def cancel(self) -> None:
         """Abandon the turn (an interrupt, another owner of the robot); the goal it was for
-        gets no result (as an interrupted goal)."""
+        gets no result (as an interrupted goal). A cancelled start turn is owed:
+        :meth:`resume` starts it again (the map behind the robot is still empty; IFE
+        interrupting for a placard seen in the first frames would otherwise leave the
+        corridor behind the start unseen)."""
+        if self.active and self.goal is None:
+            self.start_pending = True
         self.active = False
         self.goal = None
+
+    def resume(self, now_s: float) -> bool:
+        """Exploration goes on after an interrupt: start the owed start turn, if any
+        (True: the caller drives it)."""
+        if not self.start_pending or self.active:
+            return False
+        self.start_pending = False
+        self.start(now_s)
+        return True
 
     def frontier_persists(self, goal: FrontierGoal) -> bool:
         """True when, after a refresh, a blob's centroid lies within persist_radius_m of
