@@ -4,360 +4,348 @@ placards:
 - id: placard_0
   text: 3.414B
   text_confidence: 1.0
-  position: [25.5734, 8.8205, 1.507]
-  normal: [0.0275, -0.9916, 0.1266]
-  orientation: [0.660755, 0.009161, 0.010405, 0.750473]
+  position: [25.5618, 8.8608, 1.5088]
+  normal: [0.0213, -0.9963, 0.0835]
+  orientation: [0.676909, 0.007241, 0.007873, 0.735989]
   width: 0.151
   height: 0.051
-  n_observations: 1
-  first_seen: 162.7
-  last_seen: 162.7
+  n_observations: 2
+  first_seen: 162.9
+  last_seen: 1670.1
   observations:
   - text: 3.414B
-    confidence: 0.92
-    position: [25.5734, 8.8205, 1.507]
-    normal: [0.0275, -0.9916, 0.1266]
-    stamp: 162.7
-    reprojection_error_px: 0.229
+    confidence: 0.91
+    position: [25.575, 8.8189, 1.5065]
+    normal: [0.0105, -0.9914, 0.1306]
+    stamp: 162.9
+    reprojection_error_px: 0.223
+  - text: 3.414B
+    confidence: 0.94
+    position: [25.5489, 8.9014, 1.511]
+    normal: [0.0318, -0.9988, 0.0377]
+    stamp: 1670.1
+    reprojection_error_px: 0.114
 - id: placard_1
-  text: 3.516B
-  text_confidence: 1.0
-  position: [25.6742, 7.1196, 1.5065]
-  normal: [0.0083, -0.9876, 0.157]
-  orientation: [0.649219, 0.002743, 0.003213, 0.76059]
-  width: 0.151
-  height: 0.051
-  n_observations: 1
-  first_seen: 296.5
-  last_seen: 296.5
-  observations:
-  - text: 3.516B
-    confidence: 0.92
-    position: [25.6742, 7.1196, 1.5065]
-    normal: [0.0083, -0.9876, 0.157]
-    stamp: 296.5
-    reprojection_error_px: 0.309
-- id: placard_2
-  text: 3.516A
-  text_confidence: 1.0
-  position: [19.4306, 3.6743, 1.5063]
-  normal: [0.9912, 0.0073, 0.1325]
-  orientation: [0.463998, 0.467409, 0.534033, 0.530135]
-  width: 0.151
-  height: 0.051
-  n_observations: 1
-  first_seen: 401.7
-  last_seen: 401.7
-  observations:
-  - text: 3.516A
-    confidence: 0.92
-    position: [19.4306, 3.6743, 1.5063]
-    normal: [0.9912, 0.0073, 0.1325]
-    stamp: 401.7
-    reprojection_error_px: 0.203
-- id: placard_3
   text: '3.512'
   text_confidence: 1.0
-  position: [14.1734, 7.4302, 1.5067]
-  normal: [0.0139, 0.992, 0.1255]
-  orientation: [0.00462, 0.66122, 0.75016, 0.005241]
+  position: [14.1711, 7.4269, 1.5077]
+  normal: [0.035, 0.9915, 0.1252]
+  orientation: [0.011684, 0.661263, 0.749946, 0.013251]
   width: 0.151
   height: 0.051
   n_observations: 1
-  first_seen: 438.3
-  last_seen: 438.3
+  first_seen: 252.5
+  last_seen: 252.5
   observations:
   - text: '3.512'
-    confidence: 0.95
-    position: [14.1734, 7.4302, 1.5067]
-    normal: [0.0139, 0.992, 0.1255]
-    stamp: 438.3
-    reprojection_error_px: 0.219
+    confidence: 0.75
+    position: [14.1711, 7.4269, 1.5077]
+    normal: [0.035, 0.9915, 0.1252]
+    stamp: 252.5
+    reprojection_error_px: 0.205
+- id: placard_2
+  text: '3.510'
+  text_confidence: 1.0
+  position: [9.1258, 7.4306, 1.5067]
+  normal: [-0.0025, 0.9917, 0.1283]
+  orientation: [-0.000818, 0.660173, 0.751112, -0.000931]
+  width: 0.151
+  height: 0.051
+  n_observations: 1
+  first_seen: 364.7
+  last_seen: 364.7
+  observations:
+  - text: '3.510'
+    confidence: 0.96
+    position: [9.1258, 7.4306, 1.5067]
+    normal: [-0.0025, 0.9917, 0.1283]
+    stamp: 364.7
+    reprojection_error_px: 0.233
+- id: placard_3
+  text: '3.508'
+  text_confidence: 1.0
+  position: [6.5235, 7.4302, 1.5067]
+  normal: [0.0109, 0.9921, 0.1252]
+  orientation: [0.00362, 0.661364, 0.750045, 0.004105]
+  width: 0.151
+  height: 0.051
+  n_observations: 1
+  first_seen: 377.5
+  last_seen: 377.5
+  observations:
+  - text: '3.508'
+    confidence: 0.96
+    position: [6.5235, 7.4302, 1.5067]
+    normal: [0.0109, 0.9921, 0.1252]
+    stamp: 377.5
+    reprojection_error_px: 0.217
 - id: placard_4
   text: 3.414A
   text_confidence: 1.0
-  position: [6.7734, 8.8213, 1.5072]
-  normal: [0.0264, -0.992, 0.1231]
-  orientation: [0.662114, 0.008813, 0.009974, 0.749285]
+  position: [6.7716, 8.8246, 1.508]
+  normal: [0.0428, -0.9922, 0.1168]
+  orientation: [0.664394, 0.014307, 0.016088, 0.747073]
   width: 0.151
   height: 0.051
   n_observations: 1
-  first_seen: 460.6
-  last_seen: 460.6
+  first_seen: 429.9
+  last_seen: 429.9
   observations:
   - text: 3.414A
     confidence: 0.91
-    position: [6.7734, 8.8213, 1.5072]
-    normal: [0.0264, -0.992, 0.1231]
-    stamp: 460.6
+    position: [6.7716, 8.8246, 1.508]
+    normal: [0.0428, -0.9922, 0.1168]
+    stamp: 429.9
     reprojection_error_px: 0.209
 - id: placard_5
-  text: '3.416'
+  text: '3.412'
   text_confidence: 1.0
-  position: [6.5248, 15.9697, 1.5063]
-  normal: [-0.0028, -0.9914, 0.131]
-  orientation: [0.659171, -0.00094, -0.001073, 0.751991]
+  position: [4.3731, 14.6271, 1.508]
+  normal: [0.0122, 0.9934, 0.1144]
+  orientation: [0.004097, 0.665425, 0.746439, 0.004596]
   width: 0.151
   height: 0.051
   n_observations: 1
-  first_seen: 550.3
-  last_seen: 550.3
+  first_seen: 531.1
+  last_seen: 531.1
   observations:
-  - text: '3.416'
-    confidence: 0.95
-    position: [6.5248, 15.9697, 1.5063]
-    normal: [-0.0028, -0.9914, 0.131]
-    stamp: 550.3
-    reprojection_error_px: 0.217
+  - text: '3.412'
+    confidence: 0.96
+    position: [4.3731, 14.6271, 1.508]
+    normal: [0.0122, 0.9934, 0.1144]
+    stamp: 531.1
+    reprojection_error_px: 0.219
 - id: placard_6
   text: '3.418'
   text_confidence: 1.0
-  position: [8.9767, 15.969, 1.5066]
-  normal: [-0.0147, -0.9917, 0.1276]
-  orientation: [0.660445, -0.004903, -0.005574, 0.750837]
+  position: [8.9756, 15.9712, 1.5066]
+  normal: [-0.0031, -0.9904, 0.1384]
+  orientation: [0.656336, -0.001038, -0.001194, 0.754467]
   width: 0.151
   height: 0.051
   n_observations: 1
-  first_seen: 564.6
-  last_seen: 564.6
+  first_seen: 549.1
+  last_seen: 549.1
   observations:
   - text: '3.418'
-    confidence: 0.94
-    position: [8.9767, 15.969, 1.5066]
-    normal: [-0.0147, -0.9917, 0.1276]
-    stamp: 564.6
-    reprojection_error_px: 0.219
+    confidence: 0.96
+    position: [8.9756, 15.9712, 1.5066]
+    normal: [-0.0031, -0.9904, 0.1384]
+    stamp: 549.1
+    reprojection_error_px: 0.208
 - id: placard_7
   text: 3.414A
   text_confidence: 1.0
-  position: [7.6755, 14.6312, 1.5067]
-  normal: [-0.002, 0.9925, 0.1224]
-  orientation: [-0.000667, 0.662405, 0.749146, -0.000754]
+  position: [7.6745, 14.6307, 1.5068]
+  normal: [0.0124, 0.9923, 0.1232]
+  orientation: [0.004151, 0.662105, 0.749385, 0.004699]
   width: 0.151
   height: 0.051
   n_observations: 1
-  first_seen: 576.7
-  last_seen: 576.7
+  first_seen: 577.8
+  last_seen: 577.8
   observations:
   - text: 3.414A
     confidence: 0.91
-    position: [7.6755, 14.6312, 1.5067]
-    normal: [-0.002, 0.9925, 0.1224]
-    stamp: 576.7
-    reprojection_error_px: 0.238
+    position: [7.6745, 14.6307, 1.5068]
+    normal: [0.0124, 0.9923, 0.1232]
+    stamp: 577.8
+    reprojection_error_px: 0.226
 - id: placard_8
-  text: '3.412'
-  text_confidence: 1.0
-  position: [4.3716, 14.6255, 1.5082]
-  normal: [0.0265, 0.9933, 0.1126]
-  orientation: [0.008871, 0.666043, 0.745795, 0.009933]
-  width: 0.151
-  height: 0.051
-  n_observations: 1
-  first_seen: 634.8
-  last_seen: 634.8
-  observations:
-  - text: '3.412'
-    confidence: 0.93
-    position: [4.3716, 14.6255, 1.5082]
-    normal: [0.0265, 0.9933, 0.1126]
-    stamp: 634.8
-    reprojection_error_px: 0.215
-- id: placard_9
-  text: '3.420'
-  text_confidence: 1.0
-  position: [14.2757, 15.9691, 1.5066]
-  normal: [-0.0158, -0.9916, 0.128]
-  orientation: [0.660269, -0.005263, -0.005986, 0.750987]
-  width: 0.151
-  height: 0.051
-  n_observations: 1
-  first_seen: 836.4
-  last_seen: 836.4
-  observations:
-  - text: '3.420'
-    confidence: 0.95
-    position: [14.2757, 15.9691, 1.5066]
-    normal: [-0.0158, -0.9916, 0.128]
-    stamp: 836.4
-    reprojection_error_px: 0.239
-- id: placard_10
   text: '3.422'
   text_confidence: 1.0
-  position: [16.7269, 15.9696, 1.5067]
-  normal: [-0.0206, -0.9914, 0.1291]
-  orientation: [0.659849, -0.006847, -0.007796, 0.751327]
+  position: [16.7282, 15.9719, 1.5075]
+  normal: [-0.0338, -0.9918, 0.123]
+  orientation: [0.662097, -0.011276, -0.01276, 0.749225]
   width: 0.151
   height: 0.051
   n_observations: 1
-  first_seen: 849.0
-  last_seen: 849.0
+  first_seen: 692.6
+  last_seen: 692.6
   observations:
   - text: '3.422'
-    confidence: 0.92
-    position: [16.7269, 15.9696, 1.5067]
-    normal: [-0.0206, -0.9914, 0.1291]
-    stamp: 849.0
-    reprojection_error_px: 0.228
+    confidence: 0.95
+    position: [16.7282, 15.9719, 1.5075]
+    normal: [-0.0338, -0.9918, 0.123]
+    stamp: 692.6
+    reprojection_error_px: 0.21
+- id: placard_9
+  text: '3.416'
+  text_confidence: 1.0
+  position: [6.5209, 15.9736, 1.508]
+  normal: [0.0407, -0.9923, 0.117]
+  orientation: [0.66432, 0.01362, 0.015319, 0.747167]
+  width: 0.151
+  height: 0.051
+  n_observations: 1
+  first_seen: 721.7
+  last_seen: 721.7
+  observations:
+  - text: '3.416'
+    confidence: 0.96
+    position: [6.5209, 15.9736, 1.508]
+    normal: [0.0407, -0.9923, 0.117]
+    stamp: 721.7
+    reprojection_error_px: 0.203
+- id: placard_10
+  text: '3.404'
+  text_confidence: 1.0
+  position: [-6.325, 15.9694, 1.5066]
+  normal: [0.0086, -0.992, 0.1262]
+  orientation: [0.660996, 0.002855, 0.003241, 0.750377]
+  width: 0.151
+  height: 0.051
+  n_observations: 1
+  first_seen: 854.7
+  last_seen: 854.7
+  observations:
+  - text: '3.404'
+    confidence: 0.95
+    position: [-6.325, 15.9694, 1.5066]
+    normal: [0.0086, -0.992, 0.1262]
+    stamp: 854.7
+    reprojection_error_px: 0.22
 - id: placard_11
-  text: 3.414A
-  text_confidence: 1.0
-  position: [12.7797, 13.2752, 1.5067]
-  normal: [0.9916, -0.0076, 0.129]
-  orientation: [0.468426, 0.464867, 0.529231, 0.533282]
-  width: 0.151
-  height: 0.051
-  n_observations: 1
-  first_seen: 943.2
-  last_seen: 943.2
-  observations:
-  - text: 3.414A
-    confidence: 0.92
-    position: [12.7797, 13.2752, 1.5067]
-    normal: [0.9916, -0.0076, 0.129]
-    stamp: 943.2
-    reprojection_error_px: 0.211
-- id: placard_12
-  text: '3.508'
-  text_confidence: 1.0
-  position: [6.5256, 7.4313, 1.5063]
-  normal: [-0.0177, 0.9908, 0.1338]
-  orientation: [-0.005883, 0.658075, 0.752899, -0.006731]
-  width: 0.151
-  height: 0.051
-  n_observations: 1
-  first_seen: 987.7
-  last_seen: 987.7
-  observations:
-  - text: '3.508'
-    confidence: 0.94
-    position: [6.5256, 7.4313, 1.5063]
-    normal: [-0.0177, 0.9908, 0.1338]
-    stamp: 987.7
-    reprojection_error_px: 0.262
-- id: placard_13
-  text: '3.502'
-  text_confidence: 1.0
-  position: [-4.976, 7.4309, 1.5067]
-  normal: [0.0029, 0.9914, 0.1307]
-  orientation: [0.000971, 0.659296, 0.751882, 0.001108]
-  width: 0.151
-  height: 0.051
-  n_observations: 1
-  first_seen: 1093.5
-  last_seen: 1093.5
-  observations:
-  - text: '3.502'
-    confidence: 0.94
-    position: [-4.976, 7.4309, 1.5067]
-    normal: [0.0029, 0.9914, 0.1307]
-    stamp: 1093.5
-    reprojection_error_px: 0.216
-- id: placard_14
   text: '3.402'
   text_confidence: 1.0
-  position: [-8.7744, 15.9701, 1.5068]
-  normal: [-0.0137, -0.9914, 0.1303]
-  orientation: [0.659406, -0.004571, -0.005211, 0.751755]
+  position: [-8.7757, 15.9693, 1.5065]
+  normal: [0.0021, -0.9925, 0.1226]
+  orientation: [0.662333, 0.000689, 0.000779, 0.749209]
   width: 0.151
   height: 0.051
   n_observations: 1
-  first_seen: 1230.1
-  last_seen: 1230.1
+  first_seen: 894.0
+  last_seen: 894.0
   observations:
   - text: '3.402'
     confidence: 0.95
-    position: [-8.7744, 15.9701, 1.5068]
-    normal: [-0.0137, -0.9914, 0.1303]
-    stamp: 1230.1
-    reprojection_error_px: 0.224
-- id: placard_15
-  text: '3.428'
+    position: [-8.7757, 15.9693, 1.5065]
+    normal: [0.0021, -0.9925, 0.1226]
+    stamp: 894.0
+    reprojection_error_px: 0.264
+- id: placard_12
+  text: '3.502'
   text_confidence: 1.0
-  position: [28.1755, 14.6302, 1.5068]
-  normal: [-0.0139, 0.992, 0.1252]
-  orientation: [-0.004622, 0.661349, 0.750046, -0.005241]
+  position: [-4.9755, 7.4304, 1.5063]
+  normal: [0.0079, 0.9905, 0.1374]
+  orientation: [0.002607, 0.656718, 0.754126, 0.002994]
   width: 0.151
   height: 0.051
   n_observations: 1
-  first_seen: 1440.4
-  last_seen: 1440.4
+  first_seen: 989.2
+  last_seen: 989.2
   observations:
-  - text: '3.428'
-    confidence: 0.94
-    position: [28.1755, 14.6302, 1.5068]
-    normal: [-0.0139, 0.992, 0.1252]
-    stamp: 1440.4
-    reprojection_error_px: 0.222
-- id: placard_16
+  - text: '3.502'
+    confidence: 0.95
+    position: [-4.9755, 7.4304, 1.5063]
+    normal: [0.0079, 0.9905, 0.1374]
+    stamp: 989.2
+    reprojection_error_px: 0.241
+- id: placard_13
+  text: 3.414A
+  text_confidence: 1.0
+  position: [12.7796, 13.2742, 1.5065]
+  normal: [0.9909, 0.0111, 0.1342]
+  orientation: [0.462643, 0.467848, 0.535455, 0.529497]
+  width: 0.151
+  height: 0.051
+  n_observations: 1
+  first_seen: 1158.7
+  last_seen: 1158.7
+  observations:
+  - text: 3.414A
+    confidence: 0.91
+    position: [12.7796, 13.2742, 1.5065]
+    normal: [0.9909, 0.0111, 0.1342]
+    stamp: 1158.7
+    reprojection_error_px: 0.258
+- id: placard_14
   text: 3.414B
   text_confidence: 1.0
-  position: [24.1743, 14.6315, 1.5063]
-  normal: [0.0032, 0.9914, 0.1305]
-  orientation: [0.001069, 0.65935, 0.751834, 0.001219]
+  position: [24.1733, 14.6297, 1.5069]
+  normal: [0.0231, 0.9918, 0.1256]
+  orientation: [0.007705, 0.661154, 0.75016, 0.008742]
   width: 0.151
   height: 0.051
   n_observations: 1
-  first_seen: 1456.2
-  last_seen: 1456.2
+  first_seen: 1257.0
+  last_seen: 1257.0
   observations:
   - text: 3.414B
     confidence: 0.89
-    position: [24.1743, 14.6315, 1.5063]
-    normal: [0.0032, 0.9914, 0.1305]
-    stamp: 1456.2
-    reprojection_error_px: 0.228
-- id: placard_17
-  text: '3.426'
+    position: [24.1733, 14.6297, 1.5069]
+    normal: [0.0231, 0.9918, 0.1256]
+    stamp: 1257.0
+    reprojection_error_px: 0.236
+- id: placard_15
+  text: '3.428'
   text_confidence: 1.0
-  position: [25.4755, 14.626, 1.5082]
-  normal: [-0.0111, 0.9935, 0.1137]
-  orientation: [-0.003719, 0.665685, 0.746212, -0.004169]
+  position: [28.1755, 14.6315, 1.5064]
+  normal: [-0.0149, 0.9908, 0.1347]
+  orientation: [-0.004947, 0.657747, 0.753201, -0.005665]
   width: 0.151
   height: 0.051
   n_observations: 1
-  first_seen: 1514.8
-  last_seen: 1514.8
+  first_seen: 1372.9
+  last_seen: 1372.9
   observations:
-  - text: '3.426'
-    confidence: 0.94
-    position: [25.4755, 14.626, 1.5082]
-    normal: [-0.0111, 0.9935, 0.1137]
-    stamp: 1514.8
-    reprojection_error_px: 0.187
-- id: placard_18
-  text: '3.430'
-  text_confidence: 1.0
-  position: [29.4757, 15.9696, 1.5067]
-  normal: [-0.0191, -0.9917, 0.1268]
-  orientation: [0.660722, -0.00637, -0.007236, 0.750569]
-  width: 0.151
-  height: 0.051
-  n_observations: 1
-  first_seen: 1589.0
-  last_seen: 1589.0
-  observations:
-  - text: '3.430'
-    confidence: 0.94
-    position: [29.4757, 15.9696, 1.5067]
-    normal: [-0.0191, -0.9917, 0.1268]
-    stamp: 1589.0
-    reprojection_error_px: 0.237
-- id: placard_19
+  - text: '3.428'
+    confidence: 0.96
+    position: [28.1755, 14.6315, 1.5064]
+    normal: [-0.0149, 0.9908, 0.1347]
+    stamp: 1372.9
+    reprojection_error_px: 0.231
+- id: placard_16
   text: '3.432'
   text_confidence: 1.0
-  position: [32.1261, 15.9697, 1.5067]
-  normal: [-0.008, -0.9913, 0.1313]
-  orientation: [0.659047, -0.002649, -0.003022, 0.752091]
+  position: [32.1261, 15.9696, 1.5067]
+  normal: [-0.0093, -0.9915, 0.1298]
+  orientation: [0.659632, -0.003082, -0.003511, 0.751574]
   width: 0.151
   height: 0.051
   n_observations: 1
-  first_seen: 1602.3
-  last_seen: 1602.3
+  first_seen: 1388.4
+  last_seen: 1388.4
   observations:
   - text: '3.432'
-    confidence: 0.92
-    position: [32.1261, 15.9697, 1.5067]
-    normal: [-0.008, -0.9913, 0.1313]
-    stamp: 1602.3
-    reprojection_error_px: 0.227
+    confidence: 0.95
+    position: [32.1261, 15.9696, 1.5067]
+    normal: [-0.0093, -0.9915, 0.1298]
+    stamp: 1388.4
+    reprojection_error_px: 0.222
+- id: placard_17
+  text: '3.430'
+  text_confidence: 1.0
+  position: [29.4757, 15.97, 1.5069]
+  normal: [-0.0164, -0.9919, 0.1259]
+  orientation: [0.661064, -0.005448, -0.006183, 0.750285]
+  width: 0.151
+  height: 0.051
+  n_observations: 1
+  first_seen: 1534.0
+  last_seen: 1534.0
+  observations:
+  - text: '3.430'
+    confidence: 0.95
+    position: [29.4757, 15.97, 1.5069]
+    normal: [-0.0164, -0.9919, 0.1259]
+    stamp: 1534.0
+    reprojection_error_px: 0.218
+- id: placard_18
+  text: 3.516B
+  text_confidence: 1.0
+  position: [25.6397, 7.1435, 1.517]
+  normal: [0.055, -0.998, 0.031]
+  orientation: [0.695792, 0.019167, 0.019771, 0.717716]
+  width: 0.151
+  height: 0.051
+  n_observations: 1
+  first_seen: 1670.1
+  last_seen: 1670.1
+  observations:
+  - text: 3.516B
+    confidence: 0.91
+    position: [25.6397, 7.1435, 1.517]
+    normal: [0.055, -0.998, 0.031]
+    stamp: 1670.1
+    reprojection_error_px: 0.109
