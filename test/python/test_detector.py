@@ -99,6 +99,22 @@ def test_other_looks_render_other_appearances_and_concatenate(tiny_set):
     assert np.array_equal(both.images[16:], other.images)
 
 
+def test_slam_building_parts_render_gdc_2_alone_in_looks_of_their_own(tmp_path):
+    from placard_discovery.perception import detector_data as dd
+    fs = dd.training_set(6, 1, seed=3, cache_dir=tmp_path, looks=1, slam_looks=2, slam_frames=3)
+    assert dd.slam_look_ids(1, 2) == [1, 2]
+    assert sorted(p.name for p in tmp_path.iterdir()) == [
+        "detector_train_6_1_3.npz", "detector_train_slam_3_3_look1.npz", "detector_train_slam_3_3_look2.npz"]
+    assert len(fs) == 12 and fs.meta["appearance"] == [0, 1, 2]
+    assert fs.meta["frame_look"] == [0] * 6 + [1] * 3 + [2] * 3
+    assert fs.meta["frame_world"][6:] == ["gdc_2"] * 6
+    # the held-out look is picked by the per-frame lists, which follow a subset
+    val = fs.subset([i for i, a in enumerate(fs.meta["frame_look"]) if a == 2])
+    assert len(val) == 3 and val.meta["frame_look"] == [2, 2, 2]
+    again = dd.training_set(6, 1, seed=3, cache_dir=tmp_path, looks=1, slam_looks=2, slam_frames=3)
+    assert np.array_equal(again.images, fs.images)                  # read back from the cache
+
+
 def test_scale_jitter_keeps_boxes_on_their_placards(tiny_set):
     """A box of a zoomed crop, scaled back and matched against its source frame, lands on
     one of the frame's placard boxes."""

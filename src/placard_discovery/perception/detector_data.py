@@ -71,7 +71,11 @@ class FrameSet:
         remap[idx] = np.arange(len(idx))
         rows = self.boxes[np.isin(self.boxes[:, 0].astype(int), idx)].copy()
         rows[:, 0] = remap[rows[:, 0].astype(int)]
-        return FrameSet(self.images[idx], rows, self.source_size, dict(self.meta))
+        meta = dict(self.meta)
+        for key in ("frame_world", "frame_look"):   # per-frame lists follow the frames
+            if len(meta.get(key, ())) == len(self):
+                meta[key] = [meta[key][i] for i in idx]
+        return FrameSet(self.images[idx], rows, self.source_size, meta)
 
     def save(self, path) -> Path:
         path = Path(path)
@@ -244,8 +248,11 @@ def render_dataset(worlds: Iterable[Tuple[str, Callable]], frames_per_world: Seq
 
 def _frames_per_world(n_frames: int, n_procedural: int, gdc_share: float) -> List[int]:
     n_gdc = int(round(n_frames * gdc_share)) if TRAIN_GDC_WORLDS else 0
-    per = [(n_frames - n_gdc) // n_procedural] * n_procedural
-    per[-1] += n_frames - n_gdc - sum(per)
+    if n_procedural == 0:
+        n_gdc = n_frames
+    per = [(n_frames - n_gdc) // n_procedural] * n_procedural if n_procedural else []
+    if per:
+        per[-1] += n_frames - n_gdc - sum(per)
     per += [n_gdc // len(TRAIN_GDC_WORLDS)] * len(TRAIN_GDC_WORLDS)
     per[-1] += n_frames - sum(per)
     return per
@@ -253,9 +260,14 @@ def _frames_per_world(n_frames: int, n_procedural: int, gdc_share: float) -> Lis
 
 def _render_part(n_procedural: int, per: List[int], seed: int, look: int,
                  path: Optional[str]) -> FrameSet:
-    """One part of the training set (see :func:`training_set`), saved to ``path``."""
-    fs = render_dataset(training_worlds(n_procedural, seed), per, seed, appearance=look,
-                        desc=f"render train (look {look})", position=look)
+    """One part of the training set (see :func:`training_set`), saved to ``path``:
+    every training world (``n_procedural`` > 0) or the SLAM-map buildings alone (0)."""
+    worlds = training_worlds(n_procedural, seed)
+    if n_procedural == 0:
+        desc = f"render train (SLAM buildings, look {look})"
+    else:
+        desc = f"render train (look {look})"
+    fs = render_dataset(worlds, per, seed, appearance=look, desc=desc, position=look % 8)
     if path is not None:
         fs.save(path)
     return fs
@@ -267,7 +279,8 @@ def _render_part_to_file(args) -> str:   # a spawned worker's entry point
 
 
 def concat_framesets(parts: Sequence[FrameSet]) -> FrameSet:
-    """One :class:`FrameSet` of ``parts`` in order (frame indices renumbered)."""
+    """One :class:`FrameSet` of ``parts`` in order (frame indices renumbered); the meta
+    keeps each frame's world (``frame_world``) and look (``frame_look``)."""
     rows, offset = [], 0
     for fs in parts:
         b = fs.boxes.copy()
@@ -277,26 +290,40 @@ def concat_framesets(parts: Sequence[FrameSet]) -> FrameSet:
     meta = dict(parts[0].meta)
     meta["frame_world"] = [n for fs in parts for n in fs.meta["frame_world"]]
     meta["appearance"] = [fs.meta.get("appearance", 0) for fs in parts]
+    meta["frame_look"] = [int(fs.meta.get("appearance", 0)) for fs in parts for _ in range(len(fs))]
     return FrameSet(np.concatenate([fs.images for fs in parts]), np.concatenate(rows),
                     parts[0].source_size, meta)
 
 
+def slam_look_ids(looks: int, slam_looks: int) -> List[int]:
+    """Appearance ids of the SLAM-building-only parts of :func:`training_set`."""
+    return list(range(looks, looks + slam_looks))
+
+
 def training_set(n_frames: int, n_procedural: int, seed: int, gdc_share: float = 0.15,
                  cache_dir: Optional[Path] = None, looks: int = 1, extra_gdc_share: float = 0.3,
-                 jobs: int = 1) -> FrameSet:
+                 jobs: int = 1, slam_looks: int = 0, slam_frames: int = 0) -> FrameSet:
     """The training frames: ``n_frames`` over the training worlds with one simulator
     appearance ("look": materials, lights, placard style) each, then ``looks - 1`` more
     parts of ``n_frames // 2`` frames over the same worlds with other looks
-    (``extra_gdc_share`` of them in gdc_2, the building most like the test worlds). Each
-    part is cached as ``cache_dir/detector_train_<n>_<worlds>_<seed>[_look<a>].npz``;
-    missing parts are rendered in ``jobs`` processes."""
+    (``extra_gdc_share`` of them in gdc_2, the building most like the test worlds), then
+    ``slam_looks`` parts of ``slam_frames`` frames in the SLAM-map training buildings
+    alone (gdc_2), each in a look of its own (ids :func:`slam_look_ids`): their faceted
+    walls, door frames and narrow corridors are what the procedural offices lack. Each
+    part is cached as ``cache_dir/detector_train_<n>_<worlds>_<seed>[_look<a>].npz``
+    (SLAM parts: ``detector_train_slam_<n>_<seed>_look<a>.npz``); missing parts are
+    rendered in ``jobs`` processes."""
     parts = [(0, n_frames, gdc_share)] + [(a, n_frames // 2, extra_gdc_share) for a in range(1, looks)]
-    paths = []
-    for a, _, _ in parts:
+    todo_all, paths = [], []
+    for a, n, g in parts:
         name = f"detector_train_{n_frames}_{n_procedural}_{seed}" + (f"_look{a}" if a else "") + ".npz"
         paths.append(None if cache_dir is None else str(Path(cache_dir) / name))
-    todo = [(n_procedural, _frames_per_world(n, n_procedural, g), seed, a, path)
-            for (a, n, g), path in zip(parts, paths) if path is None or not Path(path).is_file()]
+        todo_all.append((n_procedural, _frames_per_world(n, n_procedural, g), seed, a, paths[-1]))
+    for a in slam_look_ids(looks, slam_looks):
+        paths.append(None if cache_dir is None else
+                     str(Path(cache_dir) / f"detector_train_slam_{slam_frames}_{seed}_look{a}.npz"))
+        todo_all.append((0, _frames_per_world(slam_frames, 0, 1.0), seed, a, paths[-1]))
+    todo = [t for t in todo_all if t[-1] is None or not Path(t[-1]).is_file()]
     done = {}
     if jobs > 1 and len(todo) > 1 and cache_dir is not None:
         import multiprocessing as mp
@@ -306,8 +333,7 @@ def training_set(n_frames: int, n_procedural: int, seed: int, gdc_share: float =
     else:
         for t in todo:
             done[t[3]] = _render_part(*t)
-    return concat_framesets([done[a] if a in done else FrameSet.load(path)
-                             for (a, _, _), path in zip(parts, paths)])
+    return concat_framesets([done[t[3]] if t[3] in done else FrameSet.load(t[-1]) for t in todo_all])
 
 
 def test_set(n_frames: int, seed: int, cache_dir: Optional[Path] = None) -> FrameSet:

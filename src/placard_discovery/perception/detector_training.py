@@ -38,6 +38,11 @@ def add_arguments(p) -> None:
     p.add_argument("--looks", type=int, default=3,
                    help="appearances per training world: the first over --frames, each other "
                         "over --frames/2 with 30%% of them in gdc_2 (default: 3)")
+    p.add_argument("--slam-looks", type=int, default=6,
+                   help="parts in the SLAM-map training building (gdc_2) alone, a look each; "
+                        "the last is held out for validation (default: 6)")
+    p.add_argument("--slam-frames", type=int, default=1125,
+                   help="frames per SLAM-building part (default: 1125)")
     p.add_argument("--jobs", type=int, default=2, help="processes rendering the looks (default: 2)")
     p.add_argument("--width", type=int, default=16, help="network width (default: 16)")
     p.add_argument("--epochs", type=int, default=20, help="epochs (default: 20)")
@@ -301,20 +306,26 @@ def main(args) -> int:
     results = SOURCE_ROOT / "results" / "detector"
     cache = Path(args.cache) if args.cache else results / "cache"
     if args.quick:
-        frames, worlds, epochs, looks = 60, 2, 3, 1
+        frames, worlds, epochs, looks, slam_looks = 60, 2, 3, 1, 0
         out = Path(args.out) if args.out else results / "quick" / "detector.pt"
     else:
         frames, worlds, epochs, looks = args.frames, args.worlds, args.epochs, args.looks
+        slam_looks = args.slam_looks
         out = Path(args.out) if args.out else data_path("models", "detector.pt")
     t0 = time.perf_counter()
-    fs = dd.training_set(frames, worlds, args.seed, cache_dir=cache, looks=looks, jobs=args.jobs)
+    fs = dd.training_set(frames, worlds, args.seed, cache_dir=cache, looks=looks, jobs=args.jobs,
+                         slam_looks=slam_looks, slam_frames=args.slam_frames)
     render_s = time.perf_counter() - t0
-    # hold out whole worlds: every 10th procedural world (never fewer than one)
+    # hold out whole worlds, every 10th procedural world (never fewer than one), and with
+    # two or more SLAM-building parts the last one: gdc_2 in a look training never saw
     names = fs.meta["frame_world"]
     world_names = fs.meta["worlds"]
     val_worlds = set(world_names[:-1][::10][:max(1, (len(world_names) - 1) // 10)])
-    val_idx = [i for i, n in enumerate(names) if n in val_worlds]
-    train_idx = [i for i, n in enumerate(names) if n not in val_worlds]
+    val_look = dd.slam_look_ids(looks, slam_looks)[-1] if slam_looks >= 2 else None
+    frame_look = fs.meta["frame_look"]
+    held = [n in val_worlds or frame_look[i] == val_look for i, n in enumerate(names)]
+    val_idx = [i for i, h in enumerate(held) if h]
+    train_idx = [i for i, h in enumerate(held) if not h]
     train_fs, val_fs = fs.subset(train_idx), fs.subset(val_idx)
     wh = []
     for i in range(len(train_fs)):
@@ -324,7 +335,8 @@ def main(args) -> int:
     config = default_config(anchors.round(2).tolist())
     config["width"] = int(args.width)
     print(f"train detector: {len(train_fs)} train frames ({len(wh)} placard boxes), {len(val_fs)} "
-          f"validation frames ({', '.join(sorted(val_worlds))}); anchors {anchors.round(1).tolist()} px")
+          f"validation frames ({', '.join(sorted(val_worlds))}"
+          f"{f'; gdc_2 in look {val_look}' if val_look is not None else ''}); anchors {anchors.round(1).tolist()} px")
     t1 = time.perf_counter()
     crop_wh = tuple(int(v) for v in args.crop.lower().split("x"))
     net, history = train(train_fs, config, epochs, args.batch, args.lr, args.seed, args.max_minutes,
@@ -334,17 +346,23 @@ def main(args) -> int:
     val = choose_threshold(det, val_fs)
     config["score_threshold"] = float(val["threshold"])
     info = {"frames_train": len(train_fs), "frames_val": len(val_fs), "boxes_train": len(wh),
-            "worlds": world_names, "looks": looks, "width": int(args.width), "val_worlds": sorted(val_worlds), "epochs": epochs,
+            "worlds": world_names, "looks": looks, "slam_looks": slam_looks,
+            "slam_frames": args.slam_frames, "val_slam_look": val_look, "width": int(args.width), "val_worlds": sorted(val_worlds), "epochs": epochs,
             "epochs_done": int(history[-1]["epoch"]) + 1 if history else 0, "batch": args.batch,
             "crop": list(crop_wh), "steps": len(history),
             "lr": args.lr, "seed": args.seed, "render_s": round(render_s, 1), "train_s": round(train_s, 1),
             "final_loss": float(np.mean([h["total"] for h in history[-50:]])) if history else None,
             "validation": val, "params": int(sum(p.numel() for p in net.parameters()))}
     save_checkpoint(out, net, config, info)
-    curve = save_loss_curve(history, out.parent / "detector_loss.png" if args.quick
-                            else results / "detector_loss.png")
-    (results / ("quick_info.json" if args.quick else "train_info.json")).write_text(
-        json.dumps({**info, "config": config}, indent=2) + "\n")
+    # the record and the loss curve: beside an explicit --out, else in results/detector
+    if args.out:
+        curve_path, info_path = out.parent / f"{out.stem}_loss.png", out.parent / f"{out.stem}_info.json"
+    elif args.quick:
+        curve_path, info_path = out.parent / "detector_loss.png", results / "quick_info.json"
+    else:
+        curve_path, info_path = results / "detector_loss.png", results / "train_info.json"
+    curve = save_loss_curve(history, curve_path)
+    info_path.write_text(json.dumps({**info, "config": config}, indent=2) + "\n")
     print(json.dumps({k: info[k] for k in ("frames_train", "epochs_done", "train_s", "final_loss")}))
     print(f"train detector: validation {json.dumps(val)}")
     print(f"train detector: weights -> {out}, loss curve -> {curve}")
