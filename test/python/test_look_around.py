@@ -107,3 +107,13 @@ def test_an_interrupted_start_turn_is_owed_until_resume():
     look.start(0.0, goal)
     look.cancel()
     assert not look.start_pending and not look.resume(1.0)
+
+
+def test_the_start_turn_can_be_owed_from_construction():
+    e = explorer_at(corridor_map(), (1.5, 1.0))
+    assert not LookAround(e).resume(0.0)                  # by default nothing is owed
+    look = LookAround(e, rate_rad_s=0.5, settle_s=0.0, start_turn=True)
+    assert look.start_pending and not look.active
+    assert look.resume(2.0) and look.active and look.goal is None   # exploration starts: the turn
+    assert look.step(2.0 + look.duration_s - 0.1) == 0.5
+    assert not look.resume(3.0)                           # owed once

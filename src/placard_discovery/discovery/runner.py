@@ -148,7 +148,8 @@ class Trial:
         self._costmap_view: Optional[_Costmap] = None
         self.frame = None                              # latest simulator frame
         self._nav_owner: Optional[str] = None          # None | "explorer" | "strategy" | "look"
-        self.look = LookAround(self.explorer, rate_rad_s=config.look_around_rad_s)
+        # a camera sees ahead only: the start turn is owed, and done when exploration starts
+        self.look = LookAround(self.explorer, rate_rad_s=config.look_around_rad_s, start_turn=True)
         self._pending_result = None                    # strategy drive result for next tick
         self._hold_until = -1.0                        # robot held still until [s] (scans)
         self.trajectory: List[Sequence[float]] = []
@@ -196,7 +197,8 @@ class Trial:
                        dynamic_ncols=True,
                        bar_format="{desc}: {n_fmt} sim s (limit {total_fmt}) [{elapsed}, {rate_fmt}{postfix}]")
         traj_file = self._open_trajectory()
-        self._start_look_around(None)   # a camera sees ahead only: look around before exploring
+        if self.look.resume(self.sim.time):   # the start turn, before the first frontier goal
+            self._nav_owner = "look"
         wall0 = time.perf_counter()
         tick = 0
         reason = "time limit"
@@ -308,10 +310,6 @@ class Trial:
         self.explorer.set_robot(x, y)
         if self.look.on_goal_result(ok, self.sim.time):
             self._nav_owner = "look"
-
-    def _start_look_around(self, goal) -> None:
-        self._nav_owner = "look"
-        self.look.start(self.sim.time, goal)
 
     def _control(self, dt: float):
         if self.sim.time < self._hold_until or self._nav_owner is None:

@@ -26,10 +26,12 @@ from placard_discovery.exploration.explorer import Explorer, FrontierGoal
 
 class LookAround:
     """The look-around state of one explorer: idle, or turning until ``until_s``,
-    for a frontier goal (``goal``) or for the start (``goal`` None)."""
+    for a frontier goal (``goal``) or for the start (``goal`` None). With ``start_turn``
+    the start turn is owed from construction: the driver calls :meth:`resume` when
+    exploration starts, as after every interrupt."""
 
     def __init__(self, explorer: Explorer, rate_rad_s: float = 0.8, settle_s: float = 1.0,
-                 persist_radius_m: float = 0.75):
+                 persist_radius_m: float = 0.75, start_turn: bool = False):
         if not rate_rad_s > 0.0:
             raise ValueError("look-around rate_rad_s must be > 0")
         if not settle_s >= 0.0 or not persist_radius_m >= 0.0:
@@ -42,7 +44,9 @@ class LookAround:
         self.until_s = 0.0                    # end of the current turn [s]
         self.goal: Optional[FrontierGoal] = None
         self.n_turns = 0
-        self.start_pending = False            # the start turn was cancelled: do it on resume
+        # the start turn is owed (``start_turn``: from the beginning; or it was cancelled):
+        # :meth:`resume` starts it
+        self.start_pending = bool(start_turn)
 
     @property
     def duration_s(self) -> float:
@@ -68,8 +72,8 @@ class LookAround:
         self.goal = None
 
     def resume(self, now_s: float) -> bool:
-        """Exploration goes on after an interrupt: start the owed start turn, if any
-        (True: the caller drives it)."""
+        """Exploration starts, or goes on after an interrupt: start the owed start turn,
+        if any (True: the caller drives it)."""
         if not self.start_pending or self.active:
             return False
         self.start_pending = False
