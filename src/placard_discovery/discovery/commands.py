@@ -24,6 +24,8 @@ def register_group(p) -> None:
                         "measure exploration and scanning without detection errors")
     p.add_argument("--detector-threshold", type=float, default=None, metavar="T",
                    help="detector score threshold (default: the model's operating threshold)")
+    p.add_argument("--detector-weights", default=None, metavar="F",
+                   help="detector checkpoint (default: models/detector.pt)")
     p.add_argument("--confirm-frames", type=int, default=None, metavar="N",
                    help="IFE: frames that must see a placard before it interrupts (default: 1)")
     p.add_argument("--no-progress", action="store_true", help="no progress bar")
@@ -36,7 +38,8 @@ def _run(args) -> int:
 
     cfg = RunConfig(world=args.world, strategy=args.strategy, seed=args.seed, out_dir=args.out,
                     resume=args.resume, time_limit_s=args.time_limit, detector=args.detector,
-                    detector_threshold=args.detector_threshold, progress=not args.no_progress)
+                    detector_threshold=args.detector_threshold, detector_weights=args.detector_weights,
+                    progress=not args.no_progress)
     if args.confirm_frames is not None:
         cfg.ife.confirm_frames = args.confirm_frames
     try:
