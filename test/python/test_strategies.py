@@ -116,6 +116,38 @@ def test_ife_no_free_viewpoint_is_not_an_attempt_and_is_retried_later():
     assert ife.attempts[0].count == 1 and ife.n_interrupts == 1
 
 
+def test_ife_visits_placards_seen_without_a_viewpoint_when_exploration_is_done():
+    port = ScriptedPort()
+    mapped = {"yet": False}
+    port.is_free = lambda x, y: mapped["yet"] and x < WALL_X - 0.3
+    ife = InterruptableFrontierExploration(port, IFEParams())
+    ife.on_detections(frame_facing_wall(), [Detection(PLACARD_BOX, 0.9)])   # no viewpoint yet
+    assert port.calls == [] and ife.attempts[0].searches == 1
+    port.done, mapped["yet"] = True, True      # the robot went elsewhere; exploration ends
+    ife.tick()
+    assert ife.state == "approaching" and not ife.finished and ife.n_sweep_visits == 1
+    kind, x, y, yaw = port.calls[0]
+    assert kind == "drive" and math.isclose(x, WALL_X - 0.8, abs_tol=0.03)
+    ife.on_drive_result(True)
+    assert [c[0] for c in port.calls[1:]] == ["scan", "register"]   # no resume: exploration is done
+    ife.tick()
+    assert ife.finished and ife.n_interrupts == 0
+
+
+def test_ife_sweep_gives_up_a_placard_with_no_viewpoint_on_the_final_map_and_skips_unreadable():
+    port = ScriptedPort(scan_text="")
+    ife = InterruptableFrontierExploration(port, IFEParams())
+    ife.on_detections(frame_facing_wall(), [Detection(PLACARD_BOX, 0.9)])
+    ife.on_drive_result(True)                  # scanned, read nothing: not visited again
+    port.calls.clear()
+    port.is_free = lambda x, y: False
+    ife.on_detections(frame_facing_wall(0.0, 2.0), [Detection(PLACARD_BOX, 0.9)])   # another, no viewpoint
+    port.done = True
+    ife.tick()
+    assert ife.finished and port.calls == [] and ife.n_sweep_visits == 0
+    assert ife.attempts[1].count == ife.params.max_attempts
+
+
 def test_ife_failed_drive_resumes_and_far_detections_wait():
     port = ScriptedPort()
     ife = InterruptableFrontierExploration(port, IFEParams(max_range_m=2.0))

@@ -16,6 +16,10 @@ Beyond the paper, so that the robot does not loop on one placard:
   not mapped yet) is not an attempt: it is looked at again ``viewpoint_retry_s`` later,
   when the robot has come nearer (counting it as an attempt lost 5 of 25 placards on
   gdc_3ne, seed 0: two detections 0.2 s apart spent both attempts);
+- a placard seen but never looked at (no viewpoint was free while exploring, or the drive
+  failed) is visited when exploration is done, nearest first, from a viewpoint on the
+  final costmap (``sweep``): on gdc_3ne, seed 0, two placards seen from a corridor the
+  robot then left for good were lost otherwise;
 - detections farther than ``max_range_m`` (depth too noisy to fit a plane) wait until the
   robot is closer;
 - with ``confirm_frames`` > 1, a placard must be detected at the same place in that many
@@ -32,7 +36,8 @@ from typing import List, Optional
 import numpy as np
 
 from placard_discovery.discovery.port import Detection, DiscoveryPort, Frame, Strategy
-from placard_discovery.discovery.viewpoint import Viewpoint, box_cloud, choose_viewpoint, fit_plane
+from placard_discovery.discovery.viewpoint import (PlaneFit, Viewpoint, box_cloud, choose_viewpoint,
+                                                   fit_plane)
 
 
 @dataclass
@@ -46,6 +51,7 @@ class IFEParams:
     confirm_frames: int = 1          # frames that must see a placard (within revisit_radius_m)
     confirm_window_s: float = 2.0    # ... within this time before it interrupts [s]
     viewpoint_retry_s: float = 3.0   # no free viewpoint yet: look at that placard again after [s]
+    sweep: bool = True               # exploration done: visit placards seen but never scanned
 
 
 @dataclass
@@ -57,6 +63,8 @@ class Attempt:
     registered: bool = False
     searches: int = 0                # viewpoint searches that found none
     retry_at: float = -math.inf      # no viewpoint search before this stamp [s]
+    plane: Optional[PlaneFit] = None  # the latest plane fit of its detections
+    scanned: bool = False            # a scan was made from one of its viewpoints
 
 
 class InterruptableFrontierExploration(Strategy):
@@ -72,12 +80,16 @@ class InterruptableFrontierExploration(Strategy):
         self._sightings: List[tuple] = []  # (stamp, plane centre) of recent candidates
         self._target: Optional[Attempt] = None
         self._viewpoint: Optional[Viewpoint] = None
+        self.n_sweep_visits = 0            # placards visited after exploration (sweep)
 
     # -- events ---------------------------------------------------------------------------
     def tick(self) -> None:
         if self.state == "exploring" and self.port.exploration_done():
+            if self.params.sweep and self._sweep_next():
+                return
             self.state = "done"
             self.port.log(f"ife: exploration done; {self.n_interrupts} interrupts, "
+                          f"{self.n_sweep_visits} visits after exploration, "
                           f"{len(self.port.registered_positions())} placards registered")
 
     def on_detections(self, frame: Frame, detections: List[Detection]) -> None:
@@ -104,12 +116,14 @@ class InterruptableFrontierExploration(Strategy):
             if attempt is None:
                 attempt = Attempt(position=plane.centre.copy())
                 self.attempts.append(attempt)
+            attempt.plane = plane
             viewpoint = choose_viewpoint(plane, self.port.is_free, p.min_dist_m, p.max_dist_m)
             if viewpoint is None:
                 attempt.searches += 1
                 attempt.retry_at = frame.stamp + p.viewpoint_retry_s
                 self.port.log(f"ife: no free viewpoint yet for the placard at "
-                              f"({plane.centre[0]:.2f}, {plane.centre[1]:.2f}) (search {attempt.searches})")
+                              f"({plane.centre[0]:.2f}, {plane.centre[1]:.2f}), normal "
+                              f"({plane.normal[0]:.2f}, {plane.normal[1]:.2f}) (search {attempt.searches})")
                 continue
             attempt.count += 1
             self._interrupt(attempt, viewpoint)
@@ -120,6 +134,7 @@ class InterruptableFrontierExploration(Strategy):
             return
         target = self._target
         if success:
+            target.scanned = True
             observations = self.scan_and_register()
             near = [o for o in observations
                     if np.linalg.norm(o.position - target.position) < self.params.revisit_radius_m]
@@ -130,7 +145,8 @@ class InterruptableFrontierExploration(Strategy):
             self.port.log(f"ife: viewpoint not reached ({reason})")
         self._target = self._viewpoint = None
         self.state = "exploring"
-        self.port.resume_exploration()
+        if not self.port.exploration_done():   # not after a visit of the sweep
+            self.port.resume_exploration()
 
     # -- internals ------------------------------------------------------------------------
     def _confirmed(self, stamp: float, centre: np.ndarray) -> bool:
@@ -143,6 +159,38 @@ class InterruptableFrontierExploration(Strategy):
         frames = {t for t, c in self._sightings if np.linalg.norm(c - centre) < p.revisit_radius_m}
         self._sightings.append((stamp, centre.copy()))
         return len(frames - {stamp}) + 1 >= p.confirm_frames
+
+    def _sweep_next(self) -> bool:
+        """Exploration is done: drive to the nearest placard seen but never scanned that
+        has attempts left and a free viewpoint on the final costmap (True), giving up on
+        those with none; False when no such placard is left."""
+        p = self.params
+        registered = self.port.registered_positions()
+        x, y, _ = self.port.robot_pose()
+        pending = [a for a in self.attempts
+                   if not a.registered and not a.scanned and a.count < p.max_attempts
+                   and a.plane is not None
+                   and not any(np.linalg.norm(a.position - r) < p.revisit_radius_m for r in registered)]
+        pending.sort(key=lambda a: math.hypot(a.position[0] - x, a.position[1] - y))
+        for attempt in pending:
+            viewpoint = choose_viewpoint(attempt.plane, self.port.is_free, p.min_dist_m, p.max_dist_m)
+            if viewpoint is None:
+                attempt.count = p.max_attempts
+                n = attempt.plane.normal
+                self.port.log(f"ife: no free viewpoint on the final map for the placard at "
+                              f"({attempt.position[0]:.2f}, {attempt.position[1]:.2f}), normal "
+                              f"({n[0]:.2f}, {n[1]:.2f}): given up")
+                continue
+            attempt.count += 1
+            self.n_sweep_visits += 1
+            self._target, self._viewpoint = attempt, viewpoint
+            self.state = "approaching"
+            self.port.log(f"ife: exploration done, visiting the placard seen at "
+                          f"({attempt.position[0]:.2f}, {attempt.position[1]:.2f}): viewpoint "
+                          f"({viewpoint.x:.2f}, {viewpoint.y:.2f}) at {viewpoint.dist_m:.2f} m")
+            self.port.drive_to(viewpoint.x, viewpoint.y, viewpoint.yaw)
+            return True
+        return False
 
     def _attempt_near(self, position: np.ndarray) -> Optional[Attempt]:
         best, best_d = None, self.params.revisit_radius_m
