@@ -36,8 +36,15 @@ from typing import List, Optional
 import numpy as np
 
 from placard_discovery.discovery.port import Detection, DiscoveryPort, Frame, Strategy
-from placard_discovery.discovery.viewpoint import (PlaneFit, Viewpoint, box_cloud, choose_viewpoint,
+from placard_discovery.discovery.viewpoint import (MIN_WALL_NORMAL_XY, PlaneFit, Viewpoint, box_cloud, choose_viewpoint,
                                                    fit_plane)
+
+
+# The passive detector's score threshold under IFE: a recall operating point (validation
+# recall 0.99 at 1.5 FP / 100 frames, against 0.985 at 0.5 FP at the model's F1-best 0.675).
+# A false interrupt costs a drive and a scan (~10 s) and is bounded per place; a missed
+# placard is lost. On gdc_3ne seed 0: TPR 0.88 at 0.675, 0.92 at 0.5 and at 0.4.
+IFE_DETECTOR_THRESHOLD = 0.5
 
 
 @dataclass
@@ -103,6 +110,8 @@ class InterruptableFrontierExploration(Strategy):
                               camera_xyz)
             if plane is None or plane.inlier_ratio < p.min_inlier_ratio:
                 continue
+            if np.linalg.norm(plane.normal[:2]) < MIN_WALL_NORMAL_XY:
+                continue   # a fit across floor or door frame, not the placard's wall: no viewpoint
             if np.linalg.norm(plane.centre - camera_xyz) > p.max_range_m:
                 continue
             if any(np.linalg.norm(plane.centre - r) < p.revisit_radius_m for r in registered):

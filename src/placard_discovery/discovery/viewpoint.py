@@ -23,6 +23,8 @@ from typing import Optional, Sequence, Tuple
 
 import numpy as np
 
+MIN_WALL_NORMAL_XY = 0.5   # a placard's plane: horizontal part of its unit normal at least this
+
 
 @dataclass
 class PlaneFit:
@@ -128,7 +130,7 @@ def choose_viewpoint(plane: PlaneFit, is_free, min_dist_m: float = 0.8,
     which ``is_free(x, y)`` holds; None when none is."""
     n_xy = plane.normal[:2]
     norm = float(np.linalg.norm(n_xy))
-    if norm < 0.5:  # a plane facing up or down is a floor or ceiling, not a placard
+    if norm < MIN_WALL_NORMAL_XY:  # a plane facing up or down is a floor or ceiling, not a placard
         return None
     n_xy = n_xy / norm
     yaw = math.atan2(-n_xy[1], -n_xy[0])
