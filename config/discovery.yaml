@@ -17,6 +17,8 @@ revisit_radius: 0.6              # default: 0.6 [m] — detections this close to
 max_attempts: 2                  # default: 2 — interrupts per placard at most
 max_range: 4.0                   # default: 4.0 [m] — farther detections wait until the robot is closer
 viewpoint_retry: 3.0             # default: 3.0 [s] — no free viewpoint yet (not an attempt): look again after
+oblique_angles: [15.0, 30.0]     # default: [15, 30] [deg] — nothing free along the normal: directions turned this far
+sweep: true                      # default: true — exploration done: visit placards seen but never scanned
 # WD (Algorithm 1)
 wd:
   threshold: 65                  # default: 65 — costmap value at or above which a cell is occupied

@@ -59,3 +59,21 @@ def test_no_viewpoint_when_nothing_is_free_or_no_depth():
 def test_candidate_distances_follow_the_paper():
     d = candidate_distances(1.0, 2.0)
     assert d[0] == 1.0 and d[-1] == pytest.approx(2.0) and len(d) == 11
+
+
+def test_turned_directions_when_nothing_is_free_along_the_normal():
+    from placard_discovery.discovery.viewpoint import PlaneFit, choose_viewpoint
+    # a placard on the wall x = 3 facing -x, 0.25 m from a side wall at y = -0.25:
+    # cells with |y| < 0.35 are too near a wall for the robot
+    plane = PlaneFit(centre=np.array([3.0, 0.0, 1.5]), normal=np.array([-1.0, 0.0, 0.0]),
+                     inlier_ratio=1.0, n_points=100)
+    is_free = lambda x, y: y >= 0.35 and x < 2.8
+    assert choose_viewpoint(plane, is_free, 0.8, 1.6) is None            # the paper's rule
+    vp = choose_viewpoint(plane, is_free, 0.8, 1.6, oblique_deg=(15.0, 30.0))
+    assert vp is not None and vp.angle_deg == pytest.approx(-15.0)     # the smaller turn first
+    assert vp.y >= 0.35 and math.hypot(vp.x - 3.0, vp.y) == pytest.approx(vp.dist_m)
+    # it faces the placard's centre
+    assert math.atan2(0.0 - vp.y, 3.0 - vp.x) == pytest.approx(vp.yaw)
+    assert "deg off the normal" in vp.describe()
+    # straight ahead still wins whenever it is free
+    assert choose_viewpoint(plane, lambda x, y: True, 0.8, 1.6, (15.0, 30.0)).angle_deg == 0.0

@@ -31,13 +31,13 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field
-from typing import List, Optional
+from typing import List, Optional, Tuple
 
 import numpy as np
 
 from placard_discovery.discovery.port import Detection, DiscoveryPort, Frame, Strategy
-from placard_discovery.discovery.viewpoint import (MIN_WALL_NORMAL_XY, PlaneFit, Viewpoint, box_cloud, choose_viewpoint,
-                                                   fit_plane)
+from placard_discovery.discovery.viewpoint import (MIN_WALL_NORMAL_XY, PlaneFit, Viewpoint, box_cloud,
+                                                   choose_viewpoint, fit_plane)
 
 
 # The passive detector's score threshold under IFE: a recall operating point (validation
@@ -59,6 +59,8 @@ class IFEParams:
     confirm_window_s: float = 2.0    # ... within this time before it interrupts [s]
     viewpoint_retry_s: float = 3.0   # no free viewpoint yet: look at that placard again after [s]
     sweep: bool = True               # exploration done: visit placards seen but never scanned
+    # no viewpoint free along the normal: try directions turned this far from it [deg]
+    oblique_deg: Tuple[float, ...] = (15.0, 30.0)
 
 
 @dataclass
@@ -126,7 +128,7 @@ class InterruptableFrontierExploration(Strategy):
                 attempt = Attempt(position=plane.centre.copy())
                 self.attempts.append(attempt)
             attempt.plane = plane
-            viewpoint = choose_viewpoint(plane, self.port.is_free, p.min_dist_m, p.max_dist_m)
+            viewpoint = choose_viewpoint(plane, self.port.is_free, p.min_dist_m, p.max_dist_m, p.oblique_deg)
             if viewpoint is None:
                 attempt.searches += 1
                 attempt.retry_at = frame.stamp + p.viewpoint_retry_s
@@ -182,7 +184,8 @@ class InterruptableFrontierExploration(Strategy):
                    and not any(np.linalg.norm(a.position - r) < p.revisit_radius_m for r in registered)]
         pending.sort(key=lambda a: math.hypot(a.position[0] - x, a.position[1] - y))
         for attempt in pending:
-            viewpoint = choose_viewpoint(attempt.plane, self.port.is_free, p.min_dist_m, p.max_dist_m)
+            viewpoint = choose_viewpoint(attempt.plane, self.port.is_free, p.min_dist_m, p.max_dist_m,
+                                         p.oblique_deg)
             if viewpoint is None:
                 attempt.count = p.max_attempts
                 n = attempt.plane.normal
@@ -196,7 +199,7 @@ class InterruptableFrontierExploration(Strategy):
             self.state = "approaching"
             self.port.log(f"ife: exploration done, visiting the placard seen at "
                           f"({attempt.position[0]:.2f}, {attempt.position[1]:.2f}): viewpoint "
-                          f"({viewpoint.x:.2f}, {viewpoint.y:.2f}) at {viewpoint.dist_m:.2f} m")
+                          f"{viewpoint.describe()}")
             self.port.drive_to(viewpoint.x, viewpoint.y, viewpoint.yaw)
             return True
         return False
@@ -218,5 +221,5 @@ class InterruptableFrontierExploration(Strategy):
         self._target, self._viewpoint = attempt, viewpoint
         self.state = "approaching"
         self.port.log(f"ife: interrupt #{self.n_interrupts}: {reason}, viewpoint "
-                      f"({viewpoint.x:.2f}, {viewpoint.y:.2f}) at {viewpoint.dist_m:.2f} m")
+                      f"{viewpoint.describe()}")
         self.port.drive_to(viewpoint.x, viewpoint.y, viewpoint.yaw)

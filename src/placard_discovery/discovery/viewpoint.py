@@ -10,7 +10,11 @@ with it -- choose a viewpoint from which to scan the placard:
    towards the camera (``FitToPlane``),
 4. try positions ``centre + dist * normal`` for dist from ``min_dist_m`` to ``max_dist_m``
    in steps of ``0.1 * (max - min)`` and return the first one that is free on the
-   costmap, facing ``-normal``.
+   costmap, facing ``-normal``;
+5. beyond the paper: when none is, the same distances along directions turned from the
+   normal (``oblique_deg``, e.g. 15 then 30 deg, either side), facing the placard's
+   centre. A placard close to a corridor's side wall has no free cell straight in front
+   of it (on gdc_3ne, 3.436B sits 0.25 m from one: lost in every trial before).
 
 The variable distance is what lets IFE look past a low obstacle in front of the wall.
 """
@@ -42,13 +46,19 @@ class Viewpoint:
 
     x: float               # [m]
     y: float               # [m]
-    yaw: float             # [rad], facing the placard (-normal)
-    dist_m: float          # distance from the placard's centre along its normal [m]
+    yaw: float             # [rad], facing the placard's centre
+    dist_m: float          # distance from the placard's centre [m]
     plane: PlaneFit
+    angle_deg: float = 0.0  # direction from the placard, turned from its normal [deg]
 
     @property
     def placard_xy(self) -> Tuple[float, float]:
         return float(self.plane.centre[0]), float(self.plane.centre[1])
+
+    def describe(self) -> str:
+        """For the logs: position, distance and, if turned, the angle off the normal."""
+        turned = f", {self.angle_deg:+.0f} deg off the normal" if self.angle_deg else ""
+        return f"({self.x:.2f}, {self.y:.2f}) at {self.dist_m:.2f} m{turned}"
 
 
 def box_cloud(depth: np.ndarray, box: Sequence[float], K: np.ndarray, T_map_camera: np.ndarray,
@@ -125,19 +135,26 @@ def candidate_distances(min_dist_m: float, max_dist_m: float) -> np.ndarray:
 
 
 def choose_viewpoint(plane: PlaneFit, is_free, min_dist_m: float = 0.8,
-                     max_dist_m: float = 1.6) -> Optional[Viewpoint]:
-    """The first viewpoint along the placard's (horizontal) normal, nearest first, for
-    which ``is_free(x, y)`` holds; None when none is."""
+                     max_dist_m: float = 1.6, oblique_deg: Sequence[float] = ()) -> Optional[Viewpoint]:
+    """The paper's rule: the first viewpoint along the placard's (horizontal) normal,
+    nearest first, for which ``is_free(x, y)`` holds. Beyond the paper, when none is, the
+    same distances along directions turned by each of ``oblique_deg`` (either side, in
+    the order given) from the normal, facing the placard's centre: a placard beside a
+    corridor's side wall has no free cell straight in front of it. None when none is."""
     n_xy = plane.normal[:2]
     norm = float(np.linalg.norm(n_xy))
     if norm < MIN_WALL_NORMAL_XY:  # a plane facing up or down is a floor or ceiling, not a placard
         return None
     n_xy = n_xy / norm
-    yaw = math.atan2(-n_xy[1], -n_xy[0])
-    for dist in candidate_distances(min_dist_m, max_dist_m):
-        x, y = plane.centre[:2] + dist * n_xy
-        if is_free(float(x), float(y)):
-            return Viewpoint(x=float(x), y=float(y), yaw=yaw, dist_m=float(dist), plane=plane)
+    cx, cy = float(plane.centre[0]), float(plane.centre[1])
+    for angle in [0.0] + [s * abs(a) for a in oblique_deg for s in (1.0, -1.0)]:
+        c, s_ = math.cos(math.radians(angle)), math.sin(math.radians(angle))
+        d_xy = np.array([c * n_xy[0] - s_ * n_xy[1], s_ * n_xy[0] + c * n_xy[1]])
+        for dist in candidate_distances(min_dist_m, max_dist_m):
+            x, y = cx + dist * d_xy[0], cy + dist * d_xy[1]
+            if is_free(float(x), float(y)):
+                return Viewpoint(x=float(x), y=float(y), yaw=math.atan2(cy - y, cx - x),
+                                 dist_m=float(dist), plane=plane, angle_deg=float(angle))
     return None
 
 
