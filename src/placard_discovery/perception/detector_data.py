@@ -247,9 +247,9 @@ def render_dataset(worlds: Iterable[Tuple[str, Callable]], frames_per_world: Seq
 
 
 def _frames_per_world(n_frames: int, n_procedural: int, gdc_share: float) -> List[int]:
-    n_gdc = int(round(n_frames * gdc_share)) if TRAIN_GDC_WORLDS else 0
-    if n_procedural == 0:
-        n_gdc = n_frames
+    """Frames per training world: the procedural ones share what gdc_share leaves
+    (with no procedural world, gdc_2 takes all)."""
+    n_gdc = n_frames if n_procedural == 0 else int(round(n_frames * gdc_share))
     per = [(n_frames - n_gdc) // n_procedural] * n_procedural if n_procedural else []
     if per:
         per[-1] += n_frames - n_gdc - sum(per)
@@ -262,12 +262,9 @@ def _render_part(n_procedural: int, per: List[int], seed: int, look: int,
                  path: Optional[str]) -> FrameSet:
     """One part of the training set (see :func:`training_set`), saved to ``path``:
     every training world (``n_procedural`` > 0) or the SLAM-map buildings alone (0)."""
-    worlds = training_worlds(n_procedural, seed)
-    if n_procedural == 0:
-        desc = f"render train (SLAM buildings, look {look})"
-    else:
-        desc = f"render train (look {look})"
-    fs = render_dataset(worlds, per, seed, appearance=look, desc=desc, position=look % 8)
+    what = "SLAM buildings, " if n_procedural == 0 else ""
+    fs = render_dataset(training_worlds(n_procedural, seed), per, seed, appearance=look,
+                        desc=f"render train ({what}look {look})", position=look % 8)
     if path is not None:
         fs.save(path)
     return fs
