@@ -18,8 +18,10 @@ Beyond the paper, so that the robot does not loop on one placard:
   gdc_3ne, seed 0: two detections 0.2 s apart spent both attempts);
 - a placard seen but never looked at (no viewpoint was free while exploring, or the drive
   failed) is visited when exploration is done, nearest first, from a viewpoint on the
-  final costmap (``sweep``): on gdc_3ne, seed 0, two placards seen from a corridor the
-  robot then left for good were lost otherwise;
+  final costmap (``sweep``): on gdc_3ne, seed 0, a placard seen from a corridor the
+  robot then left for good was lost otherwise;
+- when nothing along the normal is free, GetWaypoint also tries directions turned by
+  ``oblique_deg`` from it (:func:`~.viewpoint.choose_viewpoint`);
 - detections farther than ``max_range_m`` (depth too noisy to fit a plane) wait until the
   robot is closer;
 - with ``confirm_frames`` > 1, a placard must be detected at the same place in that many
@@ -41,9 +43,9 @@ from placard_discovery.discovery.viewpoint import (MIN_WALL_NORMAL_XY, PlaneFit,
 
 
 # The passive detector's score threshold under IFE: a recall operating point (validation
-# recall 0.99 at 1.5 FP / 100 frames, against 0.985 at 0.5 FP at the model's F1-best 0.675).
-# A false interrupt costs a drive and a scan (~10 s) and is bounded per place; a missed
-# placard is lost. On gdc_3ne seed 0: TPR 0.88 at 0.675, 0.92 at 0.5 and at 0.4.
+# recall 0.990 at 1.5 FP / 100 frames, against 0.986 at 0.5 FP at the model's F1-best
+# 0.675). A false interrupt costs a drive and a scan (~10 s) and is bounded per place; a
+# missed placard is lost. On gdc_3ne seed 0: TPR 0.88 at 0.675, 0.92 at 0.5 and at 0.4.
 IFE_DETECTOR_THRESHOLD = 0.5
 
 
