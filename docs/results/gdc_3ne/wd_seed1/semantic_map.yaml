@@ -80,200 +80,290 @@ placards:
     stamp: 1850.6
     reprojection_error_px: 0.181
 - id: placard_4
-  text: 3.414B
+  text: 3.516B
   text_confidence: 1.0
-  position: [25.5756, 8.8088, 1.5026]
-  normal: [-0.01, -0.9985, 0.0542]
-  orientation: [0.687654, -0.003447, -0.003639, 0.726022]
+  position: [25.6698, 7.134, 1.5064]
+  normal: [0.042, -0.9947, 0.0939]
+  orientation: [0.672952, 0.014209, 0.015612, 0.739385]
   width: 0.151
   height: 0.051
   n_observations: 1
-  first_seen: 2021.0
-  last_seen: 2021.0
+  first_seen: 2001.2
+  last_seen: 2001.2
   observations:
-  - text: 3.414B
+  - text: 3.516B
     confidence: 0.92
-    position: [25.5756, 8.8088, 1.5026]
-    normal: [-0.01, -0.9985, 0.0542]
-    stamp: 2021.0
-    reprojection_error_px: 0.077
+    position: [25.6698, 7.134, 1.5064]
+    normal: [0.042, -0.9947, 0.0939]
+    stamp: 2001.2
+    reprojection_error_px: 0.069
 - id: placard_5
   text: 3.414B
   text_confidence: 1.0
-  position: [24.1759, 14.6171, 1.5066]
-  normal: [0.0184, 0.9998, 0.0039]
-  orientation: [0.006506, 0.705686, 0.708465, 0.006532]
+  position: [25.5756, 8.8087, 1.5025]
+  normal: [-0.0101, -0.9984, 0.0548]
+  orientation: [0.687434, -0.003467, -0.003662, 0.726229]
   width: 0.151
   height: 0.051
   n_observations: 1
-  first_seen: 2200.7
-  last_seen: 2200.7
+  first_seen: 2023.1
+  last_seen: 2023.1
   observations:
   - text: 3.414B
-    confidence: 0.11
-    position: [24.1759, 14.6171, 1.5066]
-    normal: [0.0184, 0.9998, 0.0039]
-    stamp: 2200.7
-    reprojection_error_px: 0.328
+    confidence: 0.91
+    position: [25.5756, 8.8087, 1.5025]
+    normal: [-0.0101, -0.9984, 0.0548]
+    stamp: 2023.1
+    reprojection_error_px: 0.079
 - id: placard_6
+  text: 3.414B
+  text_confidence: 1.0
+  position: [24.176, 14.6309, 1.504]
+  normal: [0.0004, 0.9967, 0.0806]
+  orientation: [0.000129, 0.678023, 0.73504, 0.000139]
+  width: 0.151
+  height: 0.051
+  n_observations: 1
+  first_seen: 2202.7
+  last_seen: 2202.7
+  observations:
+  - text: 3.414B
+    confidence: 0.9
+    position: [24.176, 14.6309, 1.504]
+    normal: [0.0004, 0.9967, 0.0806]
+    stamp: 2202.7
+    reprojection_error_px: 0.058
+- id: placard_7
+  text: '3.426'
+  text_confidence: 1.0
+  position: [25.4681, 14.6074, 1.5079]
+  normal: [0.2191, 0.9667, -0.1324]
+  orientation: [0.083678, 0.747796, 0.654549, 0.073243]
+  width: 0.151
+  height: 0.051
+  n_observations: 1
+  first_seen: 2333.8
+  last_seen: 2333.8
+  observations:
+  - text: '3.426'
+    confidence: 0.64
+    position: [25.4681, 14.6074, 1.5079]
+    normal: [0.2191, 0.9667, -0.1324]
+    stamp: 2333.8
+    reprojection_error_px: 0.339
+- id: placard_8
   text: '3.428'
   text_confidence: 1.0
   position: [28.1738, 14.6406, 1.5028]
-  normal: [0.0066, 0.999, 0.0435]
-  orientation: [0.002284, 0.691538, 0.722333, 0.002386]
+  normal: [0.0063, 0.999, 0.044]
+  orientation: [0.002177, 0.691388, 0.722477, 0.002274]
   width: 0.151
   height: 0.051
   n_observations: 1
-  first_seen: 2355.5
-  last_seen: 2355.5
+  first_seen: 2359.5
+  last_seen: 2359.5
   observations:
   - text: '3.428'
-    confidence: 0.95
+    confidence: 0.96
     position: [28.1738, 14.6406, 1.5028]
-    normal: [0.0066, 0.999, 0.0435]
-    stamp: 2355.5
+    normal: [0.0063, 0.999, 0.044]
+    stamp: 2359.5
     reprojection_error_px: 0.061
-- id: placard_7
+- id: placard_9
   text: '3.430'
   text_confidence: 1.0
-  position: [29.4755, 15.9609, 1.5033]
-  normal: [-0.0091, -0.9993, 0.0352]
-  orientation: [0.69453, -0.003178, -0.003292, 0.71945]
+  position: [29.4752, 15.9567, 1.5022]
+  normal: [-0.0106, -0.9987, 0.0489]
+  orientation: [0.68959, -0.003658, -0.003841, 0.724181]
   width: 0.151
   height: 0.051
   n_observations: 1
-  first_seen: 2371.6
-  last_seen: 2371.6
+  first_seen: 2375.4
+  last_seen: 2375.4
   observations:
   - text: '3.430'
     confidence: 0.96
-    position: [29.4755, 15.9609, 1.5033]
-    normal: [-0.0091, -0.9993, 0.0352]
-    stamp: 2371.6
-    reprojection_error_px: 0.064
-- id: placard_8
+    position: [29.4752, 15.9567, 1.5022]
+    normal: [-0.0106, -0.9987, 0.0489]
+    stamp: 2375.4
+    reprojection_error_px: 0.104
+- id: placard_10
   text: '3.432'
   text_confidence: 1.0
-  position: [32.127, 15.9594, 1.5029]
-  normal: [-0.0163, -0.9996, 0.0225]
-  orientation: [0.699088, -0.005702, -0.005831, 0.714989]
+  position: [32.1268, 15.9583, 1.5027]
+  normal: [-0.0172, -0.9991, 0.0398]
+  orientation: [0.692866, -0.00595, -0.006192, 0.721015]
   width: 0.151
   height: 0.051
   n_observations: 1
-  first_seen: 2411.9
-  last_seen: 2411.9
+  first_seen: 2415.6
+  last_seen: 2415.6
   observations:
   - text: '3.432'
-    confidence: 0.96
-    position: [32.127, 15.9594, 1.5029]
-    normal: [-0.0163, -0.9996, 0.0225]
-    stamp: 2411.9
-    reprojection_error_px: 0.16
-- id: placard_9
-  text: 3.414B
-  text_confidence: 0.0
-  position: [17.9793, 13.2848, 1.5049]
-  normal: [-0.5277, -0.7874, -0.3185]
-  orientation: [0.776825, -0.236228, -0.16983, 0.558477]
+    confidence: 0.95
+    position: [32.1268, 15.9583, 1.5027]
+    normal: [-0.0172, -0.9991, 0.0398]
+    stamp: 2415.6
+    reprojection_error_px: 0.112
+- id: placard_11
+  text: 3.436A
+  text_confidence: 1.0
+  position: [34.7654, 14.8854, 1.5063]
+  normal: [0.9986, -0.0238, 0.0464]
+  orientation: [0.494049, 0.482404, 0.505333, 0.517533]
   width: 0.151
   height: 0.051
   n_observations: 1
-  first_seen: 3317.4
-  last_seen: 3317.4
+  first_seen: 2683.9
+  last_seen: 2683.9
+  observations:
+  - text: 3.436A
+    confidence: 0.86
+    position: [34.7654, 14.8854, 1.5063]
+    normal: [0.9986, -0.0238, 0.0464]
+    stamp: 2683.9
+    reprojection_error_px: 0.282
+- id: placard_12
+  text: 3.414B
+  text_confidence: 0.0
+  position: [17.9793, 13.2849, 1.505]
+  normal: [-0.5275, -0.7875, -0.3187]
+  orientation: [0.776919, -0.236148, -0.169731, 0.55841]
+  width: 0.151
+  height: 0.051
+  n_observations: 1
+  first_seen: 3323.7
+  last_seen: 3323.7
   observations:
   - text: 3.414B
     confidence: 0.0
-    position: [17.9793, 13.2848, 1.5049]
-    normal: [-0.5277, -0.7874, -0.3185]
-    stamp: 3317.4
-    reprojection_error_px: 0.156
-- id: placard_10
+    position: [17.9793, 13.2849, 1.505]
+    normal: [-0.5275, -0.7875, -0.3187]
+    stamp: 3323.7
+    reprojection_error_px: 0.158
+- id: placard_13
   text: 3.414A
   text_confidence: 1.0
-  position: [12.7869, 13.2756, 1.5025]
-  normal: [0.9924, -0.0995, 0.0727]
-  orientation: [0.504928, 0.456833, 0.491347, 0.543075]
+  position: [12.7871, 13.2756, 1.5025]
+  normal: [0.9925, -0.098, 0.0733]
+  orientation: [0.504442, 0.457066, 0.491872, 0.542855]
   width: 0.151
   height: 0.051
   n_observations: 1
-  first_seen: 3348.1
-  last_seen: 3348.1
+  first_seen: 3354.4
+  last_seen: 3354.4
   observations:
   - text: 3.414A
     confidence: 0.88
-    position: [12.7869, 13.2756, 1.5025]
-    normal: [0.9924, -0.0995, 0.0727]
-    stamp: 3348.1
-    reprojection_error_px: 0.124
-- id: placard_11
+    position: [12.7871, 13.2756, 1.5025]
+    normal: [0.9925, -0.098, 0.0733]
+    stamp: 3354.4
+    reprojection_error_px: 0.12
+- id: placard_14
   text: '3.418'
   text_confidence: 1.0
-  position: [8.972, 15.9595, 1.5029]
-  normal: [0.0224, -0.9994, 0.0249]
-  orientation: [0.698213, 0.007807, 0.008004, 0.715802]
+  position: [8.9719, 15.9596, 1.503]
+  normal: [0.0229, -0.9994, 0.0251]
+  orientation: [0.698135, 0.008005, 0.008209, 0.715874]
   width: 0.151
   height: 0.051
   n_observations: 1
-  first_seen: 3507.6
-  last_seen: 3507.6
+  first_seen: 3513.4
+  last_seen: 3513.4
   observations:
   - text: '3.418'
     confidence: 0.96
-    position: [8.972, 15.9595, 1.5029]
-    normal: [0.0224, -0.9994, 0.0249]
-    stamp: 3507.6
-    reprojection_error_px: 0.11
-- id: placard_12
-  text: '3.404'
-  text_confidence: 0.0
-  position: [-6.3389, 15.9705, 1.504]
-  normal: [0.1103, -0.9928, 0.0476]
-  orientation: [0.689004, 0.038174, 0.040038, 0.722643]
+    position: [8.9719, 15.9596, 1.503]
+    normal: [0.0229, -0.9994, 0.0251]
+    stamp: 3513.4
+    reprojection_error_px: 0.111
+- id: placard_15
+  text: 3.414A
+  text_confidence: 1.0
+  position: [7.6801, 14.621, 1.5054]
+  normal: [-0.0343, 0.999, 0.0297]
+  orientation: [-0.011963, 0.696418, 0.717431, -0.012324]
   width: 0.151
   height: 0.051
   n_observations: 1
-  first_seen: 3902.7
-  last_seen: 3902.7
+  first_seen: 3538.1
+  last_seen: 3538.1
+  observations:
+  - text: 3.414A
+    confidence: 0.89
+    position: [7.6801, 14.621, 1.5054]
+    normal: [-0.0343, 0.999, 0.0297]
+    stamp: 3538.1
+    reprojection_error_px: 0.042
+- id: placard_16
+  text: '3.416'
+  text_confidence: 1.0
+  position: [6.538, 15.9785, 1.5069]
+  normal: [0.0623, -0.9979, -0.0197]
+  orientation: [0.71369, 0.022254, 0.02182, 0.699768]
+  width: 0.151
+  height: 0.051
+  n_observations: 1
+  first_seen: 3587.3
+  last_seen: 3587.3
+  observations:
+  - text: '3.416'
+    confidence: 0.94
+    position: [6.538, 15.9785, 1.5069]
+    normal: [0.0623, -0.9979, -0.0197]
+    stamp: 3587.3
+    reprojection_error_px: 0.119
+- id: placard_17
+  text: '3.404'
+  text_confidence: 1.0
+  position: [-6.341, 15.9787, 1.5055]
+  normal: [0.0452, -0.9988, 0.0163]
+  orientation: [0.701156, 0.01584, 0.0161, 0.71265]
+  width: 0.151
+  height: 0.051
+  n_observations: 1
+  first_seen: 3912.7
+  last_seen: 3912.7
   observations:
   - text: '3.404'
-    confidence: 0.0
-    position: [-6.3389, 15.9705, 1.504]
-    normal: [0.1103, -0.9928, 0.0476]
-    stamp: 3902.7
-    reprojection_error_px: 0.378
-- id: placard_13
+    confidence: 0.96
+    position: [-6.341, 15.9787, 1.5055]
+    normal: [0.0452, -0.9988, 0.0163]
+    stamp: 3912.7
+    reprojection_error_px: 0.305
+- id: placard_18
   text: '3.502'
   text_confidence: 1.0
-  position: [-4.9729, 7.4354, 1.5024]
-  normal: [-0.4815, 0.8008, -0.3562]
-  orientation: [-0.220191, 0.793474, 0.546715, -0.151715]
+  position: [-4.973, 7.4358, 1.5023]
+  normal: [-0.4831, 0.8, -0.3559]
+  orientation: [-0.220933, 0.793186, 0.546678, -0.152271]
   width: 0.151
   height: 0.051
   n_observations: 1
-  first_seen: 3968.7
-  last_seen: 3968.7
+  first_seen: 3978.7
+  last_seen: 3978.7
   observations:
   - text: '3.502'
     confidence: 0.96
-    position: [-4.9729, 7.4354, 1.5024]
-    normal: [-0.4815, 0.8008, -0.3562]
-    stamp: 3968.7
-    reprojection_error_px: 0.226
-- id: placard_14
+    position: [-4.973, 7.4358, 1.5023]
+    normal: [-0.4831, 0.8, -0.3559]
+    stamp: 3978.7
+    reprojection_error_px: 0.227
+- id: placard_19
   text: '3.422'
   text_confidence: 1.0
-  position: [16.722, 15.9619, 1.5036]
-  normal: [0.0153, -0.9996, 0.0232]
-  orientation: [0.698827, 0.00535, 0.005475, 0.715249]
+  position: [16.7224, 15.9607, 1.5032]
+  normal: [0.0135, -0.9998, 0.0172]
+  orientation: [0.700974, 0.004718, 0.0048, 0.713155]
   width: 0.151
   height: 0.051
   n_observations: 1
-  first_seen: 4456.5
-  last_seen: 4456.5
+  first_seen: 4466.6
+  last_seen: 4466.6
   observations:
   - text: '3.422'
-    confidence: 0.95
-    position: [16.722, 15.9619, 1.5036]
-    normal: [0.0153, -0.9996, 0.0232]
-    stamp: 4456.5
-    reprojection_error_px: 0.061
+    confidence: 0.94
+    position: [16.7224, 15.9607, 1.5032]
+    normal: [0.0135, -0.9998, 0.0172]
+    stamp: 4466.6
+    reprojection_error_px: 0.148

@@ -74,218 +74,278 @@ placards:
     stamp: 2827.6
     reprojection_error_px: 0.107
 - id: placard_4
-  text: '3.416'
-  text_confidence: 1.0
-  position: [6.5296, 15.9917, 1.5078]
-  normal: [-0.0627, -0.9911, 0.1176]
-  orientation: [0.663904, -0.02099, -0.023622, 0.74715]
-  width: 0.151
-  height: 0.051
-  n_observations: 1
-  first_seen: 2949.1
-  last_seen: 2949.1
-  observations:
-  - text: '3.416'
-    confidence: 0.95
-    position: [6.5296, 15.9917, 1.5078]
-    normal: [-0.0627, -0.9911, 0.1176]
-    stamp: 2949.1
-    reprojection_error_px: 0.082
-- id: placard_5
-  text: '3.508'
-  text_confidence: 1.0
-  position: [6.5237, 7.4432, 1.5023]
-  normal: [-0.0461, 0.9843, 0.1703]
-  orientation: [-0.015065, 0.643904, 0.764749, -0.017892]
-  width: 0.151
-  height: 0.051
-  n_observations: 1
-  first_seen: 3242.1
-  last_seen: 3242.1
-  observations:
-  - text: '3.508'
-    confidence: 0.95
-    position: [6.5237, 7.4432, 1.5023]
-    normal: [-0.0461, 0.9843, 0.1703]
-    stamp: 3242.1
-    reprojection_error_px: 0.263
-- id: placard_6
   text: 3.414A
   text_confidence: 1.0
-  position: [6.7606, 8.8492, 1.5116]
-  normal: [0.0781, -0.9947, 0.0673]
-  orientation: [0.682386, 0.026766, 0.028631, 0.72994]
+  position: [12.7673, 13.2772, 1.5064]
+  normal: [0.9898, -0.0415, 0.1366]
+  orientation: [0.474225, 0.454747, 0.521773, 0.544122]
   width: 0.151
   height: 0.051
   n_observations: 1
-  first_seen: 3251.4
-  last_seen: 3251.4
+  first_seen: 2854.9
+  last_seen: 2854.9
   observations:
   - text: 3.414A
     confidence: 0.92
-    position: [6.7606, 8.8492, 1.5116]
-    normal: [0.0781, -0.9947, 0.0673]
-    stamp: 3251.4
-    reprojection_error_px: 0.399
+    position: [12.7673, 13.2772, 1.5064]
+    normal: [0.9898, -0.0415, 0.1366]
+    stamp: 2854.9
+    reprojection_error_px: 0.142
+- id: placard_5
+  text: '3.416'
+  text_confidence: 0.7805
+  position: [6.538, 15.9605, 1.5041]
+  normal: [-0.0695, -0.9929, 0.0964]
+  orientation: [0.671751, -0.023498, -0.025883, 0.739952]
+  width: 0.151
+  height: 0.051
+  n_observations: 2
+  first_seen: 2924.9
+  last_seen: 2953.5
+  observations:
+  - text: '3.816'
+    confidence: 0.27
+    position: [6.5695, 15.867, 1.494]
+    normal: [-0.0879, -0.996, -0.0128]
+    stamp: 2924.9
+    reprojection_error_px: 0.002
+  - text: '3.416'
+    confidence: 0.96
+    position: [6.5291, 15.9868, 1.507]
+    normal: [-0.0642, -0.9898, 0.1269]
+    stamp: 2953.5
+    reprojection_error_px: 0.089
+- id: placard_6
+  text: '3.508'
+  text_confidence: 1.0
+  position: [6.5278, 7.4248, 1.5074]
+  normal: [-0.0386, 0.9909, 0.1291]
+  orientation: [-0.012838, 0.65975, 0.751233, -0.014618]
+  width: 0.151
+  height: 0.051
+  n_observations: 1
+  first_seen: 3246.7
+  last_seen: 3246.7
+  observations:
+  - text: '3.508'
+    confidence: 0.96
+    position: [6.5278, 7.4248, 1.5074]
+    normal: [-0.0386, 0.9909, 0.1291]
+    stamp: 3246.7
+    reprojection_error_px: 0.224
 - id: placard_7
-  text: '3.512'
-  text_confidence: 1.0
-  position: [14.2104, 7.3871, 1.5125]
-  normal: [-0.0849, 0.9956, 0.0405]
-  orientation: [-0.029449, 0.692018, 0.720627, -0.030667]
-  width: 0.151
-  height: 0.051
-  n_observations: 1
-  first_seen: 3323.0
-  last_seen: 3323.0
-  observations:
-  - text: '3.512'
-    confidence: 0.95
-    position: [14.2104, 7.3871, 1.5125]
-    normal: [-0.0849, 0.9956, 0.0405]
-    stamp: 3323.0
-    reprojection_error_px: 0.11
-- id: placard_8
-  text: '3.420'
-  text_confidence: 1.0
-  position: [14.2813, 15.9759, 1.5074]
-  normal: [-0.0885, -0.9887, 0.1207]
-  orientation: [0.66241, -0.029593, -0.033408, 0.747811]
-  width: 0.151
-  height: 0.051
-  n_observations: 1
-  first_seen: 3941.4
-  last_seen: 3941.4
-  observations:
-  - text: '3.420'
-    confidence: 0.95
-    position: [14.2813, 15.9759, 1.5074]
-    normal: [-0.0885, -0.9887, 0.1207]
-    stamp: 3941.4
-    reprojection_error_px: 0.175
-- id: placard_9
-  text: '3.422'
-  text_confidence: 1.0
-  position: [16.7008, 15.9993, 1.5153]
-  normal: [0.0736, -0.9956, 0.0579]
-  orientation: [0.685872, 0.025325, 0.026836, 0.726786]
-  width: 0.151
-  height: 0.051
-  n_observations: 1
-  first_seen: 3982.1
-  last_seen: 3982.1
-  observations:
-  - text: '3.422'
-    confidence: 0.94
-    position: [16.7008, 15.9993, 1.5153]
-    normal: [0.0736, -0.9956, 0.0579]
-    stamp: 3982.1
-    reprojection_error_px: 0.094
-- id: placard_10
-  text: '3.418'
-  text_confidence: 1.0
-  position: [8.9732, 15.9728, 1.5072]
-  normal: [0.0293, -0.9912, 0.1291]
-  orientation: [0.659826, 0.009757, 0.011109, 0.751273]
-  width: 0.151
-  height: 0.051
-  n_observations: 1
-  first_seen: 4295.0
-  last_seen: 4295.0
-  observations:
-  - text: '3.418'
-    confidence: 0.95
-    position: [8.9732, 15.9728, 1.5072]
-    normal: [0.0293, -0.9912, 0.1291]
-    stamp: 4295.0
-    reprojection_error_px: 0.201
-- id: placard_11
   text: 3.414A
   text_confidence: 1.0
-  position: [7.6845, 14.6098, 1.5104]
-  normal: [-0.0575, 0.9935, 0.0983]
-  orientation: [-0.019394, 0.67118, 0.740731, -0.021404]
+  position: [6.7607, 8.849, 1.5116]
+  normal: [0.0799, -0.9943, 0.0707]
+  orientation: [0.681113, 0.02732, 0.029324, 0.731081]
   width: 0.151
   height: 0.051
   n_observations: 1
-  first_seen: 4316.4
-  last_seen: 4316.4
+  first_seen: 3256.0
+  last_seen: 3256.0
   observations:
   - text: 3.414A
     confidence: 0.91
-    position: [7.6845, 14.6098, 1.5104]
-    normal: [-0.0575, 0.9935, 0.0983]
-    stamp: 4316.4
-    reprojection_error_px: 0.111
-- id: placard_12
-  text: '3.502'
+    position: [6.7607, 8.849, 1.5116]
+    normal: [0.0799, -0.9943, 0.0707]
+    stamp: 3256.0
+    reprojection_error_px: 0.387
+- id: placard_8
+  text: '3.512'
   text_confidence: 1.0
-  position: [-4.9685, 7.4073, 1.5084]
-  normal: [-0.0641, 0.991, 0.1179]
-  orientation: [-0.021454, 0.663769, 0.74724, -0.024152]
+  position: [14.2103, 7.3874, 1.5124]
+  normal: [-0.0848, 0.9956, 0.0401]
+  orientation: [-0.029426, 0.69215, 0.720502, -0.030631]
   width: 0.151
   height: 0.051
   n_observations: 1
-  first_seen: 4557.3
-  last_seen: 4557.3
+  first_seen: 3327.6
+  last_seen: 3327.6
+  observations:
+  - text: '3.512'
+    confidence: 0.95
+    position: [14.2103, 7.3874, 1.5124]
+    normal: [-0.0848, 0.9956, 0.0401]
+    stamp: 3327.6
+    reprojection_error_px: 0.119
+- id: placard_9
+  text: 3.516B
+  text_confidence: 1.0
+  position: [25.7126, 7.1771, 1.5137]
+  normal: [-0.0672, -0.9974, 0.026]
+  orientation: [0.697452, -0.023456, -0.024075, 0.715843]
+  width: 0.151
+  height: 0.051
+  n_observations: 1
+  first_seen: 3500.5
+  last_seen: 3500.5
+  observations:
+  - text: 3.516B
+    confidence: 0.92
+    position: [25.7126, 7.1771, 1.5137]
+    normal: [-0.0672, -0.9974, 0.026]
+    stamp: 3500.5
+    reprojection_error_px: 0.024
+- id: placard_10
+  text: 3.516A
+  text_confidence: 1.0
+  position: [19.4012, 3.6857, 1.5091]
+  normal: [0.9945, -0.0665, 0.0806]
+  orientation: [0.495152, 0.463154, 0.502131, 0.536821]
+  width: 0.151
+  height: 0.051
+  n_observations: 1
+  first_seen: 3590.4
+  last_seen: 3590.4
+  observations:
+  - text: 3.516A
+    confidence: 0.9
+    position: [19.4012, 3.6857, 1.5091]
+    normal: [0.9945, -0.0665, 0.0806]
+    stamp: 3590.4
+    reprojection_error_px: 0.117
+- id: placard_11
+  text: '3.420'
+  text_confidence: 1.0
+  position: [14.2885, 15.9919, 1.5119]
+  normal: [-0.0721, -0.9942, 0.0801]
+  orientation: [0.677768, -0.024547, -0.026598, 0.734384]
+  width: 0.151
+  height: 0.051
+  n_observations: 1
+  first_seen: 3948.7
+  last_seen: 3948.7
+  observations:
+  - text: '3.420'
+    confidence: 0.95
+    position: [14.2885, 15.9919, 1.5119]
+    normal: [-0.0721, -0.9942, 0.0801]
+    stamp: 3948.7
+    reprojection_error_px: 0.131
+- id: placard_12
+  text: '3.422'
+  text_confidence: 1.0
+  position: [16.7012, 15.9983, 1.5151]
+  normal: [0.0723, -0.9958, 0.0567]
+  orientation: [0.686335, 0.024874, 0.026325, 0.726383]
+  width: 0.151
+  height: 0.051
+  n_observations: 1
+  first_seen: 3989.0
+  last_seen: 3989.0
+  observations:
+  - text: '3.422'
+    confidence: 0.95
+    position: [16.7012, 15.9983, 1.5151]
+    normal: [0.0723, -0.9958, 0.0567]
+    stamp: 3989.0
+    reprojection_error_px: 0.15
+- id: placard_13
+  text: '3.418'
+  text_confidence: 1.0
+  position: [8.9732, 15.973, 1.5073]
+  normal: [0.0324, -0.9909, 0.1303]
+  orientation: [0.659347, 0.010779, 0.012288, 0.751661]
+  width: 0.151
+  height: 0.051
+  n_observations: 1
+  first_seen: 4300.8
+  last_seen: 4300.8
+  observations:
+  - text: '3.418'
+    confidence: 0.96
+    position: [8.9732, 15.973, 1.5073]
+    normal: [0.0324, -0.9909, 0.1303]
+    stamp: 4300.8
+    reprojection_error_px: 0.203
+- id: placard_14
+  text: 3.414A
+  text_confidence: 1.0
+  position: [7.6828, 14.615, 1.5092]
+  normal: [-0.0625, 0.9915, 0.1139]
+  orientation: [-0.020936, 0.665293, 0.745919, -0.023474]
+  width: 0.151
+  height: 0.051
+  n_observations: 1
+  first_seen: 4322.1
+  last_seen: 4322.1
+  observations:
+  - text: 3.414A
+    confidence: 0.91
+    position: [7.6828, 14.615, 1.5092]
+    normal: [-0.0625, 0.9915, 0.1139]
+    stamp: 4322.1
+    reprojection_error_px: 0.128
+- id: placard_15
+  text: '3.502'
+  text_confidence: 1.0
+  position: [-4.9688, 7.4092, 1.508]
+  normal: [-0.0665, 0.9922, 0.1052]
+  orientation: [-0.022386, 0.668489, 0.742969, -0.02488]
+  width: 0.151
+  height: 0.051
+  n_observations: 1
+  first_seen: 4561.5
+  last_seen: 4561.5
   observations:
   - text: '3.502'
     confidence: 0.96
-    position: [-4.9685, 7.4073, 1.5084]
-    normal: [-0.0641, 0.991, 0.1179]
-    stamp: 4557.3
-    reprojection_error_px: 0.152
-- id: placard_13
+    position: [-4.9688, 7.4092, 1.508]
+    normal: [-0.0665, 0.9922, 0.1052]
+    stamp: 4561.5
+    reprojection_error_px: 0.187
+- id: placard_16
   text: '3.404'
   text_confidence: 1.0
-  position: [-6.3258, 15.9812, 1.5055]
-  normal: [0.0338, -0.992, 0.1215]
-  orientation: [0.662645, 0.011292, 0.012759, 0.748739]
+  position: [-6.3254, 15.9783, 1.505]
+  normal: [0.0343, -0.9915, 0.1256]
+  orientation: [0.661129, 0.011442, 0.012981, 0.750073]
   width: 0.151
   height: 0.051
   n_observations: 1
-  first_seen: 4634.0
-  last_seen: 4634.0
+  first_seen: 4638.2
+  last_seen: 4638.2
   observations:
   - text: '3.404'
     confidence: 0.95
-    position: [-6.3258, 15.9812, 1.5055]
-    normal: [0.0338, -0.992, 0.1215]
-    stamp: 4634.0
-    reprojection_error_px: 0.082
-- id: placard_14
+    position: [-6.3254, 15.9783, 1.505]
+    normal: [0.0343, -0.9915, 0.1256]
+    stamp: 4638.2
+    reprojection_error_px: 0.09
+- id: placard_17
   text: '3.402'
   text_confidence: 1.0
-  position: [-8.7703, 15.978, 1.5088]
-  normal: [-0.0521, -0.9921, 0.1144]
-  orientation: [0.665191, -0.017441, -0.019566, 0.746213]
+  position: [-8.7701, 15.9786, 1.5089]
+  normal: [-0.0541, -0.9922, 0.1122]
+  orientation: [0.666005, -0.018158, -0.020324, 0.745449]
   width: 0.151
   height: 0.051
   n_observations: 1
-  first_seen: 4744.2
-  last_seen: 4744.2
+  first_seen: 4750.4
+  last_seen: 4750.4
   observations:
   - text: '3.402'
-    confidence: 0.95
-    position: [-8.7703, 15.978, 1.5088]
-    normal: [-0.0521, -0.9921, 0.1144]
-    stamp: 4744.2
-    reprojection_error_px: 0.18
-- id: placard_15
+    confidence: 0.96
+    position: [-8.7701, 15.9786, 1.5089]
+    normal: [-0.0541, -0.9922, 0.1122]
+    stamp: 4750.4
+    reprojection_error_px: 0.257
+- id: placard_18
   text: 3.436A
   text_confidence: 1.0
-  position: [34.7514, 14.8619, 1.5093]
-  normal: [0.9932, 0.0792, 0.0859]
-  orientation: [0.458668, 0.496685, 0.541327, 0.499893]
+  position: [34.7514, 14.8619, 1.5092]
+  normal: [0.9934, 0.0781, 0.0842]
+  orientation: [0.459365, 0.496886, 0.540631, 0.499806]
   width: 0.151
   height: 0.051
   n_observations: 1
-  first_seen: 5289.2
-  last_seen: 5289.2
+  first_seen: 5296.4
+  last_seen: 5296.4
   observations:
   - text: 3.436A
-    confidence: 0.88
-    position: [34.7514, 14.8619, 1.5093]
-    normal: [0.9932, 0.0792, 0.0859]
-    stamp: 5289.2
-    reprojection_error_px: 0.073
+    confidence: 0.89
+    position: [34.7514, 14.8619, 1.5092]
+    normal: [0.9934, 0.0781, 0.0842]
+    stamp: 5296.4
+    reprojection_error_px: 0.077
