@@ -10,8 +10,9 @@ except those whose prediction overlaps a target or an ignored placard by IoU > 0
 "ignore" rule), as a focal loss (Lin et al. 2017; the grid is ~3,600 anchors to ~1
 placard) normalised by the number of targets. The net is fully convolutional, so it
 trains on random 128 x 96 crops of the 320 x 240 frames (70% around a placard or a
-distractor, frames with a placard drawn twice as often), 6x cheaper than whole frames; validation and the operating threshold use whole frames
-of held-out worlds. Seeded (numpy, torch), single-threaded data, tqdm progress, loss
+distractor, frames with a placard drawn twice as often), 6x cheaper than whole frames;
+validation and the operating threshold use whole frames of held-out worlds and of gdc_2
+in a held-out look. Seeded (numpy, torch), single-threaded data, tqdm progress, loss
 curve PNG.
 """
 
