@@ -118,7 +118,7 @@ class InterruptableFrontierExploration(Strategy):
                 continue   # a fit across floor or door frame, not the placard's wall: no viewpoint
             if np.linalg.norm(plane.centre - camera_xyz) > p.max_range_m:
                 continue
-            if any(np.linalg.norm(plane.centre - r) < p.revisit_radius_m for r in registered):
+            if self._near_any(plane.centre, registered):
                 continue
             attempt = self._attempt_near(plane.centre)
             if attempt is not None and (attempt.registered or attempt.count >= p.max_attempts
@@ -182,8 +182,7 @@ class InterruptableFrontierExploration(Strategy):
         x, y, _ = self.port.robot_pose()
         pending = [a for a in self.attempts
                    if not a.registered and not a.scanned and a.count < p.max_attempts
-                   and a.plane is not None
-                   and not any(np.linalg.norm(a.position - r) < p.revisit_radius_m for r in registered)]
+                   and a.plane is not None and not self._near_any(a.position, registered)]
         pending.sort(key=lambda a: math.hypot(a.position[0] - x, a.position[1] - y))
         for attempt in pending:
             viewpoint = choose_viewpoint(attempt.plane, self.port.is_free, p.min_dist_m, p.max_dist_m,
@@ -205,6 +204,10 @@ class InterruptableFrontierExploration(Strategy):
             self.port.drive_to(viewpoint.x, viewpoint.y, viewpoint.yaw)
             return True
         return False
+
+    def _near_any(self, position: np.ndarray, points) -> bool:
+        """True when ``position`` lies within revisit_radius_m of one of ``points``."""
+        return any(np.linalg.norm(position - q) < self.params.revisit_radius_m for q in points)
 
     def _attempt_near(self, position: np.ndarray) -> Optional[Attempt]:
         best, best_d = None, self.params.revisit_radius_m

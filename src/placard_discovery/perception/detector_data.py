@@ -311,15 +311,16 @@ def training_set(n_frames: int, n_procedural: int, seed: int, gdc_share: float =
     (SLAM parts: ``detector_train_slam_<n>_<seed>_look<a>.npz``); missing parts are
     rendered in ``jobs`` processes."""
     parts = [(0, n_frames, gdc_share)] + [(a, n_frames // 2, extra_gdc_share) for a in range(1, looks)]
-    todo_all, paths = [], []
+    def cached(name: str) -> Optional[str]:
+        return None if cache_dir is None else str(Path(cache_dir) / name)
+
+    todo_all = []   # (n_procedural, frames per world, seed, look, cache path) of every part
     for a, n, g in parts:
         name = f"detector_train_{n_frames}_{n_procedural}_{seed}" + (f"_look{a}" if a else "") + ".npz"
-        paths.append(None if cache_dir is None else str(Path(cache_dir) / name))
-        todo_all.append((n_procedural, _frames_per_world(n, n_procedural, g), seed, a, paths[-1]))
+        todo_all.append((n_procedural, _frames_per_world(n, n_procedural, g), seed, a, cached(name)))
     for a in slam_look_ids(looks, slam_looks):
-        paths.append(None if cache_dir is None else
-                     str(Path(cache_dir) / f"detector_train_slam_{slam_frames}_{seed}_look{a}.npz"))
-        todo_all.append((0, _frames_per_world(slam_frames, 0, 1.0), seed, a, paths[-1]))
+        todo_all.append((0, _frames_per_world(slam_frames, 0, 1.0), seed, a,
+                         cached(f"detector_train_slam_{slam_frames}_{seed}_look{a}.npz")))
     todo = [t for t in todo_all if t[-1] is None or not Path(t[-1]).is_file()]
     done = {}
     if jobs > 1 and len(todo) > 1 and cache_dir is not None:
