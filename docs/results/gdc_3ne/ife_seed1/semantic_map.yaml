@@ -4,450 +4,438 @@ placards:
 - id: placard_0
   text: '3.508'
   text_confidence: 1.0
-  position: [6.5243, 7.4423, 1.5025]
-  normal: [-0.0031, 0.9995, 0.0321]
-  orientation: [-0.001062, 0.69568, 0.718351, -0.001097]
+  position: [6.5249, 7.4449, 1.5018]
+  normal: [-0.0045, 0.9992, 0.0395]
+  orientation: [-0.001564, 0.693006, 0.720928, -0.001627]
   width: 0.151
   height: 0.051
   n_observations: 1
-  first_seen: 48.5
-  last_seen: 48.5
+  first_seen: 48.3
+  last_seen: 48.3
   observations:
   - text: '3.508'
     confidence: 0.96
-    position: [6.5243, 7.4423, 1.5025]
-    normal: [-0.0031, 0.9995, 0.0321]
-    stamp: 48.5
-    reprojection_error_px: 0.25
+    position: [6.5249, 7.4449, 1.5018]
+    normal: [-0.0045, 0.9992, 0.0395]
+    stamp: 48.3
+    reprojection_error_px: 0.129
 - id: placard_1
   text: '3.510'
   text_confidence: 1.0
-  position: [9.1254, 7.4429, 1.5025]
-  normal: [-0.0005, 0.9992, 0.0404]
-  orientation: [-0.000177, 0.692673, 0.721251, -0.000184]
+  position: [9.1261, 7.4415, 1.5028]
+  normal: [-0.0011, 0.9998, 0.0213]
+  orientation: [-0.000399, 0.699541, 0.714593, -0.000408]
   width: 0.151
   height: 0.051
   n_observations: 1
-  first_seen: 88.0
-  last_seen: 88.0
+  first_seen: 87.4
+  last_seen: 87.4
   observations:
   - text: '3.510'
     confidence: 0.96
-    position: [9.1254, 7.4429, 1.5025]
-    normal: [-0.0005, 0.9992, 0.0404]
-    stamp: 88.0
-    reprojection_error_px: 0.099
+    position: [9.1261, 7.4415, 1.5028]
+    normal: [-0.0011, 0.9998, 0.0213]
+    stamp: 87.4
+    reprojection_error_px: 0.039
 - id: placard_2
   text: 3.414A
   text_confidence: 1.0
-  position: [6.7754, 8.8052, 1.5018]
-  normal: [0.0045, -0.9995, 0.0325]
-  orientation: [0.695518, 0.001577, 0.001629, 0.718505]
+  position: [6.7751, 8.8096, 1.5032]
+  normal: [0.0041, -0.9996, 0.0292]
+  orientation: [0.696698, 0.001421, 0.001463, 0.717362]
   width: 0.151
   height: 0.051
   n_observations: 1
-  first_seen: 100.3
-  last_seen: 100.3
+  first_seen: 99.5
+  last_seen: 99.5
   observations:
   - text: 3.414A
     confidence: 0.91
-    position: [6.7754, 8.8052, 1.5018]
-    normal: [0.0045, -0.9995, 0.0325]
-    stamp: 100.3
-    reprojection_error_px: 0.157
+    position: [6.7751, 8.8096, 1.5032]
+    normal: [0.0041, -0.9996, 0.0292]
+    stamp: 99.5
+    reprojection_error_px: 0.09
 - id: placard_3
   text: '3.512'
   text_confidence: 1.0
-  position: [14.1749, 7.4442, 1.5019]
-  normal: [0.0006, 0.9996, 0.0268]
-  orientation: [0.000209, 0.697571, 0.716516, 0.000215]
+  position: [14.1772, 7.4394, 1.5036]
+  normal: [-0.0124, 0.9998, 0.0168]
+  orientation: [-0.004358, 0.701119, 0.713017, -0.004432]
   width: 0.151
   height: 0.051
   n_observations: 1
-  first_seen: 122.5
-  last_seen: 122.5
+  first_seen: 120.7
+  last_seen: 120.7
   observations:
   - text: '3.512'
     confidence: 0.96
-    position: [14.1749, 7.4442, 1.5019]
-    normal: [0.0006, 0.9996, 0.0268]
-    stamp: 122.5
-    reprojection_error_px: 0.058
+    position: [14.1772, 7.4394, 1.5036]
+    normal: [-0.0124, 0.9998, 0.0168]
+    stamp: 120.7
+    reprojection_error_px: 0.037
 - id: placard_4
   text: 3.516A
   text_confidence: 1.0
-  position: [19.4423, 3.6748, 1.5027]
-  normal: [0.9996, -0.007, 0.0288]
-  orientation: [0.494467, 0.491013, 0.505372, 0.508928]
+  position: [19.442, 3.675, 1.5028]
+  normal: [0.9995, -0.0036, 0.0313]
+  orientation: [0.492999, 0.491205, 0.506848, 0.5087]
   width: 0.151
   height: 0.051
   n_observations: 1
-  first_seen: 227.3
-  last_seen: 227.3
+  first_seen: 227.1
+  last_seen: 227.1
   observations:
   - text: 3.516A
-    confidence: 0.85
-    position: [19.4423, 3.6748, 1.5027]
-    normal: [0.9996, -0.007, 0.0288]
-    stamp: 227.3
-    reprojection_error_px: 0.21
+    confidence: 0.91
+    position: [19.442, 3.675, 1.5028]
+    normal: [0.9995, -0.0036, 0.0313]
+    stamp: 227.1
+    reprojection_error_px: 0.061
 - id: placard_5
   text: 3.516B
   text_confidence: 1.0
-  position: [25.6742, 7.1054, 1.5019]
-  normal: [0.0114, -0.9977, 0.0665]
-  orientation: [0.683174, 0.003889, 0.004157, 0.730233]
+  position: [25.6726, 7.1074, 1.5025]
+  normal: [0.0203, -0.9992, 0.0358]
+  orientation: [0.694313, 0.007046, 0.007302, 0.719602]
   width: 0.151
   height: 0.051
   n_observations: 1
-  first_seen: 273.0
-  last_seen: 273.0
+  first_seen: 251.9
+  last_seen: 251.9
   observations:
   - text: 3.516B
-    confidence: 0.89
-    position: [25.6742, 7.1054, 1.5019]
-    normal: [0.0114, -0.9977, 0.0665]
-    stamp: 273.0
-    reprojection_error_px: 0.186
+    confidence: 0.92
+    position: [25.6726, 7.1074, 1.5025]
+    normal: [0.0203, -0.9992, 0.0358]
+    stamp: 251.9
+    reprojection_error_px: 0.065
 - id: placard_6
   text: 3.414B
   text_confidence: 1.0
-  position: [25.568, 8.8117, 1.5042]
-  normal: [0.0184, -0.9998, 0.0125]
-  orientation: [0.702649, 0.006481, 0.006562, 0.711477]
+  position: [25.5687, 8.8109, 1.5038]
+  normal: [0.0281, -0.9994, 0.0188]
+  orientation: [0.700351, 0.009849, 0.010037, 0.713661]
   width: 0.151
   height: 0.051
   n_observations: 1
-  first_seen: 285.5
-  last_seen: 285.5
+  first_seen: 264.5
+  last_seen: 264.5
   observations:
   - text: 3.414B
-    confidence: 0.92
-    position: [25.568, 8.8117, 1.5042]
-    normal: [0.0184, -0.9998, 0.0125]
-    stamp: 285.5
-    reprojection_error_px: 0.046
+    confidence: 0.88
+    position: [25.5687, 8.8109, 1.5038]
+    normal: [0.0281, -0.9994, 0.0188]
+    stamp: 264.5
+    reprojection_error_px: 0.091
 - id: placard_7
-  text: '3.428'
-  text_confidence: 1.0
-  position: [28.1749, 14.6423, 1.5026]
-  normal: [0.0007, 0.9995, 0.0313]
-  orientation: [0.000247, 0.695949, 0.718091, 0.000255]
-  width: 0.151
-  height: 0.051
-  n_observations: 1
-  first_seen: 361.5
-  last_seen: 361.5
-  observations:
-  - text: '3.428'
-    confidence: 0.95
-    position: [28.1749, 14.6423, 1.5026]
-    normal: [0.0007, 0.9995, 0.0313]
-    stamp: 361.5
-    reprojection_error_px: 0.061
-- id: placard_8
-  text: '3.426'
-  text_confidence: 1.0
-  position: [25.4739, 14.6354, 1.5047]
-  normal: [-0.006, 1.0, -0.0047]
-  orientation: [-0.002117, 0.708752, 0.705452, -0.002107]
-  width: 0.151
-  height: 0.051
-  n_observations: 1
-  first_seen: 374.7
-  last_seen: 374.7
-  observations:
-  - text: '3.426'
-    confidence: 0.96
-    position: [25.4739, 14.6354, 1.5047]
-    normal: [-0.006, 1.0, -0.0047]
-    stamp: 374.7
-    reprojection_error_px: 0.608
-- id: placard_9
-  text: '3.430'
-  text_confidence: 1.0
-  position: [29.4747, 15.9575, 1.5026]
-  normal: [-0.0034, -0.9992, 0.0388]
-  orientation: [0.693254, -0.001193, -0.00124, 0.720691]
-  width: 0.151
-  height: 0.051
-  n_observations: 1
-  first_seen: 424.7
-  last_seen: 424.7
-  observations:
-  - text: '3.430'
-    confidence: 0.96
-    position: [29.4747, 15.9575, 1.5026]
-    normal: [-0.0034, -0.9992, 0.0388]
-    stamp: 424.7
-    reprojection_error_px: 0.095
-- id: placard_10
-  text: 3.414B
-  text_confidence: 1.0
-  position: [24.1741, 14.6417, 1.5029]
-  normal: [0.0087, 0.9993, 0.0377]
-  orientation: [0.003018, 0.69366, 0.72029, 0.003134]
-  width: 0.151
-  height: 0.051
-  n_observations: 1
-  first_seen: 450.6
-  last_seen: 450.6
-  observations:
-  - text: 3.414B
-    confidence: 0.92
-    position: [24.1741, 14.6417, 1.5029]
-    normal: [0.0087, 0.9993, 0.0377]
-    stamp: 450.6
-    reprojection_error_px: 0.07
-- id: placard_11
-  text: '3.422'
-  text_confidence: 1.0
-  position: [16.7251, 15.9563, 1.5022]
-  normal: [0.0019, -0.9993, 0.036]
-  orientation: [0.694246, 0.000649, 0.000673, 0.719737]
-  width: 0.151
-  height: 0.051
-  n_observations: 1
-  first_seen: 503.6
-  last_seen: 503.6
-  observations:
-  - text: '3.422'
-    confidence: 0.96
-    position: [16.7251, 15.9563, 1.5022]
-    normal: [0.0019, -0.9993, 0.036]
-    stamp: 503.6
-    reprojection_error_px: 0.126
-- id: placard_12
-  text: 3.414A
-  text_confidence: 1.0
-  position: [12.7925, 13.2752, 1.5023]
-  normal: [0.9985, -0.0158, 0.0521]
-  orientation: [0.490635, 0.482928, 0.508787, 0.516907]
-  width: 0.151
-  height: 0.051
-  n_observations: 1
-  first_seen: 569.6
-  last_seen: 569.6
-  observations:
-  - text: 3.414A
-    confidence: 0.92
-    position: [12.7925, 13.2752, 1.5023]
-    normal: [0.9985, -0.0158, 0.0521]
-    stamp: 569.6
-    reprojection_error_px: 0.119
-- id: placard_13
-  text: 3.414B
-  text_confidence: 1.0
-  position: [17.9571, 13.2743, 1.5023]
-  normal: [-0.9994, -0.0049, 0.0343]
-  orientation: [0.492559, -0.49014, -0.507249, 0.509752]
-  width: 0.151
-  height: 0.051
-  n_observations: 1
-  first_seen: 583.6
-  last_seen: 583.6
-  observations:
-  - text: 3.414B
-    confidence: 0.92
-    position: [17.9571, 13.2743, 1.5023]
-    normal: [-0.9994, -0.0049, 0.0343]
-    stamp: 583.6
-    reprojection_error_px: 0.109
-- id: placard_14
-  text: '3.420'
-  text_confidence: 1.0
-  position: [14.274, 15.9555, 1.502]
-  normal: [0.0094, -0.9991, 0.042]
-  orientation: [0.692093, 0.003268, 0.003408, 0.721793]
-  width: 0.151
-  height: 0.051
-  n_observations: 1
-  first_seen: 647.7
-  last_seen: 647.7
-  observations:
-  - text: '3.420'
-    confidence: 0.96
-    position: [14.274, 15.9555, 1.502]
-    normal: [0.0094, -0.9991, 0.042]
-    stamp: 647.7
-    reprojection_error_px: 0.216
-- id: placard_15
-  text: '3.418'
-  text_confidence: 1.0
-  position: [8.9728, 15.9603, 1.5035]
-  normal: [0.0134, -0.9997, 0.0223]
-  orientation: [0.69918, 0.00467, 0.004775, 0.714915]
-  width: 0.151
-  height: 0.051
-  n_observations: 1
-  first_seen: 695.8
-  last_seen: 695.8
-  observations:
-  - text: '3.418'
-    confidence: 0.95
-    position: [8.9728, 15.9603, 1.5035]
-    normal: [0.0134, -0.9997, 0.0223]
-    stamp: 695.8
-    reprojection_error_px: 0.059
-- id: placard_16
-  text: 3.414A
-  text_confidence: 1.0
-  position: [7.6769, 14.6419, 1.5028]
-  normal: [-0.013, 0.9995, 0.0274]
-  orientation: [-0.004523, 0.697351, 0.7167, -0.004648]
-  width: 0.151
-  height: 0.051
-  n_observations: 1
-  first_seen: 738.8
-  last_seen: 738.8
-  observations:
-  - text: 3.414A
-    confidence: 0.9
-    position: [7.6769, 14.6419, 1.5028]
-    normal: [-0.013, 0.9995, 0.0274]
-    stamp: 738.8
-    reprojection_error_px: 0.057
-- id: placard_17
-  text: '3.412'
-  text_confidence: 1.0
-  position: [4.3737, 14.6385, 1.5037]
-  normal: [-0.001, 0.9999, 0.0154]
-  orientation: [-0.000366, 0.701644, 0.712527, -0.000371]
-  width: 0.151
-  height: 0.051
-  n_observations: 1
-  first_seen: 753.2
-  last_seen: 753.2
-  observations:
-  - text: '3.412'
-    confidence: 0.95
-    position: [4.3737, 14.6385, 1.5037]
-    normal: [-0.001, 0.9999, 0.0154]
-    stamp: 753.2
-    reprojection_error_px: 0.072
-- id: placard_18
-  text: '3.416'
-  text_confidence: 1.0
-  position: [6.5251, 15.9558, 1.502]
-  normal: [-0.0047, -0.9993, 0.0375]
-  orientation: [0.693716, -0.001621, -0.001683, 0.720245]
-  width: 0.151
-  height: 0.051
-  n_observations: 1
-  first_seen: 797.1
-  last_seen: 797.1
-  observations:
-  - text: '3.416'
-    confidence: 0.96
-    position: [6.5251, 15.9558, 1.502]
-    normal: [-0.0047, -0.9993, 0.0375]
-    stamp: 797.1
-    reprojection_error_px: 0.117
-- id: placard_19
-  text: '3.404'
-  text_confidence: 1.0
-  position: [-6.3287, 15.9613, 1.5037]
-  normal: [0.0161, -0.9998, 0.0134]
-  orientation: [0.702319, 0.005638, 0.005714, 0.711817]
-  width: 0.151
-  height: 0.051
-  n_observations: 1
-  first_seen: 928.8
-  last_seen: 928.8
-  observations:
-  - text: '3.404'
-    confidence: 0.95
-    position: [-6.3287, 15.9613, 1.5037]
-    normal: [0.0161, -0.9998, 0.0134]
-    stamp: 928.8
-    reprojection_error_px: 0.162
-- id: placard_20
-  text: '3.402'
-  text_confidence: 1.0
-  position: [-8.7756, 15.9566, 1.5023]
-  normal: [0.0051, -0.9992, 0.0385]
-  orientation: [0.693342, 0.001782, 0.001852, 0.720605]
-  width: 0.151
-  height: 0.051
-  n_observations: 1
-  first_seen: 941.8
-  last_seen: 941.8
-  observations:
-  - text: '3.402'
-    confidence: 0.96
-    position: [-8.7756, 15.9566, 1.5023]
-    normal: [0.0051, -0.9992, 0.0385]
-    stamp: 941.8
-    reprojection_error_px: 0.078
-- id: placard_21
-  text: '3.502'
-  text_confidence: 1.0
-  position: [-4.9756, 7.4447, 1.5017]
-  normal: [-0.0033, 0.9989, 0.046]
-  orientation: [-0.001132, 0.690662, 0.723176, -0.001185]
-  width: 0.151
-  height: 0.051
-  n_observations: 1
-  first_seen: 1047.7
-  last_seen: 1047.7
-  observations:
-  - text: '3.502'
-    confidence: 0.96
-    position: [-4.9756, 7.4447, 1.5017]
-    normal: [-0.0033, 0.9989, 0.046]
-    stamp: 1047.7
-    reprojection_error_px: 0.236
-- id: placard_22
-  text: '3.432'
-  text_confidence: 1.0
-  position: [32.1252, 15.9561, 1.5022]
-  normal: [0.0045, -0.9984, 0.0559]
-  orientation: [0.687045, 0.001551, 0.00164, 0.726611]
-  width: 0.151
-  height: 0.051
-  n_observations: 1
-  first_seen: 1317.5
-  last_seen: 1317.5
-  observations:
-  - text: '3.432'
-    confidence: 0.96
-    position: [32.1252, 15.9561, 1.5022]
-    normal: [0.0045, -0.9984, 0.0559]
-    stamp: 1317.5
-    reprojection_error_px: 0.181
-- id: placard_23
   text: 3.436A
   text_confidence: 1.0
-  position: [34.7903, 14.8765, 1.5033]
-  normal: [0.9995, -0.0154, 0.0293]
-  orientation: [0.496405, 0.488818, 0.503345, 0.511158]
+  position: [34.792, 14.8751, 1.5024]
+  normal: [0.9997, 0.0242, -0.0053]
+  orientation: [0.495224, 0.507336, 0.504667, 0.492619]
   width: 0.151
   height: 0.051
   n_observations: 1
-  first_seen: 1396.5
-  last_seen: 1396.5
+  first_seen: 474.0
+  last_seen: 474.0
   observations:
   - text: 3.436A
     confidence: 0.91
-    position: [34.7903, 14.8765, 1.5033]
-    normal: [0.9995, -0.0154, 0.0293]
-    stamp: 1396.5
-    reprojection_error_px: 0.087
-- id: placard_24
-  text: 3.436B
+    position: [34.792, 14.8751, 1.5024]
+    normal: [0.9997, 0.0242, -0.0053]
+    stamp: 474.0
+    reprojection_error_px: 0.433
+- id: placard_8
+  text: '3.432'
   text_confidence: 1.0
-  position: [37.1337, 7.6691, 1.5046]
-  normal: [0.9994, 0.0236, 0.0242]
-  orientation: [0.488052, 0.499703, 0.511948, 0.500012]
+  position: [32.1251, 15.9574, 1.5026]
+  normal: [0.0035, -0.9993, 0.0368]
+  orientation: [0.693988, 0.00121, 0.001256, 0.719984]
   width: 0.151
   height: 0.051
   n_observations: 1
-  first_seen: 1567.3
-  last_seen: 1567.3
+  first_seen: 490.0
+  last_seen: 490.0
   observations:
-  - text: 3.436B
+  - text: '3.432'
+    confidence: 0.96
+    position: [32.1251, 15.9574, 1.5026]
+    normal: [0.0035, -0.9993, 0.0368]
+    stamp: 490.0
+    reprojection_error_px: 0.116
+- id: placard_9
+  text: '3.430'
+  text_confidence: 1.0
+  position: [29.4851, 15.9766, 1.5041]
+  normal: [0.0335, -0.9994, 0.0051]
+  orientation: [0.705212, 0.011826, 0.011886, 0.708798]
+  width: 0.151
+  height: 0.051
+  n_observations: 2
+  first_seen: 532.4
+  last_seen: 720.1
+  observations:
+  - text: '3.430'
+    confidence: 0.96
+    position: [29.4741, 15.9555, 1.5018]
+    normal: [-0.0002, -0.9997, 0.0258]
+    stamp: 532.4
+    reprojection_error_px: 0.112
+  - text: '3.430'
+    confidence: 0.96
+    position: [29.496, 15.9976, 1.5063]
+    normal: [0.0672, -0.9976, -0.0157]
+    stamp: 720.1
+    reprojection_error_px: 0.042
+- id: placard_10
+  text: '3.426'
+  text_confidence: 1.0
+  position: [25.4734, 14.6397, 1.5034]
+  normal: [-0.0051, 0.9998, 0.0185]
+  orientation: [-0.001796, 0.700522, 0.713626, -0.00183]
+  width: 0.151
+  height: 0.051
+  n_observations: 1
+  first_seen: 548.1
+  last_seen: 548.1
+  observations:
+  - text: '3.426'
+    confidence: 0.95
+    position: [25.4734, 14.6397, 1.5034]
+    normal: [-0.0051, 0.9998, 0.0185]
+    stamp: 548.1
+    reprojection_error_px: 0.179
+- id: placard_11
+  text: 3.414B
+  text_confidence: 1.0
+  position: [24.1744, 14.6435, 1.5023]
+  normal: [0.005, 0.9991, 0.041]
+  orientation: [0.001739, 0.692442, 0.721469, 0.001812]
+  width: 0.151
+  height: 0.051
+  n_observations: 1
+  first_seen: 558.1
+  last_seen: 558.1
+  observations:
+  - text: 3.414B
+    confidence: 0.92
+    position: [24.1744, 14.6435, 1.5023]
+    normal: [0.005, 0.9991, 0.041]
+    stamp: 558.1
+    reprojection_error_px: 0.122
+- id: placard_12
+  text: '3.428'
+  text_confidence: 1.0
+  position: [28.175, 14.6442, 1.502]
+  normal: [-0.0034, 0.9991, 0.0426]
+  orientation: [-0.001161, 0.691898, 0.721993, -0.001211]
+  width: 0.151
+  height: 0.051
+  n_observations: 1
+  first_seen: 618.8
+  last_seen: 618.8
+  observations:
+  - text: '3.428'
+    confidence: 0.96
+    position: [28.175, 14.6442, 1.502]
+    normal: [-0.0034, 0.9991, 0.0426]
+    stamp: 618.8
+    reprojection_error_px: 0.127
+- id: placard_13
+  text: '3.422'
+  text_confidence: 1.0
+  position: [16.7252, 15.9554, 1.5018]
+  normal: [0.0115, -0.9992, 0.0375]
+  orientation: [0.6937, 0.003989, 0.004142, 0.720242]
+  width: 0.151
+  height: 0.051
+  n_observations: 1
+  first_seen: 939.9
+  last_seen: 939.9
+  observations:
+  - text: '3.422'
+    confidence: 0.95
+    position: [16.7252, 15.9554, 1.5018]
+    normal: [0.0115, -0.9992, 0.0375]
+    stamp: 939.9
+    reprojection_error_px: 0.204
+- id: placard_14
+  text: '3.420'
+  text_confidence: 1.0
+  position: [14.2733, 15.9575, 1.5025]
+  normal: [0.0146, -0.9996, 0.0261]
+  orientation: [0.697805, 0.005091, 0.005226, 0.71625]
+  width: 0.151
+  height: 0.051
+  n_observations: 1
+  first_seen: 973.3
+  last_seen: 973.3
+  observations:
+  - text: '3.420'
+    confidence: 0.95
+    position: [14.2733, 15.9575, 1.5025]
+    normal: [0.0146, -0.9996, 0.0261]
+    stamp: 973.3
+    reprojection_error_px: 0.098
+- id: placard_15
+  text: '3.418'
+  text_confidence: 1.0
+  position: [8.973, 15.9594, 1.5032]
+  normal: [0.0155, -0.9996, 0.0221]
+  orientation: [0.699211, 0.005413, 0.005534, 0.714873]
+  width: 0.151
+  height: 0.051
+  n_observations: 1
+  first_seen: 1021.3
+  last_seen: 1021.3
+  observations:
+  - text: '3.418'
+    confidence: 0.96
+    position: [8.973, 15.9594, 1.5032]
+    normal: [0.0155, -0.9996, 0.0221]
+    stamp: 1021.3
+    reprojection_error_px: 0.064
+- id: placard_16
+  text: 3.414A
+  text_confidence: 1.0
+  position: [7.6762, 14.644, 1.5022]
+  normal: [-0.0085, 0.9991, 0.0405]
+  orientation: [-0.002962, 0.692637, 0.721274, -0.003084]
+  width: 0.151
+  height: 0.051
+  n_observations: 1
+  first_seen: 1084.9
+  last_seen: 1084.9
+  observations:
+  - text: 3.414A
     confidence: 0.9
-    position: [37.1337, 7.6691, 1.5046]
-    normal: [0.9994, 0.0236, 0.0242]
-    stamp: 1567.3
-    reprojection_error_px: 0.092
+    position: [7.6762, 14.644, 1.5022]
+    normal: [-0.0085, 0.9991, 0.0405]
+    stamp: 1084.9
+    reprojection_error_px: 0.212
+- id: placard_17
+  text: '3.412'
+  text_confidence: 1.0
+  position: [4.3733, 14.6397, 1.5034]
+  normal: [0.0005, 0.9999, 0.0156]
+  orientation: [0.000167, 0.701575, 0.712596, 0.000169]
+  width: 0.151
+  height: 0.051
+  n_observations: 1
+  first_seen: 1098.9
+  last_seen: 1098.9
+  observations:
+  - text: '3.412'
+    confidence: 0.95
+    position: [4.3733, 14.6397, 1.5034]
+    normal: [0.0005, 0.9999, 0.0156]
+    stamp: 1098.9
+    reprojection_error_px: 0.487
+- id: placard_18
+  text: '3.416'
+  text_confidence: 1.0
+  position: [6.5244, 15.9552, 1.5019]
+  normal: [0.0045, -0.9994, 0.0354]
+  orientation: [0.694491, 0.001564, 0.00162, 0.719498]
+  width: 0.151
+  height: 0.051
+  n_observations: 1
+  first_seen: 1138.8
+  last_seen: 1138.8
+  observations:
+  - text: '3.416'
+    confidence: 0.96
+    position: [6.5244, 15.9552, 1.5019]
+    normal: [0.0045, -0.9994, 0.0354]
+    stamp: 1138.8
+    reprojection_error_px: 0.187
+- id: placard_19
+  text: 3.414B
+  text_confidence: 1.0
+  position: [17.9538, 13.2746, 1.5013]
+  normal: [-0.9984, -0.0055, 0.0555]
+  orientation: [0.487247, -0.484578, -0.512287, 0.515108]
+  width: 0.151
+  height: 0.051
+  n_observations: 1
+  first_seen: 1338.1
+  last_seen: 1338.1
+  observations:
+  - text: 3.414B
+    confidence: 0.89
+    position: [17.9538, 13.2746, 1.5013]
+    normal: [-0.9984, -0.0055, 0.0555]
+    stamp: 1338.1
+    reprojection_error_px: 0.099
+- id: placard_20
+  text: 3.414A
+  text_confidence: 1.0
+  position: [12.7895, 13.2701, 1.5037]
+  normal: [0.9995, 0.0249, 0.0198]
+  orientation: [0.488822, 0.501149, 0.511175, 0.498601]
+  width: 0.151
+  height: 0.051
+  n_observations: 1
+  first_seen: 1400.0
+  last_seen: 1400.0
+  observations:
+  - text: 3.414A
+    confidence: 0.91
+    position: [12.7895, 13.2701, 1.5037]
+    normal: [0.9995, 0.0249, 0.0198]
+    stamp: 1400.0
+    reprojection_error_px: 0.064
+- id: placard_21
+  text: '3.502'
+  text_confidence: 1.0
+  position: [-4.975, 7.4425, 1.5024]
+  normal: [-0.0012, 0.9997, 0.0242]
+  orientation: [-0.000406, 0.698493, 0.715617, -0.000416]
+  width: 0.151
+  height: 0.051
+  n_observations: 1
+  first_seen: 1501.1
+  last_seen: 1501.1
+  observations:
+  - text: '3.502'
+    confidence: 0.96
+    position: [-4.975, 7.4425, 1.5024]
+    normal: [-0.0012, 0.9997, 0.0242]
+    stamp: 1501.1
+    reprojection_error_px: 0.217
+- id: placard_22
+  text: '3.402'
+  text_confidence: 1.0
+  position: [-8.7758, 15.9582, 1.5028]
+  normal: [0.0051, -0.9996, 0.0271]
+  orientation: [0.697452, 0.001788, 0.001837, 0.716627]
+  width: 0.151
+  height: 0.051
+  n_observations: 1
+  first_seen: 1553.3
+  last_seen: 1553.3
+  observations:
+  - text: '3.402'
+    confidence: 0.96
+    position: [-8.7758, 15.9582, 1.5028]
+    normal: [0.0051, -0.9996, 0.0271]
+    stamp: 1553.3
+    reprojection_error_px: 0.096
+- id: placard_23
+  text: '3.404'
+  text_confidence: 1.0
+  position: [-6.3241, 15.9574, 1.5026]
+  normal: [-0.0026, -0.9992, 0.0389]
+  orientation: [0.693203, -0.000886, -0.000922, 0.720741]
+  width: 0.151
+  height: 0.051
+  n_observations: 1
+  first_seen: 1566.0
+  last_seen: 1566.0
+  observations:
+  - text: '3.404'
+    confidence: 0.95
+    position: [-6.3241, 15.9574, 1.5026]
+    normal: [-0.0026, -0.9992, 0.0389]
+    stamp: 1566.0
+    reprojection_error_px: 0.113

@@ -4,414 +4,450 @@ placards:
 - id: placard_0
   text: 3.436B
   text_confidence: 1.0
-  position: [37.1175, 7.664, 1.511]
-  normal: [0.9938, 0.0641, 0.0904]
-  orientation: [0.461262, 0.49196, 0.538653, 0.505041]
+  position: [37.1164, 7.6639, 1.5114]
+  normal: [0.9941, 0.0643, 0.0876]
+  orientation: [0.46194, 0.492773, 0.537993, 0.504331]
   width: 0.151
   height: 0.051
   n_observations: 1
-  first_seen: 73.2
-  last_seen: 73.2
+  first_seen: 73.3
+  last_seen: 73.3
   observations:
   - text: 3.436B
-    confidence: 0.9
-    position: [37.1175, 7.664, 1.511]
-    normal: [0.9938, 0.0641, 0.0904]
-    stamp: 73.2
-    reprojection_error_px: 0.19
+    confidence: 0.91
+    position: [37.1164, 7.6639, 1.5114]
+    normal: [0.9941, 0.0643, 0.0876]
+    stamp: 73.3
+    reprojection_error_px: 0.187
 - id: placard_1
   text: 3.436A
   text_confidence: 1.0
-  position: [34.7776, 14.8721, 1.5073]
-  normal: [0.9916, 0.0315, 0.1254]
-  orientation: [0.460123, 0.47496, 0.538773, 0.521942]
+  position: [34.7759, 14.8778, 1.5079]
+  normal: [0.9924, -0.0356, 0.1182]
+  orientation: [0.477879, 0.461036, 0.519146, 0.538112]
   width: 0.151
   height: 0.051
   n_observations: 1
-  first_seen: 119.4
-  last_seen: 119.4
+  first_seen: 119.1
+  last_seen: 119.1
   observations:
   - text: 3.436A
-    confidence: 0.91
-    position: [34.7776, 14.8721, 1.5073]
-    normal: [0.9916, 0.0315, 0.1254]
-    stamp: 119.4
-    reprojection_error_px: 0.214
+    confidence: 0.9
+    position: [34.7759, 14.8778, 1.5079]
+    normal: [0.9924, -0.0356, 0.1182]
+    stamp: 119.1
+    reprojection_error_px: 0.199
 - id: placard_2
   text: '3.432'
   text_confidence: 1.0
-  position: [32.1261, 15.9688, 1.5059]
-  normal: [0.0038, -0.9959, 0.0903]
-  orientation: [0.674426, 0.001278, 0.001399, 0.73834]
+  position: [32.1247, 15.9689, 1.5065]
+  normal: [0.0147, -0.9915, 0.129]
+  orientation: [0.65992, 0.004905, 0.005584, 0.751299]
   width: 0.151
   height: 0.051
   n_observations: 1
-  first_seen: 135.4
-  last_seen: 135.4
+  first_seen: 135.9
+  last_seen: 135.9
   observations:
   - text: '3.432'
-    confidence: 0.94
-    position: [32.1261, 15.9688, 1.5059]
-    normal: [0.0038, -0.9959, 0.0903]
-    stamp: 135.4
-    reprojection_error_px: 0.931
+    confidence: 0.96
+    position: [32.1247, 15.9689, 1.5065]
+    normal: [0.0147, -0.9915, 0.129]
+    stamp: 135.9
+    reprojection_error_px: 0.224
 - id: placard_3
   text: '3.430'
   text_confidence: 1.0
-  position: [29.474, 15.9697, 1.5067]
-  normal: [0.0078, -0.9918, 0.1273]
-  orientation: [0.660547, 0.002601, 0.002957, 0.750774]
+  position: [29.4736, 15.9694, 1.5066]
+  normal: [0.0155, -0.9915, 0.1292]
+  orientation: [0.65981, 0.005172, 0.00589, 0.751391]
   width: 0.151
   height: 0.051
   n_observations: 1
-  first_seen: 175.3
-  last_seen: 175.3
+  first_seen: 176.8
+  last_seen: 176.8
   observations:
   - text: '3.430'
-    confidence: 0.91
-    position: [29.474, 15.9697, 1.5067]
-    normal: [0.0078, -0.9918, 0.1273]
-    stamp: 175.3
+    confidence: 0.96
+    position: [29.4736, 15.9694, 1.5066]
+    normal: [0.0155, -0.9915, 0.1292]
+    stamp: 176.8
     reprojection_error_px: 0.223
 - id: placard_4
   text: '3.428'
   text_confidence: 1.0
-  position: [28.1738, 14.6304, 1.5068]
-  normal: [0.0113, 0.9918, 0.1271]
-  orientation: [0.003747, 0.660626, 0.750693, 0.004257]
+  position: [28.1737, 14.6306, 1.5068]
+  normal: [0.0093, 0.9921, 0.1251]
+  orientation: [0.003085, 0.661392, 0.750026, 0.003498]
   width: 0.151
   height: 0.051
   n_observations: 1
-  first_seen: 185.9
-  last_seen: 185.9
+  first_seen: 187.3
+  last_seen: 187.3
   observations:
   - text: '3.428'
     confidence: 0.95
-    position: [28.1738, 14.6304, 1.5068]
-    normal: [0.0113, 0.9918, 0.1271]
-    stamp: 185.9
-    reprojection_error_px: 0.227
+    position: [28.1737, 14.6306, 1.5068]
+    normal: [0.0093, 0.9921, 0.1251]
+    stamp: 187.3
+    reprojection_error_px: 0.225
 - id: placard_5
   text: '3.426'
   text_confidence: 1.0
-  position: [25.4737, 14.6271, 1.5076]
-  normal: [-0.0011, 0.9937, 0.112]
-  orientation: [-0.000357, 0.666339, 0.745649, -0.000399]
+  position: [25.4728, 14.6272, 1.5076]
+  normal: [0.0163, 0.9925, 0.1214]
+  orientation: [0.005426, 0.662775, 0.748774, 0.00613]
   width: 0.151
   height: 0.051
   n_observations: 1
-  first_seen: 199.0
-  last_seen: 199.0
+  first_seen: 200.4
+  last_seen: 200.4
   observations:
   - text: '3.426'
     confidence: 0.96
-    position: [25.4737, 14.6271, 1.5076]
-    normal: [-0.0011, 0.9937, 0.112]
-    stamp: 199.0
-    reprojection_error_px: 0.376
+    position: [25.4728, 14.6272, 1.5076]
+    normal: [0.0163, 0.9925, 0.1214]
+    stamp: 200.4
+    reprojection_error_px: 0.205
 - id: placard_6
   text: 3.414B
   text_confidence: 1.0
-  position: [24.1734, 14.6302, 1.5067]
-  normal: [0.0146, 0.9919, 0.1265]
-  orientation: [0.004856, 0.660845, 0.750486, 0.005514]
+  position: [24.1734, 14.6299, 1.5067]
+  normal: [0.0155, 0.9916, 0.1283]
+  orientation: [0.005161, 0.66018, 0.751067, 0.005871]
   width: 0.151
   height: 0.051
   n_observations: 1
-  first_seen: 209.0
-  last_seen: 209.0
+  first_seen: 210.3
+  last_seen: 210.3
   observations:
   - text: 3.414B
-    confidence: 0.91
-    position: [24.1734, 14.6302, 1.5067]
-    normal: [0.0146, 0.9919, 0.1265]
-    stamp: 209.0
-    reprojection_error_px: 0.222
+    confidence: 0.89
+    position: [24.1734, 14.6299, 1.5067]
+    normal: [0.0155, 0.9916, 0.1283]
+    stamp: 210.3
+    reprojection_error_px: 0.221
 - id: placard_7
   text: '3.422'
   text_confidence: 1.0
-  position: [16.7186, 15.9794, 1.5098]
-  normal: [0.0586, -0.9929, 0.1033]
-  orientation: [0.669282, 0.019742, 0.021899, 0.742424]
+  position: [16.7262, 15.9675, 1.5057]
+  normal: [0.0011, -0.9938, 0.1116]
+  orientation: [0.666489, 0.000367, 0.00041, 0.745515]
   width: 0.151
   height: 0.051
   n_observations: 1
-  first_seen: 261.6
-  last_seen: 261.6
+  first_seen: 307.2
+  last_seen: 307.2
   observations:
   - text: '3.422'
-    confidence: 0.95
-    position: [16.7186, 15.9794, 1.5098]
-    normal: [0.0586, -0.9929, 0.1033]
-    stamp: 261.6
-    reprojection_error_px: 0.223
-- id: placard_8
-  text: '3.420'
-  text_confidence: 1.0
-  position: [14.2735, 15.9697, 1.5067]
-  normal: [0.0133, -0.9918, 0.127]
-  orientation: [0.660655, 0.004433, 0.005037, 0.75066]
-  width: 0.151
-  height: 0.051
-  n_observations: 1
-  first_seen: 276.8
-  last_seen: 276.8
-  observations:
-  - text: '3.420'
     confidence: 0.94
-    position: [14.2735, 15.9697, 1.5067]
-    normal: [0.0133, -0.9918, 0.127]
-    stamp: 276.8
-    reprojection_error_px: 0.22
-- id: placard_9
+    position: [16.7262, 15.9675, 1.5057]
+    normal: [0.0011, -0.9938, 0.1116]
+    stamp: 307.2
+    reprojection_error_px: 0.782
+- id: placard_8
   text: 3.414B
   text_confidence: 1.0
-  position: [17.9692, 13.2756, 1.5065]
-  normal: [-0.9914, -0.0137, 0.1305]
-  orientation: [0.469452, -0.462994, -0.527931, 0.535295]
+  position: [25.5751, 8.8178, 1.5064]
+  normal: [0.0074, -0.992, 0.126]
+  orientation: [0.661062, 0.002479, 0.002814, 0.750322]
   width: 0.151
   height: 0.051
   n_observations: 1
-  first_seen: 553.1
-  last_seen: 553.1
+  first_seen: 549.1
+  last_seen: 549.1
+  observations:
+  - text: 3.414B
+    confidence: 0.92
+    position: [25.5751, 8.8178, 1.5064]
+    normal: [0.0074, -0.992, 0.126]
+    stamp: 549.1
+    reprojection_error_px: 0.24
+- id: placard_9
+  text: 3.516B
+  text_confidence: 1.0
+  position: [25.6724, 7.1221, 1.5071]
+  normal: [0.0305, -0.9916, 0.1258]
+  orientation: [0.661054, 0.010178, 0.011551, 0.750181]
+  width: 0.151
+  height: 0.051
+  n_observations: 1
+  first_seen: 596.8
+  last_seen: 596.8
+  observations:
+  - text: 3.516B
+    confidence: 0.92
+    position: [25.6724, 7.1221, 1.5071]
+    normal: [0.0305, -0.9916, 0.1258]
+    stamp: 596.8
+    reprojection_error_px: 0.212
+- id: placard_10
+  text: 3.516A
+  text_confidence: 1.0
+  position: [19.4309, 3.6749, 1.5063]
+  normal: [0.9915, -0.0011, 0.1302]
+  orientation: [0.466589, 0.46606, 0.531245, 0.531848]
+  width: 0.151
+  height: 0.051
+  n_observations: 1
+  first_seen: 690.0
+  last_seen: 690.0
+  observations:
+  - text: 3.516A
+    confidence: 0.91
+    position: [19.4309, 3.6749, 1.5063]
+    normal: [0.9915, -0.0011, 0.1302]
+    stamp: 690.0
+    reprojection_error_px: 0.267
+- id: placard_11
+  text: 3.414B
+  text_confidence: 1.0
+  position: [17.9698, 13.2754, 1.5065]
+  normal: [-0.9915, -0.0135, 0.1294]
+  orientation: [0.469692, -0.46332, -0.527737, 0.534994]
+  width: 0.151
+  height: 0.051
+  n_observations: 1
+  first_seen: 803.8
+  last_seen: 803.8
   observations:
   - text: 3.414B
     confidence: 0.91
-    position: [17.9692, 13.2756, 1.5065]
-    normal: [-0.9914, -0.0137, 0.1305]
-    stamp: 553.1
-    reprojection_error_px: 0.219
-- id: placard_10
-  text: 3.414A
-  text_confidence: 1.0
-  position: [12.7783, 13.276, 1.5069]
-  normal: [0.9913, -0.0188, 0.13]
-  orientation: [0.470769, 0.461925, 0.526445, 0.536524]
-  width: 0.151
-  height: 0.051
-  n_observations: 1
-  first_seen: 567.1
-  last_seen: 567.1
-  observations:
-  - text: 3.414A
-    confidence: 0.92
-    position: [12.7783, 13.276, 1.5069]
-    normal: [0.9913, -0.0188, 0.13]
-    stamp: 567.1
-    reprojection_error_px: 0.197
-- id: placard_11
-  text: '3.418'
-  text_confidence: 1.0
-  position: [8.9701, 15.9761, 1.509]
-  normal: [0.0486, -0.993, 0.1073]
-  orientation: [0.667887, 0.016328, 0.018185, 0.743861]
-  width: 0.151
-  height: 0.051
-  n_observations: 1
-  first_seen: 656.4
-  last_seen: 656.4
-  observations:
-  - text: '3.418'
-    confidence: 0.95
-    position: [8.9701, 15.9761, 1.509]
-    normal: [0.0486, -0.993, 0.1073]
-    stamp: 656.4
-    reprojection_error_px: 0.207
+    position: [17.9698, 13.2754, 1.5065]
+    normal: [-0.9915, -0.0135, 0.1294]
+    stamp: 803.8
+    reprojection_error_px: 0.226
 - id: placard_12
   text: 3.414A
   text_confidence: 1.0
-  position: [7.6762, 14.631, 1.5066]
-  normal: [-0.0138, 0.9921, 0.1246]
-  orientation: [-0.004586, 0.661578, 0.749844, -0.005198]
+  position: [12.7782, 13.2763, 1.5069]
+  normal: [0.9916, -0.0228, 0.1277]
+  orientation: [0.472325, 0.461585, 0.524824, 0.537036]
   width: 0.151
   height: 0.051
   n_observations: 1
-  first_seen: 712.5
-  last_seen: 712.5
+  first_seen: 817.7
+  last_seen: 817.7
   observations:
   - text: 3.414A
     confidence: 0.91
-    position: [7.6762, 14.631, 1.5066]
-    normal: [-0.0138, 0.9921, 0.1246]
-    stamp: 712.5
-    reprojection_error_px: 0.277
+    position: [12.7782, 13.2763, 1.5069]
+    normal: [0.9916, -0.0228, 0.1277]
+    stamp: 817.7
+    reprojection_error_px: 0.193
 - id: placard_13
-  text: '3.412'
+  text: '3.420'
   text_confidence: 1.0
-  position: [4.3728, 14.6259, 1.508]
-  normal: [0.0115, 0.9931, 0.1169]
-  orientation: [0.003842, 0.664465, 0.747297, 0.004321]
+  position: [14.2722, 15.9708, 1.5071]
+  normal: [0.0332, -0.9913, 0.127]
+  orientation: [0.660594, 0.011057, 0.012563, 0.750557]
   width: 0.151
   height: 0.051
   n_observations: 1
-  first_seen: 726.9
-  last_seen: 726.9
+  first_seen: 877.4
+  last_seen: 877.4
   observations:
-  - text: '3.412'
+  - text: '3.420'
     confidence: 0.95
-    position: [4.3728, 14.6259, 1.508]
-    normal: [0.0115, 0.9931, 0.1169]
-    stamp: 726.9
-    reprojection_error_px: 0.2
+    position: [14.2722, 15.9708, 1.5071]
+    normal: [0.0332, -0.9913, 0.127]
+    stamp: 877.4
+    reprojection_error_px: 0.228
 - id: placard_14
-  text: '3.416'
+  text: '3.512'
   text_confidence: 1.0
-  position: [6.5255, 15.9686, 1.5065]
-  normal: [-0.0122, -0.9917, 0.1278]
-  orientation: [0.66038, -0.004065, -0.004622, 0.750907]
+  position: [14.1711, 7.432, 1.5063]
+  normal: [0.0785, 0.9882, 0.1317]
+  orientation: [0.026102, 0.65839, 0.751634, 0.029798]
   width: 0.151
   height: 0.051
   n_observations: 1
-  first_seen: 775.5
-  last_seen: 775.5
+  first_seen: 1096.1
+  last_seen: 1096.1
   observations:
-  - text: '3.416'
-    confidence: 0.96
-    position: [6.5255, 15.9686, 1.5065]
-    normal: [-0.0122, -0.9917, 0.1278]
-    stamp: 775.5
-    reprojection_error_px: 0.231
+  - text: '3.512'
+    confidence: 0.81
+    position: [14.1711, 7.432, 1.5063]
+    normal: [0.0785, 0.9882, 0.1317]
+    stamp: 1096.1
+    reprojection_error_px: 0.271
 - id: placard_15
-  text: '3.508'
-  text_confidence: 1.0
-  position: [6.5343, 7.4161, 1.5107]
-  normal: [-0.0683, 0.9928, 0.0984]
-  orientation: [-0.023059, 0.67102, 0.740643, -0.025452]
-  width: 0.151
-  height: 0.051
-  n_observations: 1
-  first_seen: 804.6
-  last_seen: 804.6
-  observations:
-  - text: '3.508'
-    confidence: 0.86
-    position: [6.5343, 7.4161, 1.5107]
-    normal: [-0.0683, 0.9928, 0.0984]
-    stamp: 804.6
-    reprojection_error_px: 0.186
-- id: placard_16
   text: '3.510'
   text_confidence: 1.0
-  position: [9.1264, 7.4303, 1.5068]
-  normal: [-0.0112, 0.9918, 0.1271]
-  orientation: [-0.003725, 0.66063, 0.75069, -0.004233]
+  position: [9.1237, 7.4306, 1.5067]
+  normal: [0.0279, 0.9916, 0.1259]
+  orientation: [0.009298, 0.661022, 0.750235, 0.010553]
   width: 0.151
   height: 0.051
   n_observations: 1
-  first_seen: 820.1
-  last_seen: 820.1
+  first_seen: 1113.7
+  last_seen: 1113.7
   observations:
   - text: '3.510'
     confidence: 0.95
-    position: [9.1264, 7.4303, 1.5068]
-    normal: [-0.0112, 0.9918, 0.1271]
-    stamp: 820.1
-    reprojection_error_px: 0.226
+    position: [9.1237, 7.4306, 1.5067]
+    normal: [0.0279, 0.9916, 0.1259]
+    stamp: 1113.7
+    reprojection_error_px: 0.22
+- id: placard_16
+  text: '3.508'
+  text_confidence: 1.0
+  position: [6.5239, 7.432, 1.5062]
+  normal: [0.008, 0.991, 0.1334]
+  orientation: [0.002647, 0.658243, 0.752795, 0.003027]
+  width: 0.151
+  height: 0.051
+  n_observations: 1
+  first_seen: 1126.3
+  last_seen: 1126.3
+  observations:
+  - text: '3.508'
+    confidence: 0.95
+    position: [6.5239, 7.432, 1.5062]
+    normal: [0.008, 0.991, 0.1334]
+    stamp: 1126.3
+    reprojection_error_px: 0.231
 - id: placard_17
   text: 3.414A
   text_confidence: 1.0
-  position: [6.7742, 8.8201, 1.5068]
-  normal: [0.0182, -0.9918, 0.1268]
-  orientation: [0.660743, 0.006056, 0.006879, 0.750557]
+  position: [6.7743, 8.8197, 1.5066]
+  normal: [0.0199, -0.9913, 0.1299]
+  orientation: [0.659547, 0.006617, 0.007541, 0.751596]
   width: 0.151
   height: 0.051
   n_observations: 1
-  first_seen: 832.1
-  last_seen: 832.1
+  first_seen: 1180.2
+  last_seen: 1180.2
   observations:
   - text: 3.414A
-    confidence: 0.9
-    position: [6.7742, 8.8201, 1.5068]
-    normal: [0.0182, -0.9918, 0.1268]
-    stamp: 832.1
-    reprojection_error_px: 0.216
+    confidence: 0.91
+    position: [6.7743, 8.8197, 1.5066]
+    normal: [0.0199, -0.9913, 0.1299]
+    stamp: 1180.2
+    reprojection_error_px: 0.223
 - id: placard_18
+  text: '3.416'
+  text_confidence: 1.0
+  position: [6.5243, 15.9705, 1.5065]
+  normal: [0.0059, -0.991, 0.134]
+  orientation: [0.658043, 0.00197, 0.002254, 0.752974]
+  width: 0.151
+  height: 0.051
+  n_observations: 1
+  first_seen: 1282.5
+  last_seen: 1282.5
+  observations:
+  - text: '3.416'
+    confidence: 0.96
+    position: [6.5243, 15.9705, 1.5065]
+    normal: [0.0059, -0.991, 0.134]
+    stamp: 1282.5
+    reprojection_error_px: 0.237
+- id: placard_19
+  text: '3.418'
+  text_confidence: 1.0
+  position: [8.9703, 15.9755, 1.5087]
+  normal: [0.0483, -0.9926, 0.1113]
+  orientation: [0.666417, 0.016195, 0.01811, 0.745183]
+  width: 0.151
+  height: 0.051
+  n_observations: 1
+  first_seen: 1321.9
+  last_seen: 1321.9
+  observations:
+  - text: '3.418'
+    confidence: 0.95
+    position: [8.9703, 15.9755, 1.5087]
+    normal: [0.0483, -0.9926, 0.1113]
+    stamp: 1321.9
+    reprojection_error_px: 0.21
+- id: placard_20
+  text: '3.412'
+  text_confidence: 1.0
+  position: [4.3729, 14.6267, 1.5079]
+  normal: [0.0165, 0.9932, 0.1156]
+  orientation: [0.005513, 0.664957, 0.746836, 0.006191]
+  width: 0.151
+  height: 0.051
+  n_observations: 1
+  first_seen: 1338.5
+  last_seen: 1338.5
+  observations:
+  - text: '3.412'
+    confidence: 0.95
+    position: [4.3729, 14.6267, 1.5079]
+    normal: [0.0165, 0.9932, 0.1156]
+    stamp: 1338.5
+    reprojection_error_px: 0.202
+- id: placard_21
+  text: 3.414A
+  text_confidence: 1.0
+  position: [7.6768, 14.6306, 1.5066]
+  normal: [-0.0166, 0.9915, 0.1291]
+  orientation: [-0.005508, 0.659881, 0.751324, -0.006271]
+  width: 0.151
+  height: 0.051
+  n_observations: 1
+  first_seen: 1434.1
+  last_seen: 1434.1
+  observations:
+  - text: 3.414A
+    confidence: 0.91
+    position: [7.6768, 14.6306, 1.5066]
+    normal: [-0.0166, 0.9915, 0.1291]
+    stamp: 1434.1
+    reprojection_error_px: 0.22
+- id: placard_22
   text: '3.502'
   text_confidence: 1.0
-  position: [-4.9734, 7.4289, 1.5073]
-  normal: [-0.0294, 0.992, 0.1229]
-  orientation: [-0.009799, 0.662145, 0.749229, -0.011087]
+  position: [-4.975, 7.4308, 1.5066]
+  normal: [-0.0073, 0.9923, 0.1239]
+  orientation: [-0.002421, 0.661868, 0.749612, -0.002742]
   width: 0.151
   height: 0.051
   n_observations: 1
-  first_seen: 942.3
-  last_seen: 942.3
+  first_seen: 1540.7
+  last_seen: 1540.7
   observations:
   - text: '3.502'
-    confidence: 0.95
-    position: [-4.9734, 7.4289, 1.5073]
-    normal: [-0.0294, 0.992, 0.1229]
-    stamp: 942.3
-    reprojection_error_px: 0.229
-- id: placard_19
+    confidence: 0.96
+    position: [-4.975, 7.4308, 1.5066]
+    normal: [-0.0073, 0.9923, 0.1239]
+    stamp: 1540.7
+    reprojection_error_px: 0.221
+- id: placard_23
   text: '3.404'
   text_confidence: 1.0
-  position: [-6.3225, 15.971, 1.5068]
-  normal: [-0.0278, -0.9895, 0.1416]
-  orientation: [0.655074, -0.009204, -0.010614, 0.755434]
+  position: [-6.3252, 15.97, 1.5064]
+  normal: [0.01, -0.9907, 0.1354]
+  orientation: [0.657492, 0.003326, 0.003812, 0.753445]
   width: 0.151
   height: 0.051
   n_observations: 1
-  first_seen: 984.1
-  last_seen: 984.1
+  first_seen: 1591.9
+  last_seen: 1591.9
   observations:
   - text: '3.404'
-    confidence: 0.95
-    position: [-6.3225, 15.971, 1.5068]
-    normal: [-0.0278, -0.9895, 0.1416]
-    stamp: 984.1
-    reprojection_error_px: 0.224
-- id: placard_20
+    confidence: 0.9
+    position: [-6.3252, 15.97, 1.5064]
+    normal: [0.01, -0.9907, 0.1354]
+    stamp: 1591.9
+    reprojection_error_px: 0.207
+- id: placard_24
   text: '3.402'
   text_confidence: 1.0
-  position: [-8.7765, 15.9695, 1.5067]
-  normal: [0.0117, -0.9922, 0.1238]
-  orientation: [0.661893, 0.003899, 0.004415, 0.749575]
+  position: [-8.7766, 15.9697, 1.5068]
+  normal: [0.0135, -0.9918, 0.1274]
+  orientation: [0.660513, 0.004497, 0.005112, 0.750784]
   width: 0.151
   height: 0.051
   n_observations: 1
-  first_seen: 996.4
-  last_seen: 996.4
+  first_seen: 1604.3
+  last_seen: 1604.3
   observations:
   - text: '3.402'
-    confidence: 0.96
-    position: [-8.7765, 15.9695, 1.5067]
-    normal: [0.0117, -0.9922, 0.1238]
-    stamp: 996.4
-    reprojection_error_px: 0.219
-- id: placard_21
-  text: '3.512'
-  text_confidence: 1.0
-  position: [14.1762, 7.4358, 1.5051]
-  normal: [-0.0705, 0.9877, 0.1397]
-  orientation: [-0.023375, 0.655456, 0.754392, -0.026904]
-  width: 0.151
-  height: 0.051
-  n_observations: 1
-  first_seen: 1317.4
-  last_seen: 1317.4
-  observations:
-  - text: '3.512'
     confidence: 0.95
-    position: [14.1762, 7.4358, 1.5051]
-    normal: [-0.0705, 0.9877, 0.1397]
-    stamp: 1317.4
-    reprojection_error_px: 0.281
-- id: placard_22
-  text: 3.516B
-  text_confidence: 1.0
-  position: [25.6703, 7.1245, 1.5081]
-  normal: [0.0437, -0.9922, 0.1166]
-  orientation: [0.66446, 0.014612, 0.016427, 0.747]
-  width: 0.151
-  height: 0.051
-  n_observations: 1
-  first_seen: 1430.8
-  last_seen: 1430.8
-  observations:
-  - text: 3.516B
-    confidence: 0.91
-    position: [25.6703, 7.1245, 1.5081]
-    normal: [0.0437, -0.9922, 0.1166]
-    stamp: 1430.8
-    reprojection_error_px: 0.194
+    position: [-8.7766, 15.9697, 1.5068]
+    normal: [0.0135, -0.9918, 0.1274]
+    stamp: 1604.3
+    reprojection_error_px: 0.223

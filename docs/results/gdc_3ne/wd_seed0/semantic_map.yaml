@@ -110,236 +110,236 @@ placards:
     stamp: 2605.9
     reprojection_error_px: 0.125
 - id: placard_6
-  text: '3.412'
-  text_confidence: 1.0
-  position: [4.3391, 14.6189, 1.5087]
-  normal: [0.0067, 1.0, 0.0013]
-  orientation: [0.002372, 0.706628, 0.707577, 0.002375]
-  width: 0.151
-  height: 0.051
-  n_observations: 1
-  first_seen: 3087.9
-  last_seen: 3087.9
-  observations:
-  - text: '3.412'
-    confidence: 0.95
-    position: [4.3391, 14.6189, 1.5087]
-    normal: [0.0067, 1.0, 0.0013]
-    stamp: 3087.9
-    reprojection_error_px: 0.014
-- id: placard_7
-  text: '5.410'
-  text_confidence: 0.0
-  position: [6.5284, 15.9134, 1.4854]
-  normal: [0.0673, -0.7157, 0.6951]
-  orientation: [0.389993, 0.018308, 0.043172, 0.919623]
-  width: 0.151
-  height: 0.051
-  n_observations: 1
-  first_seen: 3136.7
-  last_seen: 3136.7
-  observations:
-  - text: '5.410'
-    confidence: 0.0
-    position: [6.5284, 15.9134, 1.4854]
-    normal: [0.0673, -0.7157, 0.6951]
-    stamp: 3136.7
-    reprojection_error_px: 0.852
-- id: placard_8
   text: 3.414A
-  text_confidence: 1.0
-  position: [6.7706, 8.8288, 1.5078]
-  normal: [0.0515, -0.9925, 0.1109]
-  orientation: [0.666528, 0.017296, 0.019333, 0.745029]
+  text_confidence: 0.0
+  position: [7.6499, 14.615, 1.509]
+  normal: [0.1604, 0.9811, 0.1084]
+  orientation: [0.054052, 0.665502, 0.741993, 0.060264]
   width: 0.151
   height: 0.051
   n_observations: 1
-  first_seen: 3294.5
-  last_seen: 3294.5
+  first_seen: 2913.3
+  last_seen: 2913.3
   observations:
   - text: 3.414A
-    confidence: 0.87
-    position: [6.7706, 8.8288, 1.5078]
-    normal: [0.0515, -0.9925, 0.1109]
-    stamp: 3294.5
-    reprojection_error_px: 0.129
-- id: placard_9
-  text: '3.508'
+    confidence: 0.0
+    position: [7.6499, 14.615, 1.509]
+    normal: [0.1604, 0.9811, 0.1084]
+    stamp: 2913.3
+    reprojection_error_px: 0.16
+- id: placard_7
+  text: '3.412'
   text_confidence: 1.0
-  position: [6.523, 7.4279, 1.5067]
-  normal: [0.0189, 0.9912, 0.1311]
-  orientation: [0.006281, 0.659098, 0.751997, 0.007166]
+  position: [4.34, 14.6195, 1.5086]
+  normal: [0.0308, 0.9995, 0.0073]
+  orientation: [0.010865, 0.704423, 0.709613, 0.010945]
   width: 0.151
   height: 0.051
   n_observations: 1
-  first_seen: 3302.7
-  last_seen: 3302.7
+  first_seen: 3089.5
+  last_seen: 3089.5
+  observations:
+  - text: '3.412'
+    confidence: 0.96
+    position: [4.34, 14.6195, 1.5086]
+    normal: [0.0308, 0.9995, 0.0073]
+    stamp: 3089.5
+    reprojection_error_px: 0.017
+- id: placard_8
+  text: '3.416'
+  text_confidence: 0.0
+  position: [6.5328, 15.894, 1.4903]
+  normal: [0.0526, -0.9613, 0.2705]
+  orientation: [0.603717, 0.016501, 0.021777, 0.796731]
+  width: 0.151
+  height: 0.051
+  n_observations: 1
+  first_seen: 3139.8
+  last_seen: 3139.8
+  observations:
+  - text: '3.416'
+    confidence: 0.0
+    position: [6.5328, 15.894, 1.4903]
+    normal: [0.0526, -0.9613, 0.2705]
+    stamp: 3139.8
+    reprojection_error_px: 0.212
+- id: placard_9
+  text: 3.414A
+  text_confidence: 1.0
+  position: [6.7707, 8.8285, 1.5077]
+  normal: [0.0496, -0.9925, 0.1118]
+  orientation: [0.666197, 0.016644, 0.018622, 0.745358]
+  width: 0.151
+  height: 0.051
+  n_observations: 1
+  first_seen: 3298.9
+  last_seen: 3298.9
+  observations:
+  - text: 3.414A
+    confidence: 0.9
+    position: [6.7707, 8.8285, 1.5077]
+    normal: [0.0496, -0.9925, 0.1118]
+    stamp: 3298.9
+    reprojection_error_px: 0.144
+- id: placard_10
+  text: '3.508'
+  text_confidence: 1.0
+  position: [6.523, 7.428, 1.5066]
+  normal: [0.0186, 0.9912, 0.131]
+  orientation: [0.006169, 0.659148, 0.751955, 0.007038]
+  width: 0.151
+  height: 0.051
+  n_observations: 1
+  first_seen: 3307.1
+  last_seen: 3307.1
   observations:
   - text: '3.508'
     confidence: 0.96
-    position: [6.523, 7.4279, 1.5067]
-    normal: [0.0189, 0.9912, 0.1311]
-    stamp: 3302.7
-    reprojection_error_px: 0.202
-- id: placard_10
+    position: [6.523, 7.428, 1.5066]
+    normal: [0.0186, 0.9912, 0.131]
+    stamp: 3307.1
+    reprojection_error_px: 0.2
+- id: placard_11
   text: '3.510'
   text_confidence: 1.0
-  position: [9.123, 7.4263, 1.507]
-  normal: [0.0365, 0.9907, 0.1309]
-  orientation: [0.01215, 0.659077, 0.751849, 0.01386]
+  position: [9.123, 7.426, 1.5069]
+  normal: [0.0333, 0.9913, 0.1271]
+  orientation: [0.011085, 0.660546, 0.750598, 0.012597]
   width: 0.151
   height: 0.051
   n_observations: 1
-  first_seen: 3662.3
-  last_seen: 3662.3
+  first_seen: 3668.3
+  last_seen: 3668.3
   observations:
   - text: '3.510'
-    confidence: 0.96
-    position: [9.123, 7.4263, 1.507]
-    normal: [0.0365, 0.9907, 0.1309]
-    stamp: 3662.3
-    reprojection_error_px: 0.192
-- id: placard_11
+    confidence: 0.95
+    position: [9.123, 7.426, 1.5069]
+    normal: [0.0333, 0.9913, 0.1271]
+    stamp: 3668.3
+    reprojection_error_px: 0.167
+- id: placard_12
   text: 3.516A
   text_confidence: 1.0
-  position: [19.4073, 3.6823, 1.5079]
-  normal: [0.9915, -0.0675, 0.1114]
-  orientation: [0.487078, 0.45504, 0.508892, 0.544722]
+  position: [19.3993, 3.6833, 1.5093]
+  normal: [0.9941, -0.0598, 0.0907]
+  orientation: [0.490902, 0.462239, 0.506251, 0.537644]
   width: 0.151
   height: 0.051
   n_observations: 1
-  first_seen: 3920.9
-  last_seen: 3920.9
+  first_seen: 3927.4
+  last_seen: 3927.4
   observations:
   - text: 3.516A
-    confidence: 0.9
-    position: [19.4073, 3.6823, 1.5079]
-    normal: [0.9915, -0.0675, 0.1114]
-    stamp: 3920.9
-    reprojection_error_px: 0.076
-- id: placard_12
+    confidence: 0.91
+    position: [19.3993, 3.6833, 1.5093]
+    normal: [0.9941, -0.0598, 0.0907]
+    stamp: 3927.4
+    reprojection_error_px: 0.068
+- id: placard_13
   text: '3.432'
   text_confidence: 1.0
-  position: [32.0919, 16.0076, 1.5169]
-  normal: [0.0509, -0.9983, 0.0293]
-  orientation: [0.69645, 0.017753, 0.018281, 0.717153]
+  position: [32.0918, 16.0076, 1.5169]
+  normal: [0.0511, -0.9983, 0.0291]
+  orientation: [0.696524, 0.017818, 0.018344, 0.717078]
   width: 0.151
   height: 0.051
   n_observations: 1
-  first_seen: 4229.6
-  last_seen: 4229.6
+  first_seen: 4235.9
+  last_seen: 4235.9
   observations:
   - text: '3.432'
-    confidence: 0.96
-    position: [32.0919, 16.0076, 1.5169]
-    normal: [0.0509, -0.9983, 0.0293]
-    stamp: 4229.6
-    reprojection_error_px: 0.054
-- id: placard_13
+    confidence: 0.95
+    position: [32.0918, 16.0076, 1.5169]
+    normal: [0.0511, -0.9983, 0.0291]
+    stamp: 4235.9
+    reprojection_error_px: 0.04
+- id: placard_14
   text: '3.430'
   text_confidence: 1.0
-  position: [29.4959, 16.0117, 1.5165]
-  normal: [-0.0439, -0.9984, 0.0369]
-  orientation: [0.693758, -0.015233, -0.015807, 0.719874]
+  position: [29.4867, 15.9892, 1.5107]
+  normal: [-0.0995, -0.9899, 0.1011]
+  orientation: [0.669574, -0.033578, -0.037162, 0.741055]
   width: 0.151
   height: 0.051
   n_observations: 1
-  first_seen: 4267.1
-  last_seen: 4267.1
+  first_seen: 4273.5
+  last_seen: 4273.5
   observations:
   - text: '3.430'
     confidence: 0.96
-    position: [29.4959, 16.0117, 1.5165]
-    normal: [-0.0439, -0.9984, 0.0369]
-    stamp: 4267.1
-    reprojection_error_px: 0.043
-- id: placard_14
+    position: [29.4867, 15.9892, 1.5107]
+    normal: [-0.0995, -0.9899, 0.1011]
+    stamp: 4273.5
+    reprojection_error_px: 0.2
+- id: placard_15
   text: '3.428'
   text_confidence: 1.0
-  position: [28.184, 14.615, 1.5103]
-  normal: [-0.0683, 0.9929, 0.0971]
-  orientation: [-0.023058, 0.671488, 0.74022, -0.025418]
+  position: [28.1841, 14.6146, 1.5105]
+  normal: [-0.0698, 0.9925, 0.1008]
+  orientation: [-0.02353, 0.670102, 0.741439, -0.026035]
   width: 0.151
   height: 0.051
   n_observations: 1
-  first_seen: 4282.7
-  last_seen: 4282.7
+  first_seen: 4289.2
+  last_seen: 4289.2
   observations:
   - text: '3.428'
-    confidence: 0.95
-    position: [28.184, 14.615, 1.5103]
-    normal: [-0.0683, 0.9929, 0.0971]
-    stamp: 4282.7
-    reprojection_error_px: 0.148
-- id: placard_15
-  text: '3.436'
-  text_confidence: 1.0
-  position: [37.1148, 7.6007, 1.5123]
-  normal: [0.9938, -0.1099, -0.0192]
-  orientation: [0.531796, 0.476217, 0.46717, 0.521693]
-  width: 0.151
-  height: 0.051
-  n_observations: 1
-  first_seen: 4538.6
-  last_seen: 4538.6
-  observations:
-  - text: '3.436'
-    confidence: 0.95
-    position: [37.1148, 7.6007, 1.5123]
-    normal: [0.9938, -0.1099, -0.0192]
-    stamp: 4538.6
-    reprojection_error_px: 0.135
+    confidence: 0.96
+    position: [28.1841, 14.6146, 1.5105]
+    normal: [-0.0698, 0.9925, 0.1008]
+    stamp: 4289.2
+    reprojection_error_px: 0.231
 - id: placard_16
   text: 3.436A
   text_confidence: 1.0
-  position: [34.7535, 14.8837, 1.5082]
-  normal: [0.9864, -0.1106, 0.1215]
-  orientation: [0.494062, 0.441774, 0.499136, 0.558213]
+  position: [34.7571, 14.8838, 1.5076]
+  normal: [0.9845, -0.111, 0.1356]
+  orientation: [0.490207, 0.438051, 0.502096, 0.561878]
   width: 0.151
   height: 0.051
   n_observations: 1
-  first_seen: 4726.1
-  last_seen: 4726.1
+  first_seen: 4730.3
+  last_seen: 4730.3
   observations:
   - text: 3.436A
-    confidence: 0.91
-    position: [34.7535, 14.8837, 1.5082]
-    normal: [0.9864, -0.1106, 0.1215]
-    stamp: 4726.1
-    reprojection_error_px: 0.065
+    confidence: 0.92
+    position: [34.7571, 14.8838, 1.5076]
+    normal: [0.9845, -0.111, 0.1356]
+    stamp: 4730.3
+    reprojection_error_px: 0.087
 - id: placard_17
   text: '3.404'
   text_confidence: 0.0
-  position: [-6.3511, 16.0493, 1.5178]
-  normal: [-0.149, -0.9881, -0.0378]
-  orientation: [0.718344, -0.05385, -0.05185, 0.69166]
+  position: [-6.3507, 16.0483, 1.5176]
+  normal: [-0.1503, -0.9879, -0.0375]
+  orientation: [0.718193, -0.054335, -0.052334, 0.691743]
   width: 0.151
   height: 0.051
   n_observations: 1
-  first_seen: 4948.1
-  last_seen: 4948.1
+  first_seen: 4954.9
+  last_seen: 4954.9
   observations:
   - text: '3.404'
     confidence: 0.0
-    position: [-6.3511, 16.0493, 1.5178]
-    normal: [-0.149, -0.9881, -0.0378]
-    stamp: 4948.1
-    reprojection_error_px: 0.127
+    position: [-6.3507, 16.0483, 1.5176]
+    normal: [-0.1503, -0.9879, -0.0375]
+    stamp: 4954.9
+    reprojection_error_px: 0.112
 - id: placard_18
   text: '3.502'
   text_confidence: 1.0
-  position: [-4.9658, 7.4065, 1.5083]
-  normal: [-0.0861, 0.9913, 0.0999]
-  orientation: [-0.029061, 0.670219, 0.740898, -0.032126]
+  position: [-4.9657, 7.4057, 1.5085]
+  normal: [-0.0862, 0.991, 0.1019]
+  orientation: [-0.029073, 0.669481, 0.741561, -0.032204]
   width: 0.151
   height: 0.051
   n_observations: 1
-  first_seen: 5131.5
-  last_seen: 5131.5
+  first_seen: 5138.0
+  last_seen: 5138.0
   observations:
   - text: '3.502'
-    confidence: 0.95
-    position: [-4.9658, 7.4065, 1.5083]
-    normal: [-0.0861, 0.9913, 0.0999]
-    stamp: 5131.5
-    reprojection_error_px: 0.217
+    confidence: 0.96
+    position: [-4.9657, 7.4057, 1.5085]
+    normal: [-0.0862, 0.991, 0.1019]
+    stamp: 5138.0
+    reprojection_error_px: 0.179

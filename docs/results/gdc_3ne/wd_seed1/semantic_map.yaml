@@ -82,288 +82,306 @@ placards:
 - id: placard_4
   text: 3.516B
   text_confidence: 1.0
-  position: [25.6698, 7.134, 1.5064]
-  normal: [0.042, -0.9947, 0.0939]
-  orientation: [0.672952, 0.014209, 0.015612, 0.739385]
+  position: [25.6698, 7.1338, 1.5063]
+  normal: [0.041, -0.9948, 0.0929]
+  orientation: [0.673318, 0.013861, 0.015215, 0.739066]
   width: 0.151
   height: 0.051
   n_observations: 1
-  first_seen: 2001.2
-  last_seen: 2001.2
+  first_seen: 2003.3
+  last_seen: 2003.3
   observations:
   - text: 3.516B
-    confidence: 0.92
-    position: [25.6698, 7.134, 1.5064]
-    normal: [0.042, -0.9947, 0.0939]
-    stamp: 2001.2
-    reprojection_error_px: 0.069
+    confidence: 0.91
+    position: [25.6698, 7.1338, 1.5063]
+    normal: [0.041, -0.9948, 0.0929]
+    stamp: 2003.3
+    reprojection_error_px: 0.073
 - id: placard_5
   text: 3.414B
   text_confidence: 1.0
-  position: [25.5756, 8.8087, 1.5025]
-  normal: [-0.0101, -0.9984, 0.0548]
-  orientation: [0.687434, -0.003467, -0.003662, 0.726229]
+  position: [25.5758, 8.8091, 1.5026]
+  normal: [-0.0114, -0.9986, 0.0525]
+  orientation: [0.688273, -0.003942, -0.004155, 0.725429]
   width: 0.151
   height: 0.051
   n_observations: 1
-  first_seen: 2023.1
-  last_seen: 2023.1
+  first_seen: 2026.0
+  last_seen: 2026.0
   observations:
   - text: 3.414B
-    confidence: 0.91
-    position: [25.5756, 8.8087, 1.5025]
-    normal: [-0.0101, -0.9984, 0.0548]
-    stamp: 2023.1
-    reprojection_error_px: 0.079
+    confidence: 0.92
+    position: [25.5758, 8.8091, 1.5026]
+    normal: [-0.0114, -0.9986, 0.0525]
+    stamp: 2026.0
+    reprojection_error_px: 0.102
 - id: placard_6
   text: 3.414B
   text_confidence: 1.0
-  position: [24.176, 14.6309, 1.504]
-  normal: [0.0004, 0.9967, 0.0806]
-  orientation: [0.000129, 0.678023, 0.73504, 0.000139]
+  position: [24.1758, 14.6173, 1.5066]
+  normal: [0.0189, 0.9998, 0.0037]
+  orientation: [0.006685, 0.705782, 0.708366, 0.006709]
   width: 0.151
   height: 0.051
   n_observations: 1
-  first_seen: 2202.7
-  last_seen: 2202.7
+  first_seen: 2205.7
+  last_seen: 2205.7
   observations:
   - text: 3.414B
-    confidence: 0.9
-    position: [24.176, 14.6309, 1.504]
-    normal: [0.0004, 0.9967, 0.0806]
-    stamp: 2202.7
-    reprojection_error_px: 0.058
+    confidence: 0.1
+    position: [24.1758, 14.6173, 1.5066]
+    normal: [0.0189, 0.9998, 0.0037]
+    stamp: 2205.7
+    reprojection_error_px: 0.33
 - id: placard_7
   text: '3.426'
   text_confidence: 1.0
-  position: [25.4681, 14.6074, 1.5079]
-  normal: [0.2191, 0.9667, -0.1324]
-  orientation: [0.083678, 0.747796, 0.654549, 0.073243]
+  position: [25.468, 14.607, 1.5079]
+  normal: [0.2253, 0.9651, -0.1336]
+  orientation: [0.086134, 0.747931, 0.653843, 0.075299]
   width: 0.151
   height: 0.051
   n_observations: 1
-  first_seen: 2333.8
-  last_seen: 2333.8
+  first_seen: 2336.9
+  last_seen: 2336.9
   observations:
   - text: '3.426'
-    confidence: 0.64
-    position: [25.4681, 14.6074, 1.5079]
-    normal: [0.2191, 0.9667, -0.1324]
-    stamp: 2333.8
-    reprojection_error_px: 0.339
+    confidence: 0.52
+    position: [25.468, 14.607, 1.5079]
+    normal: [0.2253, 0.9651, -0.1336]
+    stamp: 2336.9
+    reprojection_error_px: 0.329
 - id: placard_8
   text: '3.428'
   text_confidence: 1.0
-  position: [28.1738, 14.6406, 1.5028]
-  normal: [0.0063, 0.999, 0.044]
-  orientation: [0.002177, 0.691388, 0.722477, 0.002274]
+  position: [28.1743, 14.642, 1.5024]
+  normal: [0.0059, 0.9988, 0.0479]
+  orientation: [0.002035, 0.689952, 0.723849, 0.002135]
   width: 0.151
   height: 0.051
   n_observations: 1
-  first_seen: 2359.5
-  last_seen: 2359.5
+  first_seen: 2362.6
+  last_seen: 2362.6
   observations:
   - text: '3.428'
-    confidence: 0.96
-    position: [28.1738, 14.6406, 1.5028]
-    normal: [0.0063, 0.999, 0.044]
-    stamp: 2359.5
-    reprojection_error_px: 0.061
+    confidence: 0.95
+    position: [28.1743, 14.642, 1.5024]
+    normal: [0.0059, 0.9988, 0.0479]
+    stamp: 2362.6
+    reprojection_error_px: 0.067
 - id: placard_9
   text: '3.430'
   text_confidence: 1.0
-  position: [29.4752, 15.9567, 1.5022]
-  normal: [-0.0106, -0.9987, 0.0489]
-  orientation: [0.68959, -0.003658, -0.003841, 0.724181]
+  position: [29.4753, 15.9602, 1.5031]
+  normal: [-0.006, -0.9993, 0.0374]
+  orientation: [0.693749, -0.002097, -0.002177, 0.72021]
   width: 0.151
   height: 0.051
   n_observations: 1
-  first_seen: 2375.4
-  last_seen: 2375.4
+  first_seen: 2378.6
+  last_seen: 2378.6
   observations:
   - text: '3.430'
     confidence: 0.96
-    position: [29.4752, 15.9567, 1.5022]
-    normal: [-0.0106, -0.9987, 0.0489]
-    stamp: 2375.4
-    reprojection_error_px: 0.104
+    position: [29.4753, 15.9602, 1.5031]
+    normal: [-0.006, -0.9993, 0.0374]
+    stamp: 2378.6
+    reprojection_error_px: 0.107
 - id: placard_10
   text: '3.432'
   text_confidence: 1.0
-  position: [32.1268, 15.9583, 1.5027]
-  normal: [-0.0172, -0.9991, 0.0398]
-  orientation: [0.692866, -0.00595, -0.006192, 0.721015]
+  position: [32.127, 15.9587, 1.5027]
+  normal: [-0.013, -0.9993, 0.0362]
+  orientation: [0.69418, -0.004501, -0.004667, 0.719773]
   width: 0.151
   height: 0.051
   n_observations: 1
-  first_seen: 2415.6
-  last_seen: 2415.6
+  first_seen: 2418.4
+  last_seen: 2418.4
   observations:
   - text: '3.432'
-    confidence: 0.95
-    position: [32.1268, 15.9583, 1.5027]
-    normal: [-0.0172, -0.9991, 0.0398]
-    stamp: 2415.6
-    reprojection_error_px: 0.112
+    confidence: 0.96
+    position: [32.127, 15.9587, 1.5027]
+    normal: [-0.013, -0.9993, 0.0362]
+    stamp: 2418.4
+    reprojection_error_px: 0.072
 - id: placard_11
   text: 3.436A
   text_confidence: 1.0
-  position: [34.7654, 14.8854, 1.5063]
-  normal: [0.9986, -0.0238, 0.0464]
-  orientation: [0.494049, 0.482404, 0.505333, 0.517533]
+  position: [34.7661, 14.8851, 1.5061]
+  normal: [0.9987, -0.0222, 0.0453]
+  orientation: [0.493936, 0.483086, 0.505494, 0.516847]
   width: 0.151
   height: 0.051
   n_observations: 1
-  first_seen: 2683.9
-  last_seen: 2683.9
+  first_seen: 2687.0
+  last_seen: 2687.0
   observations:
   - text: 3.436A
-    confidence: 0.86
-    position: [34.7654, 14.8854, 1.5063]
-    normal: [0.9986, -0.0238, 0.0464]
-    stamp: 2683.9
-    reprojection_error_px: 0.282
+    confidence: 0.87
+    position: [34.7661, 14.8851, 1.5061]
+    normal: [0.9987, -0.0222, 0.0453]
+    stamp: 2687.0
+    reprojection_error_px: 0.277
 - id: placard_12
-  text: 3.414B
-  text_confidence: 0.0
-  position: [17.9793, 13.2849, 1.505]
-  normal: [-0.5275, -0.7875, -0.3187]
-  orientation: [0.776919, -0.236148, -0.169731, 0.55841]
+  text: 3.516A
+  text_confidence: 1.0
+  position: [19.4298, 3.6762, 1.5037]
+  normal: [0.8769, -0.2731, -0.3956]
+  orientation: [0.672783, 0.495143, 0.325843, 0.442744]
   width: 0.151
   height: 0.051
   n_observations: 1
-  first_seen: 3323.7
-  last_seen: 3323.7
+  first_seen: 3185.2
+  last_seen: 3185.2
+  observations:
+  - text: 3.516A
+    confidence: 0.91
+    position: [19.4298, 3.6762, 1.5037]
+    normal: [0.8769, -0.2731, -0.3956]
+    stamp: 3185.2
+    reprojection_error_px: 0.298
+- id: placard_13
+  text: 3.414B
+  text_confidence: 1.0
+  position: [17.9854, 13.2924, 1.5061]
+  normal: [-0.48, -0.8336, -0.2734]
+  orientation: [0.770863, -0.206089, -0.155675, 0.582292]
+  width: 0.151
+  height: 0.051
+  n_observations: 1
+  first_seen: 3328.0
+  last_seen: 3328.0
   observations:
   - text: 3.414B
-    confidence: 0.0
-    position: [17.9793, 13.2849, 1.505]
-    normal: [-0.5275, -0.7875, -0.3187]
-    stamp: 3323.7
-    reprojection_error_px: 0.158
-- id: placard_13
-  text: 3.414A
-  text_confidence: 1.0
-  position: [12.7871, 13.2756, 1.5025]
-  normal: [0.9925, -0.098, 0.0733]
-  orientation: [0.504442, 0.457066, 0.491872, 0.542855]
-  width: 0.151
-  height: 0.051
-  n_observations: 1
-  first_seen: 3354.4
-  last_seen: 3354.4
-  observations:
-  - text: 3.414A
-    confidence: 0.88
-    position: [12.7871, 13.2756, 1.5025]
-    normal: [0.9925, -0.098, 0.0733]
-    stamp: 3354.4
-    reprojection_error_px: 0.12
+    confidence: 0.9
+    position: [17.9854, 13.2924, 1.5061]
+    normal: [-0.48, -0.8336, -0.2734]
+    stamp: 3328.0
+    reprojection_error_px: 0.135
 - id: placard_14
-  text: '3.418'
-  text_confidence: 1.0
-  position: [8.9719, 15.9596, 1.503]
-  normal: [0.0229, -0.9994, 0.0251]
-  orientation: [0.698135, 0.008005, 0.008209, 0.715874]
-  width: 0.151
-  height: 0.051
-  n_observations: 1
-  first_seen: 3513.4
-  last_seen: 3513.4
-  observations:
-  - text: '3.418'
-    confidence: 0.96
-    position: [8.9719, 15.9596, 1.503]
-    normal: [0.0229, -0.9994, 0.0251]
-    stamp: 3513.4
-    reprojection_error_px: 0.111
-- id: placard_15
   text: 3.414A
   text_confidence: 1.0
-  position: [7.6801, 14.621, 1.5054]
-  normal: [-0.0343, 0.999, 0.0297]
-  orientation: [-0.011963, 0.696418, 0.717431, -0.012324]
+  position: [12.787, 13.2756, 1.5025]
+  normal: [0.9926, -0.0978, 0.0721]
+  orientation: [0.504712, 0.45741, 0.491661, 0.542504]
   width: 0.151
   height: 0.051
   n_observations: 1
-  first_seen: 3538.1
-  last_seen: 3538.1
+  first_seen: 3358.7
+  last_seen: 3358.7
   observations:
   - text: 3.414A
     confidence: 0.89
-    position: [7.6801, 14.621, 1.5054]
-    normal: [-0.0343, 0.999, 0.0297]
-    stamp: 3538.1
-    reprojection_error_px: 0.042
+    position: [12.787, 13.2756, 1.5025]
+    normal: [0.9926, -0.0978, 0.0721]
+    stamp: 3358.7
+    reprojection_error_px: 0.127
+- id: placard_15
+  text: '3.418'
+  text_confidence: 1.0
+  position: [8.972, 15.9595, 1.5029]
+  normal: [0.0227, -0.9994, 0.0249]
+  orientation: [0.698218, 0.007911, 0.00811, 0.715795]
+  width: 0.151
+  height: 0.051
+  n_observations: 1
+  first_seen: 3517.5
+  last_seen: 3517.5
+  observations:
+  - text: '3.418'
+    confidence: 0.96
+    position: [8.972, 15.9595, 1.5029]
+    normal: [0.0227, -0.9994, 0.0249]
+    stamp: 3517.5
+    reprojection_error_px: 0.125
 - id: placard_16
+  text: 3.414A
+  text_confidence: 1.0
+  position: [7.6833, 14.609, 1.5075]
+  normal: [-0.5037, 0.7973, -0.3326]
+  orientation: [-0.226944, 0.784079, 0.554906, -0.160612]
+  width: 0.151
+  height: 0.051
+  n_observations: 1
+  first_seen: 3542.4
+  last_seen: 3542.4
+  observations:
+  - text: 3.414A
+    confidence: 0.91
+    position: [7.6833, 14.609, 1.5075]
+    normal: [-0.5037, 0.7973, -0.3326]
+    stamp: 3542.4
+    reprojection_error_px: 0.199
+- id: placard_17
   text: '3.416'
   text_confidence: 1.0
-  position: [6.538, 15.9785, 1.5069]
-  normal: [0.0623, -0.9979, -0.0197]
-  orientation: [0.71369, 0.022254, 0.02182, 0.699768]
+  position: [6.5395, 15.9817, 1.5077]
+  normal: [0.078, -0.9968, -0.0199]
+  orientation: [0.713565, 0.027867, 0.027318, 0.699501]
   width: 0.151
   height: 0.051
   n_observations: 1
-  first_seen: 3587.3
-  last_seen: 3587.3
+  first_seen: 3592.0
+  last_seen: 3592.0
   observations:
   - text: '3.416'
-    confidence: 0.94
-    position: [6.538, 15.9785, 1.5069]
-    normal: [0.0623, -0.9979, -0.0197]
-    stamp: 3587.3
-    reprojection_error_px: 0.119
-- id: placard_17
+    confidence: 0.96
+    position: [6.5395, 15.9817, 1.5077]
+    normal: [0.078, -0.9968, -0.0199]
+    stamp: 3592.0
+    reprojection_error_px: 0.086
+- id: placard_18
   text: '3.404'
   text_confidence: 1.0
-  position: [-6.341, 15.9787, 1.5055]
-  normal: [0.0452, -0.9988, 0.0163]
-  orientation: [0.701156, 0.01584, 0.0161, 0.71265]
+  position: [-6.3423, 15.9806, 1.5059]
+  normal: [0.0472, -0.9987, 0.0197]
+  orientation: [0.699898, 0.016518, 0.016847, 0.713853]
   width: 0.151
   height: 0.051
   n_observations: 1
-  first_seen: 3912.7
-  last_seen: 3912.7
+  first_seen: 3917.3
+  last_seen: 3917.3
   observations:
   - text: '3.404'
     confidence: 0.96
-    position: [-6.341, 15.9787, 1.5055]
-    normal: [0.0452, -0.9988, 0.0163]
-    stamp: 3912.7
-    reprojection_error_px: 0.305
-- id: placard_18
+    position: [-6.3423, 15.9806, 1.5059]
+    normal: [0.0472, -0.9987, 0.0197]
+    stamp: 3917.3
+    reprojection_error_px: 0.307
+- id: placard_19
   text: '3.502'
   text_confidence: 1.0
-  position: [-4.973, 7.4358, 1.5023]
-  normal: [-0.4831, 0.8, -0.3559]
-  orientation: [-0.220933, 0.793186, 0.546678, -0.152271]
+  position: [-4.9729, 7.4352, 1.5025]
+  normal: [-0.4812, 0.801, -0.356]
+  orientation: [-0.220026, 0.793476, 0.546804, -0.151626]
   width: 0.151
   height: 0.051
   n_observations: 1
-  first_seen: 3978.7
-  last_seen: 3978.7
+  first_seen: 3983.3
+  last_seen: 3983.3
   observations:
   - text: '3.502'
     confidence: 0.96
-    position: [-4.973, 7.4358, 1.5023]
-    normal: [-0.4831, 0.8, -0.3559]
-    stamp: 3978.7
-    reprojection_error_px: 0.227
-- id: placard_19
+    position: [-4.9729, 7.4352, 1.5025]
+    normal: [-0.4812, 0.801, -0.356]
+    stamp: 3983.3
+    reprojection_error_px: 0.222
+- id: placard_20
   text: '3.422'
   text_confidence: 1.0
-  position: [16.7224, 15.9607, 1.5032]
-  normal: [0.0135, -0.9998, 0.0172]
-  orientation: [0.700974, 0.004718, 0.0048, 0.713155]
+  position: [16.7221, 15.9618, 1.5036]
+  normal: [0.0157, -0.9995, 0.0257]
+  orientation: [0.697926, 0.005479, 0.005621, 0.716127]
   width: 0.151
   height: 0.051
   n_observations: 1
-  first_seen: 4466.6
-  last_seen: 4466.6
+  first_seen: 4471.4
+  last_seen: 4471.4
   observations:
   - text: '3.422'
-    confidence: 0.94
-    position: [16.7224, 15.9607, 1.5032]
-    normal: [0.0135, -0.9998, 0.0172]
-    stamp: 4466.6
-    reprojection_error_px: 0.148
+    confidence: 0.96
+    position: [16.7221, 15.9618, 1.5036]
+    normal: [0.0157, -0.9995, 0.0257]
+    stamp: 4471.4
+    reprojection_error_px: 0.07

@@ -280,72 +280,72 @@ placards:
 - id: placard_15
   text: '3.502'
   text_confidence: 1.0
-  position: [-4.9688, 7.4092, 1.508]
-  normal: [-0.0665, 0.9922, 0.1052]
-  orientation: [-0.022386, 0.668489, 0.742969, -0.02488]
+  position: [-4.9693, 7.4111, 1.5076]
+  normal: [-0.0679, 0.9902, 0.1224]
+  orientation: [-0.02266, 0.662048, 0.74868, -0.025625]
   width: 0.151
   height: 0.051
   n_observations: 1
-  first_seen: 4561.5
-  last_seen: 4561.5
+  first_seen: 4563.4
+  last_seen: 4563.4
   observations:
   - text: '3.502'
-    confidence: 0.96
-    position: [-4.9688, 7.4092, 1.508]
-    normal: [-0.0665, 0.9922, 0.1052]
-    stamp: 4561.5
-    reprojection_error_px: 0.187
+    confidence: 0.93
+    position: [-4.9693, 7.4111, 1.5076]
+    normal: [-0.0679, 0.9902, 0.1224]
+    stamp: 4563.4
+    reprojection_error_px: 0.181
 - id: placard_16
   text: '3.404'
   text_confidence: 1.0
-  position: [-6.3254, 15.9783, 1.505]
-  normal: [0.0343, -0.9915, 0.1256]
-  orientation: [0.661129, 0.011442, 0.012981, 0.750073]
+  position: [-6.3254, 15.9781, 1.505]
+  normal: [0.033, -0.991, 0.1295]
+  orientation: [0.659627, 0.010979, 0.012507, 0.751409]
   width: 0.151
   height: 0.051
   n_observations: 1
-  first_seen: 4638.2
-  last_seen: 4638.2
+  first_seen: 4642.0
+  last_seen: 4642.0
   observations:
   - text: '3.404'
-    confidence: 0.95
-    position: [-6.3254, 15.9783, 1.505]
-    normal: [0.0343, -0.9915, 0.1256]
-    stamp: 4638.2
-    reprojection_error_px: 0.09
+    confidence: 0.96
+    position: [-6.3254, 15.9781, 1.505]
+    normal: [0.033, -0.991, 0.1295]
+    stamp: 4642.0
+    reprojection_error_px: 0.1
 - id: placard_17
   text: '3.402'
   text_confidence: 1.0
-  position: [-8.7701, 15.9786, 1.5089]
-  normal: [-0.0541, -0.9922, 0.1122]
-  orientation: [0.666005, -0.018158, -0.020324, 0.745449]
+  position: [-8.7701, 15.9784, 1.5089]
+  normal: [-0.055, -0.9919, 0.1148]
+  orientation: [0.665041, -0.018428, -0.020679, 0.746293]
   width: 0.151
   height: 0.051
   n_observations: 1
-  first_seen: 4750.4
-  last_seen: 4750.4
+  first_seen: 4754.1
+  last_seen: 4754.1
   observations:
   - text: '3.402'
     confidence: 0.96
-    position: [-8.7701, 15.9786, 1.5089]
-    normal: [-0.0541, -0.9922, 0.1122]
-    stamp: 4750.4
-    reprojection_error_px: 0.257
+    position: [-8.7701, 15.9784, 1.5089]
+    normal: [-0.055, -0.9919, 0.1148]
+    stamp: 4754.1
+    reprojection_error_px: 0.225
 - id: placard_18
   text: 3.436A
   text_confidence: 1.0
-  position: [34.7514, 14.8619, 1.5092]
-  normal: [0.9934, 0.0781, 0.0842]
-  orientation: [0.459365, 0.496886, 0.540631, 0.499806]
+  position: [34.7513, 14.8619, 1.5093]
+  normal: [0.9933, 0.079, 0.0849]
+  orientation: [0.45895, 0.496911, 0.541046, 0.499714]
   width: 0.151
   height: 0.051
   n_observations: 1
-  first_seen: 5296.4
-  last_seen: 5296.4
+  first_seen: 5299.3
+  last_seen: 5299.3
   observations:
   - text: 3.436A
-    confidence: 0.89
-    position: [34.7514, 14.8619, 1.5092]
-    normal: [0.9934, 0.0781, 0.0842]
-    stamp: 5296.4
-    reprojection_error_px: 0.077
+    confidence: 0.9
+    position: [34.7513, 14.8619, 1.5093]
+    normal: [0.9933, 0.079, 0.0849]
+    stamp: 5299.3
+    reprojection_error_px: 0.075
