@@ -4,414 +4,450 @@ placards:
 - id: placard_0
   text: '3.422'
   text_confidence: 1.0
-  position: [16.7265, 15.9695, 1.5066]
-  normal: [-0.014, -0.9921, 0.1248]
-  orientation: [0.661502, -0.004675, -0.0053, 0.74991]
+  position: [16.7264, 15.9687, 1.5064]
+  normal: [-0.0124, -0.9918, 0.1275]
+  orientation: [0.660463, -0.004132, -0.004697, 0.750833]
   width: 0.151
   height: 0.051
   n_observations: 1
-  first_seen: 16.6
-  last_seen: 16.6
+  first_seen: 9.8
+  last_seen: 9.8
   observations:
   - text: '3.422'
     confidence: 0.96
-    position: [16.7265, 15.9695, 1.5066]
-    normal: [-0.014, -0.9921, 0.1248]
-    stamp: 16.6
+    position: [16.7264, 15.9687, 1.5064]
+    normal: [-0.0124, -0.9918, 0.1275]
+    stamp: 9.8
     reprojection_error_px: 0.0
 - id: placard_1
   text: '3.420'
   text_confidence: 1.0
-  position: [14.2735, 15.9686, 1.5065]
-  normal: [0.0122, -0.9922, 0.1237]
-  orientation: [0.661916, 0.004052, 0.004589, 0.749553]
+  position: [14.2737, 15.9686, 1.5063]
+  normal: [0.0095, -0.992, 0.1258]
+  orientation: [0.66112, 0.00315, 0.003575, 0.750265]
   width: 0.151
   height: 0.051
   n_observations: 1
-  first_seen: 57.6
-  last_seen: 57.6
+  first_seen: 29.2
+  last_seen: 29.2
   observations:
   - text: '3.420'
     confidence: 0.95
-    position: [14.2735, 15.9686, 1.5065]
-    normal: [0.0122, -0.9922, 0.1237]
-    stamp: 57.6
+    position: [14.2737, 15.9686, 1.5063]
+    normal: [0.0095, -0.992, 0.1258]
+    stamp: 29.2
     reprojection_error_px: 0.0
 - id: placard_2
-  text: '3.418'
+  text: 3.414B
   text_confidence: 1.0
-  position: [8.9736, 15.9705, 1.507]
-  normal: [0.0271, -0.9919, 0.1239]
-  orientation: [0.661787, 0.009025, 0.010222, 0.749568]
+  position: [24.175, 14.6309, 1.5065]
+  normal: [-0.0075, 0.9921, 0.1252]
+  orientation: [-0.002515, 0.661339, 0.750077, -0.002852]
   width: 0.151
   height: 0.051
   n_observations: 1
   first_seen: 123.0
   last_seen: 123.0
   observations:
-  - text: '3.418'
-    confidence: 0.96
-    position: [8.9736, 15.9705, 1.507]
-    normal: [0.0271, -0.9919, 0.1239]
+  - text: 3.414B
+    confidence: 0.87
+    position: [24.175, 14.6309, 1.5065]
+    normal: [-0.0075, 0.9921, 0.1252]
     stamp: 123.0
     reprojection_error_px: 0.0
 - id: placard_3
-  text: 3.414A
-  text_confidence: 1.0
-  position: [7.6746, 14.6319, 1.5064]
-  normal: [0.0116, 0.9922, 0.1239]
-  orientation: [0.003864, 0.661838, 0.749624, 0.004377]
-  width: 0.151
-  height: 0.051
-  n_observations: 1
-  first_seen: 164.8
-  last_seen: 164.8
-  observations:
-  - text: 3.414A
-    confidence: 0.82
-    position: [7.6746, 14.6319, 1.5064]
-    normal: [0.0116, 0.9922, 0.1239]
-    stamp: 164.8
-    reprojection_error_px: 0.0
-- id: placard_4
-  text: '3.412'
-  text_confidence: 1.0
-  position: [4.3738, 14.635, 1.5052]
-  normal: [0.024, 0.9903, 0.1365]
-  orientation: [0.007966, 0.657024, 0.753773, 0.009139]
-  width: 0.151
-  height: 0.051
-  n_observations: 1
-  first_seen: 177.6
-  last_seen: 177.6
-  observations:
-  - text: '3.412'
-    confidence: 0.96
-    position: [4.3738, 14.635, 1.5052]
-    normal: [0.024, 0.9903, 0.1365]
-    stamp: 177.6
-    reprojection_error_px: 0.0
-- id: placard_5
-  text: 3.414A
-  text_confidence: 1.0
-  position: [12.7814, 13.2754, 1.5062]
-  normal: [0.992, -0.0115, 0.1258]
-  orientation: [0.470183, 0.464764, 0.527445, 0.533596]
-  width: 0.151
-  height: 0.051
-  n_observations: 1
-  first_seen: 298.8
-  last_seen: 298.8
-  observations:
-  - text: 3.414A
-    confidence: 0.89
-    position: [12.7814, 13.2754, 1.5062]
-    normal: [0.992, -0.0115, 0.1258]
-    stamp: 298.8
-    reprojection_error_px: 0.0
-- id: placard_6
-  text: 3.414B
-  text_confidence: 1.0
-  position: [17.9696, 13.275, 1.5063]
-  normal: [-0.9912, -0.0071, 0.1319]
-  orientation: [0.467513, -0.464189, -0.530057, 0.533853]
-  width: 0.151
-  height: 0.051
-  n_observations: 1
-  first_seen: 317.4
-  last_seen: 317.4
-  observations:
-  - text: 3.414B
-    confidence: 0.89
-    position: [17.9696, 13.275, 1.5063]
-    normal: [-0.9912, -0.0071, 0.1319]
-    stamp: 317.4
-    reprojection_error_px: 0.0
-- id: placard_7
-  text: '3.416'
-  text_confidence: 1.0
-  position: [6.5238, 15.9693, 1.5063]
-  normal: [0.0078, -0.9918, 0.1278]
-  orientation: [0.660356, 0.002601, 0.002958, 0.750942]
-  width: 0.151
-  height: 0.051
-  n_observations: 1
-  first_seen: 380.2
-  last_seen: 380.2
-  observations:
-  - text: '3.416'
-    confidence: 0.96
-    position: [6.5238, 15.9693, 1.5063]
-    normal: [0.0078, -0.9918, 0.1278]
-    stamp: 380.2
-    reprojection_error_px: 0.0
-- id: placard_8
-  text: '3.508'
-  text_confidence: 1.0
-  position: [6.5235, 7.4305, 1.5066]
-  normal: [0.0168, 0.9926, 0.12]
-  orientation: [0.005623, 0.663303, 0.748303, 0.006343]
-  width: 0.151
-  height: 0.051
-  n_observations: 1
-  first_seen: 541.4
-  last_seen: 541.4
-  observations:
-  - text: '3.508'
-    confidence: 0.96
-    position: [6.5235, 7.4305, 1.5066]
-    normal: [0.0168, 0.9926, 0.12]
-    stamp: 541.4
-    reprojection_error_px: 0.0
-- id: placard_9
-  text: '3.404'
-  text_confidence: 1.0
-  position: [-6.324, 15.9682, 1.5063]
-  normal: [-0.0103, -0.9923, 0.1231]
-  orientation: [0.662153, -0.00342, -0.00387, 0.749351]
-  width: 0.151
-  height: 0.051
-  n_observations: 1
-  first_seen: 621.0
-  last_seen: 621.0
-  observations:
-  - text: '3.404'
-    confidence: 0.96
-    position: [-6.324, 15.9682, 1.5063]
-    normal: [-0.0103, -0.9923, 0.1231]
-    stamp: 621.0
-    reprojection_error_px: 0.0
-- id: placard_10
-  text: '3.402'
-  text_confidence: 1.0
-  position: [-8.7747, 15.9682, 1.5061]
-  normal: [-0.0144, -0.9925, 0.1211]
-  orientation: [0.662875, -0.004799, -0.005421, 0.748695]
-  width: 0.151
-  height: 0.051
-  n_observations: 1
-  first_seen: 659.8
-  last_seen: 659.8
-  observations:
-  - text: '3.402'
-    confidence: 0.95
-    position: [-8.7747, 15.9682, 1.5061]
-    normal: [-0.0144, -0.9925, 0.1211]
-    stamp: 659.8
-    reprojection_error_px: 0.0
-- id: placard_11
-  text: '3.502'
-  text_confidence: 1.0
-  position: [-4.9759, 7.432, 1.5058]
-  normal: [-0.0036, 0.9964, 0.0845]
-  orientation: [-0.001238, 0.676589, 0.736358, -0.001347]
-  width: 0.151
-  height: 0.051
-  n_observations: 1
-  first_seen: 762.0
-  last_seen: 762.0
-  observations:
-  - text: '3.502'
-    confidence: 0.95
-    position: [-4.9759, 7.432, 1.5058]
-    normal: [-0.0036, 0.9964, 0.0845]
-    stamp: 762.0
-    reprojection_error_px: 0.0
-- id: placard_12
-  text: 3.414A
-  text_confidence: 1.0
-  position: [6.7756, 8.8179, 1.5057]
-  normal: [0.0101, -0.9947, 0.1023]
-  orientation: [0.669949, 0.003409, 0.003778, 0.74239]
-  width: 0.151
-  height: 0.051
-  n_observations: 1
-  first_seen: 880.2
-  last_seen: 880.2
-  observations:
-  - text: 3.414A
-    confidence: 0.91
-    position: [6.7756, 8.8179, 1.5057]
-    normal: [0.0101, -0.9947, 0.1023]
-    stamp: 880.2
-    reprojection_error_px: 0.0
-- id: placard_13
-  text: '3.512'
-  text_confidence: 1.0
-  position: [14.1743, 7.4315, 1.5063]
-  normal: [0.0057, 0.992, 0.1258]
-  orientation: [0.001899, 0.661116, 0.750278, 0.002155]
-  width: 0.151
-  height: 0.051
-  n_observations: 1
-  first_seen: 932.8
-  last_seen: 932.8
-  observations:
-  - text: '3.512'
-    confidence: 0.96
-    position: [14.1743, 7.4315, 1.5063]
-    normal: [0.0057, 0.992, 0.1258]
-    stamp: 932.8
-    reprojection_error_px: 0.0
-- id: placard_14
-  text: '3.510'
-  text_confidence: 1.0
-  position: [9.1241, 7.4307, 1.5066]
-  normal: [0.019, 0.9919, 0.1253]
-  orientation: [0.006319, 0.661292, 0.750068, 0.007168]
-  width: 0.151
-  height: 0.051
-  n_observations: 1
-  first_seen: 1026.4
-  last_seen: 1026.4
-  observations:
-  - text: '3.510'
-    confidence: 0.95
-    position: [9.1241, 7.4307, 1.5066]
-    normal: [0.019, 0.9919, 0.1253]
-    stamp: 1026.4
-    reprojection_error_px: 0.0
-- id: placard_15
-  text: 3.414B
-  text_confidence: 1.0
-  position: [25.5757, 8.8183, 1.5062]
-  normal: [-0.0025, -0.9922, 0.1244]
-  orientation: [0.661669, -0.000845, -0.000957, 0.749795]
-  width: 0.151
-  height: 0.051
-  n_observations: 1
-  first_seen: 1193.2
-  last_seen: 1193.2
-  observations:
-  - text: 3.414B
-    confidence: 0.89
-    position: [25.5757, 8.8183, 1.5062]
-    normal: [-0.0025, -0.9922, 0.1244]
-    stamp: 1193.2
-    reprojection_error_px: 0.0
-- id: placard_16
-  text: 3.516B
-  text_confidence: 1.0
-  position: [25.6756, 7.1189, 1.5064]
-  normal: [-0.0127, -0.9923, 0.1233]
-  orientation: [0.662084, -0.004246, -0.004806, 0.749402]
-  width: 0.151
-  height: 0.051
-  n_observations: 1
-  first_seen: 1236.6
-  last_seen: 1236.6
-  observations:
-  - text: 3.516B
-    confidence: 0.91
-    position: [25.6756, 7.1189, 1.5064]
-    normal: [-0.0127, -0.9923, 0.1233]
-    stamp: 1236.6
-    reprojection_error_px: 0.0
-- id: placard_17
-  text: '3.432'
-  text_confidence: 1.0
-  position: [32.1249, 15.9675, 1.5062]
-  normal: [0.0089, -0.9919, 0.1266]
-  orientation: [0.660844, 0.00295, 0.003351, 0.75051]
-  width: 0.151
-  height: 0.051
-  n_observations: 1
-  first_seen: 1432.02
-  last_seen: 1432.02
-  observations:
-  - text: '3.432'
-    confidence: 0.95
-    position: [32.1249, 15.9675, 1.5062]
-    normal: [0.0089, -0.9919, 0.1266]
-    stamp: 1432.02
-    reprojection_error_px: 0.0
-- id: placard_18
-  text: '3.428'
-  text_confidence: 1.0
-  position: [28.1715, 14.6277, 1.5075]
-  normal: [0.0343, 0.9925, 0.1174]
-  orientation: [0.011468, 0.664223, 0.747335, 0.012903]
-  width: 0.151
-  height: 0.051
-  n_observations: 1
-  first_seen: 1447.42
-  last_seen: 1447.42
-  observations:
-  - text: '3.428'
-    confidence: 0.95
-    position: [28.1715, 14.6277, 1.5075]
-    normal: [0.0343, 0.9925, 0.1174]
-    stamp: 1447.42
-    reprojection_error_px: 0.0
-- id: placard_19
   text: '3.426'
   text_confidence: 1.0
-  position: [25.4733, 14.6268, 1.5078]
-  normal: [0.0089, 0.9934, 0.1144]
-  orientation: [0.002968, 0.665422, 0.746454, 0.00333]
+  position: [25.4764, 14.6208, 1.5091]
+  normal: [-0.0227, 0.9942, 0.1049]
+  orientation: [-0.007644, 0.668965, 0.743206, -0.008493]
   width: 0.151
   height: 0.051
   n_observations: 1
-  first_seen: 1499.62
-  last_seen: 1499.62
+  first_seen: 162.8
+  last_seen: 162.8
   observations:
   - text: '3.426'
     confidence: 0.96
-    position: [25.4733, 14.6268, 1.5078]
-    normal: [0.0089, 0.9934, 0.1144]
-    stamp: 1499.62
+    position: [25.4764, 14.6208, 1.5091]
+    normal: [-0.0227, 0.9942, 0.1049]
+    stamp: 162.8
     reprojection_error_px: 0.0
-- id: placard_20
-  text: 3.414B
+- id: placard_4
+  text: '3.428'
   text_confidence: 1.0
-  position: [24.1735, 14.6307, 1.5066]
-  normal: [0.0139, 0.9919, 0.1264]
-  orientation: [0.004639, 0.66091, 0.750432, 0.005268]
+  position: [28.1752, 14.6316, 1.5064]
+  normal: [-0.0083, 0.9921, 0.1253]
+  orientation: [-0.00277, 0.661317, 0.750095, -0.003142]
   width: 0.151
   height: 0.051
   n_observations: 1
-  first_seen: 1508.82
-  last_seen: 1508.82
+  first_seen: 174.6
+  last_seen: 174.6
   observations:
-  - text: 3.414B
-    confidence: 0.91
-    position: [24.1735, 14.6307, 1.5066]
-    normal: [0.0139, 0.9919, 0.1264]
-    stamp: 1508.82
+  - text: '3.428'
+    confidence: 0.96
+    position: [28.1752, 14.6316, 1.5064]
+    normal: [-0.0083, 0.9921, 0.1253]
+    stamp: 174.6
     reprojection_error_px: 0.0
-- id: placard_21
+- id: placard_5
+  text: '3.432'
+  text_confidence: 1.0
+  position: [32.1256, 15.968, 1.5062]
+  normal: [0.0025, -0.9916, 0.1295]
+  orientation: [0.659749, 0.000848, 0.000966, 0.751485]
+  width: 0.151
+  height: 0.051
+  n_observations: 1
+  first_seen: 188.8
+  last_seen: 188.8
+  observations:
+  - text: '3.432'
+    confidence: 0.94
+    position: [32.1256, 15.968, 1.5062]
+    normal: [0.0025, -0.9916, 0.1295]
+    stamp: 188.8
+    reprojection_error_px: 0.0
+- id: placard_6
   text: '3.430'
   text_confidence: 1.0
-  position: [29.4758, 15.9696, 1.5067]
-  normal: [-0.0182, -0.9921, 0.1241]
-  orientation: [0.661756, -0.006058, -0.006863, 0.749663]
+  position: [29.4736, 15.9682, 1.5062]
+  normal: [0.0139, -0.9917, 0.128]
+  orientation: [0.660272, 0.004623, 0.005259, 0.750994]
   width: 0.151
   height: 0.051
   n_observations: 1
-  first_seen: 1584.02
-  last_seen: 1584.02
+  first_seen: 201.0
+  last_seen: 201.0
   observations:
   - text: '3.430'
-    confidence: 0.95
-    position: [29.4758, 15.9696, 1.5067]
-    normal: [-0.0182, -0.9921, 0.1241]
-    stamp: 1584.02
+    confidence: 0.96
+    position: [29.4736, 15.9682, 1.5062]
+    normal: [0.0139, -0.9917, 0.128]
+    stamp: 201.0
     reprojection_error_px: 0.0
-- id: placard_22
-  text: 3.516A
+- id: placard_7
+  text: 3.436A
   text_confidence: 1.0
-  position: [19.4322, 3.6744, 1.5061]
-  normal: [0.9919, 0.0002, 0.1274]
-  orientation: [0.467014, 0.46713, 0.530956, 0.530824]
+  position: [34.7729, 14.8686, 1.5088]
+  normal: [0.9934, 0.0506, 0.1031]
+  orientation: [0.461312, 0.485411, 0.538344, 0.511617]
   width: 0.151
   height: 0.051
   n_observations: 1
-  first_seen: 1708.42
-  last_seen: 1708.42
+  first_seen: 393.8
+  last_seen: 393.8
+  observations:
+  - text: 3.436A
+    confidence: 0.85
+    position: [34.7729, 14.8686, 1.5088]
+    normal: [0.9934, 0.0506, 0.1031]
+    stamp: 393.8
+    reprojection_error_px: 0.0
+- id: placard_8
+  text: 3.436B
+  text_confidence: 0.0
+  position: [37.2717, 7.6839, 1.4797]
+  normal: [0.93, 0.0558, 0.3633]
+  orientation: [0.386853, 0.410751, 0.601015, 0.566047]
+  width: 0.151
+  height: 0.051
+  n_observations: 1
+  first_seen: 493.0
+  last_seen: 493.0
+  observations:
+  - text: 3.436B
+    confidence: 0.0
+    position: [37.2717, 7.6839, 1.4797]
+    normal: [0.93, 0.0558, 0.3633]
+    stamp: 493.0
+    reprojection_error_px: 0.0
+- id: placard_9
+  text: 3.414B
+  text_confidence: 1.0
+  position: [25.5738, 8.8195, 1.5066]
+  normal: [0.023, -0.9925, 0.1197]
+  orientation: [0.663412, 0.0077, 0.008684, 0.748165]
+  width: 0.151
+  height: 0.051
+  n_observations: 1
+  first_seen: 709.6
+  last_seen: 709.6
+  observations:
+  - text: 3.414B
+    confidence: 0.9
+    position: [25.5738, 8.8195, 1.5066]
+    normal: [0.023, -0.9925, 0.1197]
+    stamp: 709.6
+    reprojection_error_px: 0.0
+- id: placard_10
+  text: '3.512'
+  text_confidence: 1.0
+  position: [14.175, 7.4325, 1.5054]
+  normal: [0.013, 0.9972, 0.0733]
+  orientation: [0.004448, 0.68069, 0.732542, 0.004787]
+  width: 0.151
+  height: 0.051
+  n_observations: 1
+  first_seen: 800.6
+  last_seen: 800.6
+  observations:
+  - text: '3.512'
+    confidence: 0.95
+    position: [14.175, 7.4325, 1.5054]
+    normal: [0.013, 0.9972, 0.0733]
+    stamp: 800.6
+    reprojection_error_px: 0.0
+- id: placard_11
+  text: 3.516B
+  text_confidence: 1.0
+  position: [25.7028, 7.1531, 1.5135]
+  normal: [-0.072, -0.9963, 0.0463]
+  orientation: [0.690102, -0.024919, -0.0261, 0.722812]
+  width: 0.151
+  height: 0.051
+  n_observations: 1
+  first_seen: 929.2
+  last_seen: 929.2
+  observations:
+  - text: 3.516B
+    confidence: 0.91
+    position: [25.7028, 7.1531, 1.5135]
+    normal: [-0.072, -0.9963, 0.0463]
+    stamp: 929.2
+    reprojection_error_px: 0.0
+- id: placard_12
+  text: 3.516A
+  text_confidence: 1.0
+  position: [19.43, 3.6735, 1.5064]
+  normal: [0.9918, 0.0153, 0.1266]
+  orientation: [0.463654, 0.470875, 0.534793, 0.526592]
+  width: 0.151
+  height: 0.051
+  n_observations: 1
+  first_seen: 1032.4
+  last_seen: 1032.4
   observations:
   - text: 3.516A
     confidence: 0.91
-    position: [19.4322, 3.6744, 1.5061]
-    normal: [0.9919, 0.0002, 0.1274]
-    stamp: 1708.42
+    position: [19.43, 3.6735, 1.5064]
+    normal: [0.9918, 0.0153, 0.1266]
+    stamp: 1032.4
+    reprojection_error_px: 0.0
+- id: placard_13
+  text: 3.414A
+  text_confidence: 1.0
+  position: [12.7734, 13.2703, 1.5084]
+  normal: [0.9929, 0.0403, 0.1115]
+  orientation: [0.46165, 0.480778, 0.537718, 0.516325]
+  width: 0.151
+  height: 0.051
+  n_observations: 1
+  first_seen: 1107.6
+  last_seen: 1107.6
+  observations:
+  - text: 3.414A
+    confidence: 0.88
+    position: [12.7734, 13.2703, 1.5084]
+    normal: [0.9929, 0.0403, 0.1115]
+    stamp: 1107.6
+    reprojection_error_px: 0.0
+- id: placard_14
+  text: 3.414B
+  text_confidence: 1.0
+  position: [17.972, 13.2768, 1.5069]
+  normal: [-0.992, -0.0287, 0.1232]
+  orientation: [0.474921, -0.461367, -0.522175, 0.537516]
+  width: 0.151
+  height: 0.051
+  n_observations: 1
+  first_seen: 1120.6
+  last_seen: 1120.6
+  observations:
+  - text: 3.414B
+    confidence: 0.9
+    position: [17.972, 13.2768, 1.5069]
+    normal: [-0.992, -0.0287, 0.1232]
+    stamp: 1120.6
+    reprojection_error_px: 0.0
+- id: placard_15
+  text: '3.418'
+  text_confidence: 1.0
+  position: [8.9749, 15.9685, 1.5063]
+  normal: [0.0114, -0.9923, 0.1236]
+  orientation: [0.661939, 0.003786, 0.004287, 0.749536]
+  width: 0.151
+  height: 0.051
+  n_observations: 1
+  first_seen: 1208.8
+  last_seen: 1208.8
+  observations:
+  - text: '3.418'
+    confidence: 0.95
+    position: [8.9749, 15.9685, 1.5063]
+    normal: [0.0114, -0.9923, 0.1236]
+    stamp: 1208.8
+    reprojection_error_px: 0.0
+- id: placard_16
+  text: '3.416'
+  text_confidence: 1.0
+  position: [6.5245, 15.9692, 1.5062]
+  normal: [0.0013, -0.9913, 0.1313]
+  orientation: [0.659047, 0.00043, 0.00049, 0.752102]
+  width: 0.151
+  height: 0.051
+  n_observations: 1
+  first_seen: 1344.02
+  last_seen: 1344.02
+  observations:
+  - text: '3.416'
+    confidence: 0.96
+    position: [6.5245, 15.9692, 1.5062]
+    normal: [0.0013, -0.9913, 0.1313]
+    stamp: 1344.02
+    reprojection_error_px: 0.0
+- id: placard_17
+  text: 3.414A
+  text_confidence: 1.0
+  position: [7.6757, 14.6319, 1.5061]
+  normal: [-0.005, 0.9928, 0.1201]
+  orientation: [-0.00167, 0.663289, 0.748359, -0.001884]
+  width: 0.151
+  height: 0.051
+  n_observations: 1
+  first_seen: 1371.82
+  last_seen: 1371.82
+  observations:
+  - text: 3.414A
+    confidence: 0.92
+    position: [7.6757, 14.6319, 1.5061]
+    normal: [-0.005, 0.9928, 0.1201]
+    stamp: 1371.82
+    reprojection_error_px: 0.0
+- id: placard_18
+  text: '3.412'
+  text_confidence: 1.0
+  position: [4.3751, 14.6274, 1.508]
+  normal: [-0.0093, 0.9935, 0.1133]
+  orientation: [-0.003124, 0.665841, 0.746079, -0.0035]
+  width: 0.151
+  height: 0.051
+  n_observations: 1
+  first_seen: 1385.82
+  last_seen: 1385.82
+  observations:
+  - text: '3.412'
+    confidence: 0.96
+    position: [4.3751, 14.6274, 1.508]
+    normal: [-0.0093, 0.9935, 0.1133]
+    stamp: 1385.82
+    reprojection_error_px: 0.0
+- id: placard_19
+  text: '3.508'
+  text_confidence: 1.0
+  position: [6.5236, 7.4308, 1.5062]
+  normal: [0.0195, 0.9959, 0.0888]
+  orientation: [0.006609, 0.674938, 0.737809, 0.007225]
+  width: 0.151
+  height: 0.051
+  n_observations: 1
+  first_seen: 1446.62
+  last_seen: 1446.62
+  observations:
+  - text: '3.508'
+    confidence: 0.96
+    position: [6.5236, 7.4308, 1.5062]
+    normal: [0.0195, 0.9959, 0.0888]
+    stamp: 1446.62
+    reprojection_error_px: 0.0
+- id: placard_20
+  text: '3.510'
+  text_confidence: 1.0
+  position: [9.1268, 7.4303, 1.5067]
+  normal: [-0.0196, 0.992, 0.1249]
+  orientation: [-0.006541, 0.66143, 0.749942, -0.007416]
+  width: 0.151
+  height: 0.051
+  n_observations: 1
+  first_seen: 1457.82
+  last_seen: 1457.82
+  observations:
+  - text: '3.510'
+    confidence: 0.95
+    position: [9.1268, 7.4303, 1.5067]
+    normal: [-0.0196, 0.992, 0.1249]
+    stamp: 1457.82
+    reprojection_error_px: 0.0
+- id: placard_21
+  text: 3.414A
+  text_confidence: 1.0
+  position: [6.7748, 8.8178, 1.5061]
+  normal: [0.0076, -0.992, 0.1262]
+  orientation: [0.660971, 0.002538, 0.002881, 0.750401]
+  width: 0.151
+  height: 0.051
+  n_observations: 1
+  first_seen: 1469.62
+  last_seen: 1469.62
+  observations:
+  - text: 3.414A
+    confidence: 0.9
+    position: [6.7748, 8.8178, 1.5061]
+    normal: [0.0076, -0.992, 0.1262]
+    stamp: 1469.62
+    reprojection_error_px: 0.0
+- id: placard_22
+  text: '3.502'
+  text_confidence: 1.0
+  position: [-4.9749, 7.4312, 1.5064]
+  normal: [-0.0093, 0.9928, 0.1193]
+  orientation: [-0.003111, 0.663589, 0.748083, -0.003508]
+  width: 0.151
+  height: 0.051
+  n_observations: 1
+  first_seen: 1577.62
+  last_seen: 1577.62
+  observations:
+  - text: '3.502'
+    confidence: 0.96
+    position: [-4.9749, 7.4312, 1.5064]
+    normal: [-0.0093, 0.9928, 0.1193]
+    stamp: 1577.62
+    reprojection_error_px: 0.0
+- id: placard_23
+  text: '3.404'
+  text_confidence: 1.0
+  position: [-6.3249, 15.9681, 1.5062]
+  normal: [0.002, -0.9919, 0.1274]
+  orientation: [0.660538, 0.000651, 0.00074, 0.750792]
+  width: 0.151
+  height: 0.051
+  n_observations: 1
+  first_seen: 1821.02
+  last_seen: 1821.02
+  observations:
+  - text: '3.404'
+    confidence: 0.95
+    position: [-6.3249, 15.9681, 1.5062]
+    normal: [0.002, -0.9919, 0.1274]
+    stamp: 1821.02
+    reprojection_error_px: 0.0
+- id: placard_24
+  text: '3.402'
+  text_confidence: 1.0
+  position: [-8.776, 15.9689, 1.5064]
+  normal: [0.0046, -0.9922, 0.1243]
+  orientation: [0.661687, 0.001525, 0.001728, 0.749776]
+  width: 0.151
+  height: 0.051
+  n_observations: 1
+  first_seen: 1832.02
+  last_seen: 1832.02
+  observations:
+  - text: '3.402'
+    confidence: 0.96
+    position: [-8.776, 15.9689, 1.5064]
+    normal: [0.0046, -0.9922, 0.1243]
+    stamp: 1832.02
     reprojection_error_px: 0.0
