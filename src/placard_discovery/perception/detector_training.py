@@ -46,7 +46,7 @@ def add_arguments(p) -> None:
                    help="frames per SLAM-building part (default: 1125)")
     p.add_argument("--jobs", type=int, default=2, help="processes rendering the looks (default: 2)")
     p.add_argument("--width", type=int, default=16, help="network width (default: 16)")
-    p.add_argument("--epochs", type=int, default=40, help="epochs (default: 40)")
+    p.add_argument("--epochs", type=int, default=30, help="epochs (default: 30)")
     p.add_argument("--crop", default="128x96", help="training crop WxH of the 320x240 frames (default: 128x96)")
     p.add_argument("--batch", type=int, default=32, help="batch size (default: 32)")
     p.add_argument("--lr", type=float, default=3e-3, help="peak learning rate, AdamW (default: 3e-3)")
