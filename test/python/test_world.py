@@ -98,6 +98,37 @@ def test_generator_is_seeded_and_office_small_fits():
     assert len({d.kind for d in w.distractors}) >= 3
 
 
+def test_ragged_copy_is_a_rotated_slam_like_map_with_its_placards():
+    from placard_discovery.world.ragged import ragged_copy
+    w = generate_office("o", seed=5, width_m=20, height_m=14)
+    r, r2 = ragged_copy(w, seed=5), ragged_copy(w, seed=5)
+    assert np.array_equal(r.grid, r2.grid)                       # seeded
+    theta = np.radians(r.meta["ragged"]["rotation_deg"])
+    assert 1.0 <= abs(np.degrees(theta)) <= 12.0
+    # every door of the plan keeps its room, rotated with the building, its opening free
+    assert [d.room for d in r.doors] == [d.room for d in w.doors]
+    for a, b in zip(w.doors, r.doors):
+        assert np.isclose(np.linalg.norm(b.p2 - b.p1), np.linalg.norm(a.p2 - a.p1))
+        n = np.array([np.cos(theta) * a.corridor_normal[0] - np.sin(theta) * a.corridor_normal[1],
+                      np.sin(theta) * a.corridor_normal[0] + np.cos(theta) * a.corridor_normal[1]])
+        assert np.allclose(b.corridor_normal, n, atol=1e-4)   # meta keeps the angle to 1e-3 deg
+        assert r.is_free(*((b.p1 + b.p2) / 2))
+    # most placards found a wall again, flat on it (wall within 8 cm behind the centre)
+    assert len(r.placards) >= 0.8 * len(w.placards)
+    for p in r.placards:
+        behind = [p.centre[:2] - p.normal[:2] * d for d in np.arange(0.0, 0.081, 0.01)]
+        assert any(not r.is_free(*q) for q in behind), p.text
+        assert r.is_free(*(p.centre[:2] + p.normal[:2] * 0.1)), p.text
+    assert r.is_free(*r.start[:2])
+    # a straight wall became many short faces: far more corners (2 x 2 windows with one or
+    # three wall cells) on the boundary
+    def corners(g):
+        wall = (g == WALL).astype(np.int8)
+        k = wall[:-1, :-1] + wall[1:, :-1] + wall[:-1, 1:] + wall[1:, 1:]
+        return int(np.sum((k == 1) | (k == 3)))
+    assert corners(r.grid) > 5 * corners(w.grid)
+
+
 def _write(tmp_path, doc):
     p = tmp_path / "w.yaml"
     p.write_text(yaml.safe_dump(doc))

@@ -191,21 +191,29 @@ def render_frames(sim, n: int, rng: np.random.Generator, spec: RenderSpec,
     return images, rows, poses
 
 
-def training_worlds(n_procedural: int, seed: int) -> List[Tuple[str, Callable]]:
+def training_worlds(n_procedural: int, seed: int, ragged: bool = False) -> List[Tuple[str, Callable]]:
     """(name, factory) of the training worlds: procedural offices of varied sizes over
-    ``n_procedural`` seeds, then gdc_2. Never the test worlds."""
+    ``n_procedural`` seeds, then gdc_2. Never the test worlds. ``ragged``: the offices'
+    SLAM-map-like copies (:func:`~placard_discovery.world.ragged.ragged_copy`, same
+    names) and no gdc_2."""
     from placard_discovery.world import load_world
     from placard_discovery.world.procedural import generate_office
+    from placard_discovery.world.ragged import ragged_copy
     rng = np.random.default_rng([seed, 0xDE7])
     out = []
     for k in range(n_procedural):
         s = int(rng.integers(1 << 30))
         wm, hm = float(rng.uniform(16, 36)), float(rng.uniform(12, 18))
         cm, dr = float(rng.uniform(1.6, 2.6)), float(rng.uniform(0.6, 1.5))
-        out.append((f"office_{s}", lambda s=s, wm=wm, hm=hm, cm=cm, dr=dr: generate_office(
-            f"office_{s}", seed=s, width_m=wm, height_m=hm, corridor_m=cm, distractor_ratio=dr)))
-    for name in TRAIN_GDC_WORLDS:
-        out.append((name, lambda name=name: load_world(name)))
+
+        def office(s=s, wm=wm, hm=hm, cm=cm, dr=dr):
+            w = generate_office(f"office_{s}", seed=s, width_m=wm, height_m=hm, corridor_m=cm,
+                                distractor_ratio=dr)
+            return ragged_copy(w, seed=s, distractor_ratio=dr) if ragged else w
+        out.append((f"office_{s}", office))
+    if not ragged:
+        for name in TRAIN_GDC_WORLDS:
+            out.append((name, lambda name=name: load_world(name)))
     return out
 
 
@@ -259,11 +267,12 @@ def _frames_per_world(n_frames: int, n_procedural: int, gdc_share: float) -> Lis
 
 
 def _render_part(n_procedural: int, per: List[int], seed: int, look: int,
-                 path: Optional[str]) -> FrameSet:
+                 path: Optional[str], ragged: bool = False) -> FrameSet:
     """One part of the training set (see :func:`training_set`), saved to ``path``:
-    every training world (``n_procedural`` > 0) or the SLAM-map buildings alone (0)."""
-    what = "SLAM buildings, " if n_procedural == 0 else ""
-    fs = render_dataset(training_worlds(n_procedural, seed), per, seed, appearance=look,
+    every training world (``n_procedural`` > 0), the SLAM-map buildings alone (0), or
+    (``ragged``) the offices' SLAM-map-like copies."""
+    what = "SLAM buildings, " if n_procedural == 0 else ("ragged offices, " if ragged else "")
+    fs = render_dataset(training_worlds(n_procedural, seed, ragged), per, seed, appearance=look,
                         desc=f"render train ({what}look {look})", position=look % 8)
     if path is not None:
         fs.save(path)
@@ -272,7 +281,7 @@ def _render_part(n_procedural: int, per: List[int], seed: int, look: int,
 
 def _render_part_to_file(args) -> str:   # a spawned worker's entry point
     _render_part(*args)
-    return args[-1]
+    return args[4]
 
 
 def concat_framesets(parts: Sequence[FrameSet]) -> FrameSet:
@@ -297,31 +306,50 @@ def slam_look_ids(looks: int, slam_looks: int) -> List[int]:
     return list(range(looks, looks + slam_looks))
 
 
+def ragged_look_ids(looks: int, slam_looks: int, ragged_looks: int) -> List[int]:
+    """Appearance ids of the ragged-office parts of :func:`training_set`."""
+    start = looks + slam_looks
+    return list(range(start, start + ragged_looks))
+
+
 def training_set(n_frames: int, n_procedural: int, seed: int, gdc_share: float = 0.15,
                  cache_dir: Optional[Path] = None, looks: int = 1, extra_gdc_share: float = 0.3,
-                 jobs: int = 1, slam_looks: int = 0, slam_frames: int = 0) -> FrameSet:
+                 jobs: int = 1, slam_looks: int = 0, slam_frames: int = 0,
+                 ragged_looks: int = 0) -> FrameSet:
     """The training frames: ``n_frames`` over the training worlds with one simulator
     appearance ("look": materials, lights, placard style) each, then ``looks - 1`` more
     parts of ``n_frames // 2`` frames over the same worlds with other looks
     (``extra_gdc_share`` of them in gdc_2, the building most like the test worlds), then
     ``slam_looks`` parts of ``slam_frames`` frames in the SLAM-map training buildings
     alone (gdc_2), each in a look of its own (ids :func:`slam_look_ids`): their faceted
-    walls, door frames and narrow corridors are what the procedural offices lack. Each
-    part is cached as ``cache_dir/detector_train_<n>_<worlds>_<seed>[_look<a>].npz``
-    (SLAM parts: ``detector_train_slam_<n>_<seed>_look<a>.npz``); missing parts are
+    walls, door frames and narrow corridors are what the procedural offices lack; then
+    ``ragged_looks`` parts of ``n_frames // 2`` frames over SLAM-map-like copies of the
+    procedural offices (:mod:`~placard_discovery.world.ragged`: rotated against the grid,
+    ragged faces), a look each (ids :func:`ragged_look_ids`). Each part is cached as
+    ``cache_dir/detector_train_<n>_<worlds>_<seed>[_look<a>].npz`` (SLAM parts:
+    ``detector_train_slam_<n>_<seed>_look<a>.npz``, ragged ones
+    ``detector_train_ragged_<n>_<worlds>_<seed>_look<a>.npz``); missing parts are
     rendered in ``jobs`` processes."""
     parts = [(0, n_frames, gdc_share)] + [(a, n_frames // 2, extra_gdc_share) for a in range(1, looks)]
     def cached(name: str) -> Optional[str]:
         return None if cache_dir is None else str(Path(cache_dir) / name)
 
-    todo_all = []   # (n_procedural, frames per world, seed, look, cache path) of every part
+    todo_all = []   # (n_procedural, frames per world, seed, look, cache path[, ragged]) of every part
     for a, n, g in parts:
         name = f"detector_train_{n_frames}_{n_procedural}_{seed}" + (f"_look{a}" if a else "") + ".npz"
         todo_all.append((n_procedural, _frames_per_world(n, n_procedural, g), seed, a, cached(name)))
     for a in slam_look_ids(looks, slam_looks):
         todo_all.append((0, _frames_per_world(slam_frames, 0, 1.0), seed, a,
                          cached(f"detector_train_slam_{slam_frames}_{seed}_look{a}.npz")))
-    todo = [t for t in todo_all if t[-1] is None or not Path(t[-1]).is_file()]
+    if ragged_looks and n_procedural < 1:
+        raise ValueError("ragged parts need procedural worlds (n_procedural >= 1)")
+    for a in ragged_look_ids(looks, slam_looks, ragged_looks):
+        n = n_frames // 2
+        per = [n // n_procedural] * n_procedural
+        per[-1] += n - sum(per)
+        todo_all.append((n_procedural, per, seed, a,
+                         cached(f"detector_train_ragged_{n_frames}_{n_procedural}_{seed}_look{a}.npz"), True))
+    todo = [t for t in todo_all if t[4] is None or not Path(t[4]).is_file()]
     done = {}
     if jobs > 1 and len(todo) > 1 and cache_dir is not None:
         import multiprocessing as mp
@@ -331,7 +359,7 @@ def training_set(n_frames: int, n_procedural: int, seed: int, gdc_share: float =
     else:
         for t in todo:
             done[t[3]] = _render_part(*t)
-    return concat_framesets([done[t[3]] if t[3] in done else FrameSet.load(t[-1]) for t in todo_all])
+    return concat_framesets([done[t[3]] if t[3] in done else FrameSet.load(t[4]) for t in todo_all])
 
 
 def test_set(n_frames: int, seed: int, cache_dir: Optional[Path] = None) -> FrameSet:

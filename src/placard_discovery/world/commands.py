@@ -27,6 +27,9 @@ def register(subparsers) -> None:
     p.add_argument("--height", type=float, default=15.0, help="building depth along y [m] (default: 15)")
     p.add_argument("--corridor", type=float, default=2.0, help="corridor width [m] (default: 2)")
     p.add_argument("--floor", type=int, default=2, help="floor number of the room texts (default: 2)")
+    p.add_argument("--ragged", action="store_true",
+                   help="a SLAM-map-like copy: rotated 1-12 deg against the grid, ragged walls "
+                        "(world.ragged; the detector's training data uses these)")
     p.set_defaults(func=_generate)
 
     p = subparsers.add_parser("check", help="load and validate a world; print a summary")
@@ -80,6 +83,9 @@ def _generate(args) -> int:
                                 height_m=args.height, corridor_m=args.corridor, floor=args.floor)
     except ValueError as e:
         raise UsageError(str(e)) from None
+    if args.ragged:
+        from placard_discovery.world.ragged import ragged_copy
+        world = ragged_copy(world, seed=args.seed)
     save_world(world, out)
     print(f"{out}: {len(world.placards)} placards, {len(world.distractors)} distractors")
     return 0

@@ -132,7 +132,7 @@ def import_map(map_yaml: str, doors_yaml: str, name: str, keep_doors: bool = Fal
     world = World(name=name, grid=grid, resolution=res, origin=origin_xy, doors=doors,
                   license=license_text)
     rng = np.random.default_rng(seed)
-    _place_door_signs(world)
+    place_door_signs(world)
     # Start in the corridor most doors open onto.
     if doors:
         pts = np.array([(d.p1 + d.p2) / 2 + d.corridor_normal * 1.0 for d in doors])
@@ -161,7 +161,7 @@ def _snap_axis(n: np.ndarray, max_deg: float = 25.0) -> np.ndarray:
     return n
 
 
-def _place_door_signs(world: World) -> None:
+def place_door_signs(world: World) -> None:
     """One placard per room door (a distractor for the others), beside the door on the
     corridor side."""
     for d in world.doors:
