@@ -44,9 +44,9 @@ def add_arguments(p) -> None:
                         "the last is held out for validation (default: 6)")
     p.add_argument("--slam-frames", type=int, default=1125,
                    help="frames per SLAM-building part (default: 1125)")
-    p.add_argument("--ragged-looks", type=int, default=0,
+    p.add_argument("--ragged-looks", type=int, default=2,
                    help="parts of --frames/2 frames over SLAM-map-like copies of the procedural "
-                        "offices (rotated against the grid, ragged walls), a look each (default: 0)")
+                        "offices (rotated against the grid, ragged walls), a look each (default: 2)")
     p.add_argument("--jobs", type=int, default=2, help="processes rendering the looks (default: 2)")
     p.add_argument("--width", type=int, default=16, help="network width (default: 16)")
     p.add_argument("--epochs", type=int, default=30, help="epochs (default: 30)")
