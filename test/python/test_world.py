@@ -180,3 +180,14 @@ def test_world_show_writes_a_picture(tmp_path):
     import cv2
     img = cv2.imread(str(out))
     assert img is not None and img.shape[0] > 300
+
+
+def test_world_generate_ragged_writes_a_rotated_world(tmp_path):
+    out = tmp_path / "r.yaml"
+    r = subprocess.run([*CLI, "world", "generate", "--out", str(out), "--seed", "4", "--ragged"],
+                       capture_output=True, text=True, timeout=60)
+    assert r.returncode == 0, r.stderr
+    w = load_world(out)
+    assert len(w.placards) >= 5
+    # the building is rotated: no placard faces along a grid axis
+    assert all(np.abs(p.normal[:2]).min() > np.sin(np.radians(0.9)) for p in w.placards)
