@@ -139,12 +139,7 @@ def import_map(map_yaml: str, doors_yaml: str, name: str, keep_doors: bool = Fal
         world.start = placement.best_start(world, near=np.median(pts, axis=0))
     else:
         world.start = placement.best_start(world)
-    reach = placement.reachable_mask(world.grid, world.world_to_cell(*world.start[:2]))
-    want = int(np.ceil(distractor_ratio * len(world.placards))) - len(world.distractors)
-    keep = [p.centre for p in world.signs()] + [(d.p1 + d.p2) / 2 for d in doors]
-    world.distractors += placement.scatter_distractors(
-        world, max(want, 0), rng, keep_away=keep, start_index=len(world.distractors),
-        reachable=reach)
+    placement.top_up_distractors(world, distractor_ratio, rng)
     world.meta = {"source_map": map_yaml.name, "source_doors": doors_yaml.name, "seed": seed,
                   "keep_doors": keep_doors}
     return world

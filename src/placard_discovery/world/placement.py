@@ -173,6 +173,16 @@ def scatter_distractors(world: World, n: int, rng: np.random.Generator,
     return out
 
 
+def top_up_distractors(world: World, distractor_ratio: float, rng: np.random.Generator) -> None:
+    """Scatter distractors on the walls reachable from ``world.start`` until there are
+    ``distractor_ratio`` per placard, away from the signs and door centres there are."""
+    reach = reachable_mask(world.grid, world.world_to_cell(*world.start[:2]))
+    want = int(np.ceil(distractor_ratio * len(world.placards))) - len(world.distractors)
+    keep = [p.centre for p in world.signs()] + [(d.p1 + d.p2) / 2 for d in world.doors]
+    world.distractors += scatter_distractors(world, max(want, 0), rng, keep_away=keep,
+                                             start_index=len(world.distractors), reachable=reach)
+
+
 def reachable_mask(grid: np.ndarray, seed_rc: Tuple[int, int]) -> np.ndarray:
     """Bool (H, W): free cells 4-connected to ``seed_rc``."""
     import cv2

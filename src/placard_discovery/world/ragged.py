@@ -120,9 +120,5 @@ def ragged_copy(world: World, seed: int, max_rotation_deg: float = 12.0, min_rot
     out.start = (float(sx), float(sy), float(world.start[2] + theta))
     if not out.is_free(sx, sy):
         out.start = placement.best_start(out)
-    reach = placement.reachable_mask(out.grid, out.world_to_cell(*out.start[:2]))
-    want = int(np.ceil(distractor_ratio * len(out.placards))) - len(out.distractors)
-    keep = [p.centre for p in out.signs()] + [(d.p1 + d.p2) / 2 for d in doors]
-    out.distractors += placement.scatter_distractors(out, max(want, 0), rng, keep_away=keep,
-                                                     start_index=len(out.distractors), reachable=reach)
+    placement.top_up_distractors(out, distractor_ratio, rng)
     return out
