@@ -171,24 +171,15 @@ def label_frame(sim, frame) -> List[list]:
     return rows
 
 
-def render_frames(sim, n: int, rng: np.random.Generator, spec: RenderSpec,
-                  progress: Optional[Callable[[int], None]] = None):
-    """Render ``n`` labelled frames in ``sim``: (images (n, h, w, 3), rows, poses)."""
-    import cv2
+def iter_frames(sim, n: int, rng: np.random.Generator, spec: RenderSpec):
+    """Render ``n`` labelled frames in ``sim``: yields (rgb at the camera's size, rows,
+    pose) per frame."""
     uniform = free_poses_sampler(sim.world, spec.clearance_m)
-    W, H = spec.input_size
-    images = np.empty((n, H, W, 3), np.uint8)
-    rows, poses = [], []
-    for i in range(n):
+    for _ in range(n):
         pose = sample_pose(sim, rng, spec, uniform)
         sim.set_pose(*pose, check=False)
         frame = sim.render(mask=True, pose=pose)
-        images[i] = cv2.resize(frame.rgb, (W, H), interpolation=cv2.INTER_AREA)
-        rows += [[i] + r for r in label_frame(sim, frame)]
-        poses.append(pose)
-        if progress:
-            progress(1)
-    return images, rows, poses
+        yield frame.rgb, label_frame(sim, frame), pose
 
 
 def training_worlds(n_procedural: int, seed: int, ragged: bool = False) -> List[Tuple[str, Callable]]:
@@ -217,41 +208,54 @@ def training_worlds(n_procedural: int, seed: int, ragged: bool = False) -> List[
     return out
 
 
+def iter_dataset(worlds: Iterable[Tuple[str, Callable]], frames_per_world: Sequence[int],
+                 seed: int, spec: Optional[RenderSpec] = None, test: bool = False,
+                 appearance: int = 0):
+    """Labelled frames over ``worlds`` (one simulator appearance seed per world, drawn from
+    ``seed`` and ``appearance``; ``frames_per_world[k]`` frames from world k): yields
+    (world name, rgb at the camera's size, rows). Test worlds only when ``test`` (and
+    then only them)."""
+    from placard_discovery.sim import Simulator
+    spec = spec or RenderSpec()
+    # appearance 0 keeps the seeds of the first release (its cached frames stay valid)
+    key = (lambda *k: [seed, *k]) if appearance == 0 else (lambda *k: [seed, *k, appearance])
+    for k, ((name, factory), n) in enumerate(zip(worlds, frames_per_world)):
+        if (name in TEST_WORLDS) != test:
+            raise ValueError(f"world {name}: test worlds {TEST_WORLDS} are "
+                             f"{'the only' if test else 'never'} {'test' if test else 'training'} worlds")
+        world = factory()
+        sim = Simulator(world, seed=int(np.random.default_rng(key(k)).integers(1 << 30)))
+        try:
+            for rgb, rows, _ in iter_frames(sim, int(n), np.random.default_rng(key(k, 7)), spec):
+                yield name, rgb, rows
+        finally:
+            sim.close()
+
+
 def render_dataset(worlds: Iterable[Tuple[str, Callable]], frames_per_world: Sequence[int],
                    seed: int, spec: Optional[RenderSpec] = None, test: bool = False,
                    desc: str = "render", appearance: int = 0, position: int = 0) -> FrameSet:
-    """Render a labelled :class:`FrameSet` over ``worlds`` (one simulator appearance seed
-    per world, drawn from ``seed`` and ``appearance``; ``frames_per_world[k]`` frames from
-    world k). Test worlds only when ``test`` (and then only them)."""
+    """Render a labelled :class:`FrameSet` (see :func:`iter_dataset`), frames stored at
+    ``spec.input_size``."""
+    import cv2
     from tqdm import tqdm
-    from placard_discovery.sim import Simulator
     spec = spec or RenderSpec()
     worlds = list(worlds)
+    W, H = spec.input_size
     total = int(sum(frames_per_world))
-    all_images, all_rows, names = [], [], []
-    offset = 0
-    # appearance 0 keeps the seeds of the first release (its cached frames stay valid)
-    key = (lambda *k: [seed, *k]) if appearance == 0 else (lambda *k: [seed, *k, appearance])
+    images = np.empty((total, H, W, 3), np.uint8)
+    all_rows, names = [], []
     with tqdm(total=total, desc=desc, unit="frame", dynamic_ncols=True, position=position) as bar:
-        for k, ((name, factory), n) in enumerate(zip(worlds, frames_per_world)):
-            if (name in TEST_WORLDS) != test:
-                raise ValueError(f"world {name}: test worlds {TEST_WORLDS} are "
-                                 f"{'the only' if test else 'never'} {'test' if test else 'training'} worlds")
-            world = factory()
-            sim = Simulator(world, seed=int(np.random.default_rng(key(k)).integers(1 << 30)))
-            try:
-                rng = np.random.default_rng(key(k, 7))
-                imgs, rows, _ = render_frames(sim, int(n), rng, spec, progress=bar.update)
-            finally:
-                sim.close()
-            all_images.append(imgs)
-            all_rows += [[r[0] + offset] + r[1:] for r in rows]
-            names += [name] * int(n)
-            offset += int(n)
+        for i, (name, rgb, rows) in enumerate(iter_dataset(worlds, frames_per_world, seed, spec,
+                                                           test, appearance)):
+            images[i] = rgb if rgb.shape[:2] == (H, W) else cv2.resize(rgb, (W, H), interpolation=cv2.INTER_AREA)
+            all_rows += [[i] + r for r in rows]
+            names.append(name)
+            bar.update(1)
     boxes = np.array(all_rows, np.float32).reshape(-1, len(COLUMNS))
     meta = {"worlds": [w[0] for w in worlds], "frames_per_world": [int(v) for v in frames_per_world],
             "frame_world": names, "seed": seed, "appearance": appearance, "spec": asdict(spec), "columns": list(COLUMNS)}
-    return FrameSet(np.concatenate(all_images), boxes, (640, 480), meta)
+    return FrameSet(images, boxes, (640, 480), meta)
 
 
 def _frames_per_world(n_frames: int, n_procedural: int, gdc_share: float) -> List[int]:
@@ -362,17 +366,21 @@ def training_set(n_frames: int, n_procedural: int, seed: int, gdc_share: float =
     return concat_framesets([done[t[3]] if t[3] in done else FrameSet.load(t[4]) for t in todo_all])
 
 
-def test_set(n_frames: int, seed: int, cache_dir: Optional[Path] = None) -> FrameSet:
-    """Frames of the test worlds gdc_3ne + gdc_4 (half each), for the benchmark."""
+def test_set(n_frames: int, seed: int, cache_dir: Optional[Path] = None,
+             full_res: bool = False) -> FrameSet:
+    """Frames of the test worlds gdc_3ne + gdc_4 (half each), for the benchmark; stored at
+    the detector's input size, or at the camera's 640 x 480 when ``full_res``."""
     from placard_discovery.world import load_world
     worlds = [(n, lambda n=n: load_world(n)) for n in TEST_WORLDS]
     per = [n_frames // 2, n_frames - n_frames // 2]
+    spec = RenderSpec(input_size=(640, 480)) if full_res else RenderSpec()
     path = None
     if cache_dir is not None:
-        path = Path(cache_dir) / f"detector_test_{n_frames}_{seed}.npz"
+        size = f"{spec.input_size[0]}x{spec.input_size[1]}_" if full_res else ""
+        path = Path(cache_dir) / f"detector_test_{size}{n_frames}_{seed}.npz"
         if path.is_file():
             return FrameSet.load(path)
-    fs = render_dataset(worlds, per, seed, test=True, desc="render test")
+    fs = render_dataset(worlds, per, seed, spec=spec, test=True, desc="render test")
     if path is not None:
         fs.save(path)
     return fs
