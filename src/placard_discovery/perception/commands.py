@@ -1,4 +1,4 @@
-"""``placard-discovery train detector|segmenter``.
+"""``placard-discovery train detector|verifier|segmenter``.
 
 Each model's training lives in its own module with ``add_arguments(parser)`` and
 ``main(args) -> int``; it is imported only when its command runs (torch is heavy).
@@ -12,6 +12,8 @@ import importlib
 MODELS = {
     "detector": ("placard_discovery.perception.detector_training",
                  "train the YOLOv2-style placard detector -> models/detector.pt"),
+    "verifier": ("placard_discovery.perception.verifier_training",
+                 "train the detector's second-look verifier on its proposals -> models/verifier.pt"),
     "segmenter": ("placard_discovery.perception.segmenter_training",
                   "train the FCN placard segmenter -> models/segmenter.pt"),
 }

@@ -190,15 +190,22 @@ class Detector:
 
     ``Detector.load(path)`` (default ``models/detector.pt``); ``detect(rgb)`` -> list of
     :class:`Detection` in ``rgb``'s pixels; ``threads`` torch intra-op threads (set here,
-    process-wide, as torch has no per-model setting).
+    process-wide, as torch has no per-model setting). With a ``verifier``
+    (:class:`~placard_discovery.perception.verifier.Verifier`) the net's boxes are
+    proposals: the verifier's probability on a full-resolution crop of each is its
+    score, and its refined box the box; ``score_threshold`` is then the verifier's.
     """
 
-    def __init__(self, net, config: dict, threads: int = 2, score_threshold: Optional[float] = None):
+    def __init__(self, net, config: dict, threads: int = 2, score_threshold: Optional[float] = None,
+                 verifier=None):
         import torch
         self.threads = int(threads)
         if self.threads > 0:
             torch.set_num_threads(self.threads)
         self.config = dict(config)
+        self.verifier = verifier
+        if verifier is not None:
+            self.config["score_threshold"] = verifier.score_threshold
         if score_threshold is not None:
             self.config["score_threshold"] = float(score_threshold)
         self.net = fuse_for_inference(net)
@@ -217,9 +224,14 @@ class Detector:
 
     @classmethod
     def load(cls, path: Union[str, Path, None] = None, threads: int = 2,
-             score_threshold: Optional[float] = None) -> "Detector":
-        """Load weights saved by :func:`save_checkpoint` (``weights_only=True``)."""
+             score_threshold: Optional[float] = None, verifier="default") -> "Detector":
+        """Load weights saved by :func:`save_checkpoint` (``weights_only=True``);
+        ``verifier``: a :class:`~placard_discovery.perception.verifier.Verifier`, the path
+        of its weights, ``"default"`` (``models/verifier.pt``) or None (the net alone)."""
         import torch
+        from placard_discovery.perception.verifier import Verifier
+        if isinstance(verifier, (str, Path)):
+            verifier = Verifier.load(None if verifier == "default" else verifier)
         path = Path(path) if path else cls.default_path()
         if not path.is_file():
             raise FileNotFoundError(f"detector weights not found: {path} "
@@ -230,7 +242,7 @@ class Detector:
         config = ckpt["config"]
         net = build_model(config)
         net.load_state_dict(ckpt["state_dict"])
-        return cls(net.eval(), config, threads=threads, score_threshold=score_threshold)
+        return cls(net.eval(), config, threads=threads, score_threshold=score_threshold, verifier=verifier)
 
     def scores_and_boxes(self, rgb: np.ndarray) -> Tuple[np.ndarray, np.ndarray]:
         """All (scores (K,), boxes (K, 4)) above a small floor (0.01) before NMS, in input px."""
@@ -252,9 +264,15 @@ class Detector:
         t0 = time.perf_counter()
         thr = self.score_threshold if score_threshold is None else float(score_threshold)
         scores, boxes = self.scores_and_boxes(rgb)
+        iou, max_out = float(self.config["nms_iou"]), int(self.config["max_detections"])
+        if self.verifier is not None:
+            v = self.verifier.config
+            m = scores >= float(v["proposal_threshold"])
+            keep = nms(boxes[m], scores[m], iou, int(v["max_proposals"]))
+            scores, boxes = self.verifier(rgb, boxes[m][keep])
         m = scores >= thr
         scores, boxes = scores[m], boxes[m]
-        keep = nms(boxes, scores, float(self.config["nms_iou"]), int(self.config["max_detections"]))
+        keep = nms(boxes, scores, iou, max_out)
         out = [Detection(*(float(v) for v in boxes[i]), float(scores[i])) for i in keep]
         self.last_ms = (time.perf_counter() - t0) * 1e3
         return out

@@ -279,13 +279,14 @@ def choose_threshold(detector: Detector, val_fs: FrameSet) -> dict:
     return {**best, "f1": best_f1, "curve": curve}
 
 
-def save_loss_curve(history: List[dict], path: Path) -> Path:
+def save_loss_curve(history: List[dict], path: Path, keys=("total", "obj", "box"),
+                    title: str = "placard detector training") -> Path:
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
     steps = np.array([h["step"] for h in history])
     fig, ax = plt.subplots(figsize=(6, 3.5), dpi=100)
-    for key in ("total", "obj", "box"):
+    for key in keys:
         v = np.array([h[key] for h in history])
         k = max(1, len(v) // 100)
         sm = np.convolve(v, np.ones(k) / k, mode="valid")
@@ -293,7 +294,7 @@ def save_loss_curve(history: List[dict], path: Path) -> Path:
     ax.set_xlabel("step")
     ax.set_ylabel("loss (moving mean)")
     ax.set_yscale("log")
-    ax.set_title("placard detector training")
+    ax.set_title(title)
     ax.legend()
     fig.tight_layout()
     path.parent.mkdir(parents=True, exist_ok=True)
