@@ -133,3 +133,21 @@ def detections_at_floor(detector, images: Sequence[np.ndarray], source_size, flo
         b = np.array([d.box for d in dets], float).reshape(-1, 4) * np.array([sx, sy, sx, sy])
         out.append((np.array([d.score for d in dets], float), b))
     return out
+
+
+def best_f1_threshold(per_frame: Sequence[Tuple[np.ndarray, np.ndarray]], rows_per_frame: Sequence[np.ndarray],
+                      thresholds=None) -> Dict:
+    """The operating threshold of best F1 (precision and recall over placards >= 12 px
+    high; ties: the higher threshold) among ``thresholds`` (default 0.20, 0.225, ...,
+    0.95), with its metrics, ``f1`` and the ``curve``."""
+    if thresholds is None:
+        thresholds = np.round(np.arange(0.20, 0.951, 0.025), 3)
+    best, best_f1, curve = None, -1.0, []
+    for thr in thresholds:
+        m = evaluate(per_frame, rows_per_frame, float(thr))
+        f1 = 2 * m["precision"] * m["recall"] / max(1e-9, m["precision"] + m["recall"])
+        curve.append({k: round(float(m[k]), 4) for k in ("threshold", "precision", "recall",
+                                                         "recall_within_3m", "fp_per_100_frames")})
+        if f1 >= best_f1:
+            best, best_f1 = m, f1
+    return {**best, "f1": best_f1, "curve": curve}

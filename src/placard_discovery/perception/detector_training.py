@@ -226,13 +226,7 @@ def train(train_fs: FrameSet, config: dict, epochs: int, batch: int, lr: float, 
     anchors = np.array(config["anchors_px"], float)
     steps_per_epoch = max(1, len(train_fs) // batch)
     total = epochs * steps_per_epoch
-    warm = min(200, total // 10)
-
-    def lr_at(step):
-        if step < warm:
-            return lr * (step + 1) / warm
-        return lr * 0.5 * (1 + math.cos(math.pi * (step - warm) / max(1, total - warm))) + lr * 0.01
-
+    lr_at = warmup_cosine(lr, total)
     history: List[dict] = []
     t0 = time.perf_counter()
     step = 0
@@ -262,21 +256,24 @@ def train(train_fs: FrameSet, config: dict, epochs: int, batch: int, lr: float, 
 
 
 def choose_threshold(detector: Detector, val_fs: FrameSet) -> dict:
-    """Operating threshold on held-out frames: the score in 0.20, 0.225, ..., 0.95 of best
-    F1 (precision and recall over placards >= 12 px high; ties: the higher threshold);
-    with its validation metrics and the curve."""
-    from placard_discovery.perception.detector_metrics import detections_at_floor, evaluate
+    """Operating threshold on held-out frames: the score of best F1
+    (:func:`~placard_discovery.perception.detector_metrics.best_f1_threshold`), with its
+    validation metrics and the curve."""
+    from placard_discovery.perception.detector_metrics import best_f1_threshold, detections_at_floor
     dets = detections_at_floor(detector, val_fs.images, val_fs.source_size, floor=0.05)
-    rows = [val_fs.frame_boxes(i) for i in range(len(val_fs))]
-    best, best_f1, curve = None, -1.0, []
-    for thr in np.round(np.arange(0.20, 0.951, 0.025), 3):
-        m = evaluate(dets, rows, float(thr))
-        f1 = 2 * m["precision"] * m["recall"] / max(1e-9, m["precision"] + m["recall"])
-        curve.append({k: round(float(m[k]), 4) for k in ("threshold", "precision", "recall",
-                                                         "recall_within_3m", "fp_per_100_frames")})
-        if f1 >= best_f1:
-            best, best_f1 = m, f1
-    return {**best, "f1": best_f1, "curve": curve}
+    return best_f1_threshold(dets, [val_fs.frame_boxes(i) for i in range(len(val_fs))])
+
+
+def warmup_cosine(lr: float, total: int):
+    """Learning rate of each step: linear warm-up over min(200, total / 10) steps, then
+    cosine down to 1 % of ``lr``."""
+    warm = min(200, total // 10)
+
+    def lr_at(step: int) -> float:
+        if step < warm:
+            return lr * (step + 1) / warm
+        return lr * 0.5 * (1 + math.cos(math.pi * (step - warm) / max(1, total - warm))) + lr * 0.01
+    return lr_at
 
 
 def save_loss_curve(history: List[dict], path: Path, keys=("total", "obj", "box"),

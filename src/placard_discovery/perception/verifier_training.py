@@ -32,6 +32,7 @@ from typing import List, Optional
 import numpy as np
 
 from placard_discovery.perception.detector import box_iou, nms
+from placard_discovery.perception.detector_training import warmup_cosine
 from placard_discovery.perception.verifier import (Verifier, build_verifier, crop_squares,
                                                    default_config, to_input)
 
@@ -251,18 +252,11 @@ def train(crops, boxes, cls, target, config: dict, epochs: int, batch: int, lr: 
     offsets = np.nan_to_num((target - boxes) / sides[:, None]).astype(np.float32)
     has_box = ~np.isnan(target[:, 0])
     steps_per_epoch = max(1, len(use) // batch)
-    total = epochs * steps_per_epoch
-    warm = min(200, total // 10)
-
-    def lr_at(step):
-        if step < warm:
-            return lr * (step + 1) / warm
-        return lr * 0.5 * (1 + math.cos(math.pi * (step - warm) / max(1, total - warm))) + lr * 0.01
-
+    lr_at = warmup_cosine(lr, epochs * steps_per_epoch)
     history = []
     step = 0
     net.train()
-    with tqdm(total=total, desc=desc, unit="step", dynamic_ncols=True) as bar:
+    with tqdm(total=epochs * steps_per_epoch, desc=desc, unit="step", dynamic_ncols=True) as bar:
         for epoch in range(epochs):
             order = rng.permutation(use)
             for s in range(steps_per_epoch):
@@ -295,20 +289,11 @@ def train(crops, boxes, cls, target, config: dict, epochs: int, batch: int, lr: 
 
 
 def choose_threshold(detector, images: np.ndarray, rows: np.ndarray) -> dict:
-    """The cascade's operating threshold on held-out whole frames: best F1 over
-    0.20, 0.225, ..., 0.95 (the detector's rule)."""
-    from placard_discovery.perception.detector_metrics import detections_at_floor, evaluate
+    """The cascade's operating threshold on held-out whole frames (``rows``: all frames'
+    label rows, column 0 the frame): best F1, the detector's rule."""
+    from placard_discovery.perception.detector_metrics import best_f1_threshold, detections_at_floor
     dets = detections_at_floor(detector, images, (images.shape[2], images.shape[1]), floor=0.05)
-    per_frame = [rows[rows[:, 0] == i] for i in range(len(images))]
-    best, best_f1, curve = None, -1.0, []
-    for thr in np.round(np.arange(0.20, 0.951, 0.025), 3):
-        m = evaluate(dets, per_frame, float(thr))
-        f1 = 2 * m["precision"] * m["recall"] / max(1e-9, m["precision"] + m["recall"])
-        curve.append({k: round(float(m[k]), 4) for k in ("threshold", "precision", "recall",
-                                                         "recall_within_3m", "fp_per_100_frames")})
-        if f1 >= best_f1:
-            best, best_f1 = m, f1
-    return {**best, "f1": best_f1, "curve": curve}
+    return best_f1_threshold(dets, [rows[rows[:, 0] == i] for i in range(len(images))])
 
 
 def main(args) -> int:
