@@ -11,9 +11,8 @@
   <arg name="use_builtin_navigator" default="true"/>        <!-- false: the robot's own move_base -->
   <arg name="semantic_map_file" default="$(env HOME)/.ros/placard_discovery/$(arg world)_semantic_map.yaml"/>
   <arg name="resume" default="false"/>                      <!-- reload the semantic map file -->
-  <!-- detector score threshold: IFE runs it at a recall operating point (every interrupt is
-       checked by the active scan; IFE_DETECTOR_THRESHOLD in the core); -1: the model's own -->
-  <arg name="detector_threshold" default="$(eval 0.5 if arg('strategy') == 'ife' else -1.0)"/>
+  <!-- detector score threshold; -1: the model's operating threshold (the verifier's) -->
+  <arg name="detector_threshold" default="-1.0"/>
 
   <node pkg="placard_discovery" type="mapper" name="mapper" output="screen" respawn="true">
     <rosparam command="load" file="$(find placard_discovery)/config/mapper.yaml"/>

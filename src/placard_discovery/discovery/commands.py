@@ -26,6 +26,9 @@ def register_group(p) -> None:
                    help="detector score threshold (default: the model's operating threshold)")
     p.add_argument("--detector-weights", default=None, metavar="F",
                    help="detector checkpoint (default: models/detector.pt)")
+    p.add_argument("--verifier-weights", default="default", metavar="F",
+                   help="the detector's second-look verifier (default: models/verifier.pt; "
+                        "'none': the detector's net alone)")
     p.add_argument("--confirm-frames", type=int, default=None, metavar="N",
                    help="IFE: frames that must see a placard before it interrupts (default: 1)")
     p.add_argument("--no-progress", action="store_true", help="no progress bar")
@@ -39,6 +42,7 @@ def _run(args) -> int:
     cfg = RunConfig(world=args.world, strategy=args.strategy, seed=args.seed, out_dir=args.out,
                     resume=args.resume, time_limit_s=args.time_limit, detector=args.detector,
                     detector_threshold=args.detector_threshold, detector_weights=args.detector_weights,
+                    verifier_weights=None if args.verifier_weights.lower() == "none" else args.verifier_weights,
                     progress=not args.no_progress)
     if args.confirm_frames is not None:
         cfg.ife.confirm_frames = args.confirm_frames

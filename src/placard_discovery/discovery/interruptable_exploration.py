@@ -42,15 +42,6 @@ from placard_discovery.discovery.viewpoint import (MIN_WALL_NORMAL_XY, PlaneFit,
                                                    choose_viewpoint, fit_plane)
 
 
-# The passive detector's score threshold under IFE: a recall operating point (validation
-# recall 0.987 at 1.1 FP / 100 frames, against 0.976 at 0.62 FP at the model's F1-best
-# threshold, 0.625; on the test frames 0.938 within 3 m at 0.33 FP, against 0.870). A false
-# interrupt costs a drive and a scan (~10 s) and is bounded per place; a missed placard is
-# lost. On gdc_3ne seed 0, with an earlier model (F1-best 0.675): TPR 0.88 at 0.675, 0.92 at
-# 0.5 and at 0.4.
-IFE_DETECTOR_THRESHOLD = 0.5
-
-
 @dataclass
 class IFEParams:
     min_dist_m: float = 0.8          # nearest viewing distance tried [m]

@@ -37,7 +37,7 @@ import numpy as np
 
 from placard_discovery import _core
 from placard_discovery.discovery.frontier_exploration import FrontierExploration
-from placard_discovery.discovery.interruptable_exploration import (IFE_DETECTOR_THRESHOLD, IFEParams,
+from placard_discovery.discovery.interruptable_exploration import (IFEParams,
                                                                     InterruptableFrontierExploration)
 from placard_discovery.discovery.port import Detection, Frame
 from placard_discovery.discovery.semantic_map import Observation, SemanticMap
@@ -76,10 +76,9 @@ class RunConfig:
     ife: IFEParams = field(default_factory=IFEParams)
     wd: WallScanParams = field(default_factory=WallScanParams)
     detector: str = "yolo"            # "yolo" (trained) or "oracle" (ground-truth boxes)
-    # None: IFE_DETECTOR_THRESHOLD for IFE (its interrupts are checked by the active scan),
-    # the model's operating threshold for WD and FE
-    detector_threshold: Optional[float] = None
+    detector_threshold: Optional[float] = None   # None: the model's operating threshold
     detector_weights: Optional[str] = None   # None: models/detector.pt
+    verifier_weights: Optional[str] = "default"   # the detector's second look; None: the net alone
     segmenter_weights: Optional[str] = None  # None: models/segmenter.pt
     # One torch thread: the trial is one process doing one thing at a time, and with two
     # OpenMP threads on a busy 2-core machine the spinning workers cost 20x (measured:
@@ -127,11 +126,9 @@ class Trial:
             self.detector = GroundTruthDetector(self.sim)
         elif config.detector == "yolo":
             from placard_discovery.perception.detector import Detector
-            threshold = config.detector_threshold
-            if threshold is None and config.strategy == "ife":
-                threshold = IFE_DETECTOR_THRESHOLD
             self.detector = Detector.load(config.detector_weights, threads=config.torch_threads,
-                                          score_threshold=threshold)
+                                          score_threshold=config.detector_threshold,
+                                          verifier=config.verifier_weights)
         else:
             raise ValueError(f"detector must be 'yolo' or 'oracle', got {config.detector!r}")
         self.scanner = None  # FE never scans
