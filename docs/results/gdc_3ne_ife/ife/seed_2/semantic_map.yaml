@@ -4,450 +4,450 @@ placards:
 - id: placard_0
   text: 3.436B
   text_confidence: 1.0
-  position: [37.1164, 7.6639, 1.5114]
-  normal: [0.9941, 0.0643, 0.0876]
-  orientation: [0.46194, 0.492773, 0.537993, 0.504331]
+  position: [37.1164, 7.6634, 1.5114]
+  normal: [0.9942, 0.0652, 0.0858]
+  orientation: [0.462158, 0.493448, 0.537789, 0.503687]
   width: 0.151
   height: 0.051
   n_observations: 1
-  first_seen: 73.3
-  last_seen: 73.3
+  first_seen: 73.2
+  last_seen: 73.2
   observations:
   - text: 3.436B
-    confidence: 0.91
-    position: [37.1164, 7.6639, 1.5114]
-    normal: [0.9941, 0.0643, 0.0876]
-    stamp: 73.3
-    reprojection_error_px: 0.187
+    confidence: 0.92
+    position: [37.1164, 7.6634, 1.5114]
+    normal: [0.9942, 0.0652, 0.0858]
+    stamp: 73.2
+    reprojection_error_px: 0.211
 - id: placard_1
   text: 3.436A
   text_confidence: 1.0
-  position: [34.7747, 14.87, 1.5083]
-  normal: [0.9924, 0.0457, 0.1143]
-  orientation: [0.459615, 0.481265, 0.539798, 0.515515]
+  position: [34.7799, 14.8732, 1.5064]
+  normal: [0.9918, 0.0191, 0.1262]
+  orientation: [0.462874, 0.471874, 0.535689, 0.525471]
   width: 0.151
   height: 0.051
   n_observations: 1
-  first_seen: 120.9
-  last_seen: 120.9
+  first_seen: 119.4
+  last_seen: 119.4
   observations:
   - text: 3.436A
     confidence: 0.92
-    position: [34.7747, 14.87, 1.5083]
-    normal: [0.9924, 0.0457, 0.1143]
-    stamp: 120.9
-    reprojection_error_px: 0.207
+    position: [34.7799, 14.8732, 1.5064]
+    normal: [0.9918, 0.0191, 0.1262]
+    stamp: 119.4
+    reprojection_error_px: 0.214
 - id: placard_2
   text: '3.432'
   text_confidence: 1.0
-  position: [32.1263, 15.9686, 1.5056]
-  normal: [0.0066, -0.9974, 0.072]
-  orientation: [0.681168, 0.002241, 0.002409, 0.732119]
+  position: [32.1018, 15.9912, 1.515]
+  normal: [0.0636, -0.9967, 0.0499]
+  orientation: [0.688902, 0.021952, 0.023075, 0.724154]
   width: 0.151
   height: 0.051
   n_observations: 1
-  first_seen: 137.4
-  last_seen: 137.4
+  first_seen: 134.1
+  last_seen: 134.1
   observations:
   - text: '3.432'
-    confidence: 0.96
-    position: [32.1263, 15.9686, 1.5056]
-    normal: [0.0066, -0.9974, 0.072]
-    stamp: 137.4
-    reprojection_error_px: 1.23
+    confidence: 0.94
+    position: [32.1018, 15.9912, 1.515]
+    normal: [0.0636, -0.9967, 0.0499]
+    stamp: 134.1
+    reprojection_error_px: 0.12
 - id: placard_3
   text: '3.430'
   text_confidence: 1.0
-  position: [29.4734, 15.97, 1.5068]
-  normal: [0.0151, -0.9918, 0.1271]
-  orientation: [0.660621, 0.00504, 0.005727, 0.750681]
+  position: [29.4739, 15.9694, 1.5066]
+  normal: [0.0049, -0.992, 0.1264]
+  orientation: [0.660908, 0.001628, 0.001849, 0.750463]
   width: 0.151
   height: 0.051
   n_observations: 1
-  first_seen: 177.4
-  last_seen: 177.4
+  first_seen: 173.8
+  last_seen: 173.8
   observations:
   - text: '3.430'
-    confidence: 0.96
-    position: [29.4734, 15.97, 1.5068]
-    normal: [0.0151, -0.9918, 0.1271]
-    stamp: 177.4
-    reprojection_error_px: 0.216
+    confidence: 0.95
+    position: [29.4739, 15.9694, 1.5066]
+    normal: [0.0049, -0.992, 0.1264]
+    stamp: 173.8
+    reprojection_error_px: 0.223
 - id: placard_4
   text: '3.428'
   text_confidence: 1.0
-  position: [28.1753, 14.6302, 1.5067]
-  normal: [-0.0097, 0.9915, 0.1298]
-  orientation: [-0.003232, 0.659612, 0.751591, -0.003682]
+  position: [28.1751, 14.6305, 1.5067]
+  normal: [-0.0134, 0.9921, 0.1246]
+  orientation: [-0.004464, 0.661583, 0.749842, -0.005059]
   width: 0.151
   height: 0.051
   n_observations: 1
-  first_seen: 203.3
-  last_seen: 203.3
+  first_seen: 184.4
+  last_seen: 184.4
   observations:
   - text: '3.428'
-    confidence: 0.96
-    position: [28.1753, 14.6302, 1.5067]
-    normal: [-0.0097, 0.9915, 0.1298]
-    stamp: 203.3
-    reprojection_error_px: 0.222
+    confidence: 0.95
+    position: [28.1751, 14.6305, 1.5067]
+    normal: [-0.0134, 0.9921, 0.1246]
+    stamp: 184.4
+    reprojection_error_px: 0.226
 - id: placard_5
   text: '3.426'
   text_confidence: 1.0
-  position: [25.4753, 14.6266, 1.5077]
-  normal: [-0.0167, 0.994, 0.1079]
-  orientation: [-0.005596, 0.667839, 0.744259, -0.006237]
+  position: [25.4727, 14.626, 1.508]
+  normal: [0.0116, 0.9934, 0.1144]
+  orientation: [0.00388, 0.665414, 0.746452, 0.004352]
   width: 0.151
   height: 0.051
   n_observations: 1
-  first_seen: 253.6
-  last_seen: 253.6
+  first_seen: 197.4
+  last_seen: 197.4
   observations:
   - text: '3.426'
     confidence: 0.95
-    position: [25.4753, 14.6266, 1.5077]
-    normal: [-0.0167, 0.994, 0.1079]
-    stamp: 253.6
-    reprojection_error_px: 0.193
+    position: [25.4727, 14.626, 1.508]
+    normal: [0.0116, 0.9934, 0.1144]
+    stamp: 197.4
+    reprojection_error_px: 0.196
 - id: placard_6
   text: 3.414B
   text_confidence: 1.0
-  position: [24.1734, 14.6308, 1.5066]
-  normal: [0.0155, 0.9917, 0.1276]
-  orientation: [0.005167, 0.66043, 0.750847, 0.005874]
+  position: [24.1735, 14.6307, 1.5065]
+  normal: [0.0154, 0.9912, 0.1313]
+  orientation: [0.005132, 0.65902, 0.752085, 0.005856]
   width: 0.151
   height: 0.051
   n_observations: 1
-  first_seen: 263.5
-  last_seen: 263.5
+  first_seen: 207.3
+  last_seen: 207.3
   observations:
   - text: 3.414B
     confidence: 0.92
-    position: [24.1734, 14.6308, 1.5066]
-    normal: [0.0155, 0.9917, 0.1276]
-    stamp: 263.5
-    reprojection_error_px: 0.22
+    position: [24.1735, 14.6307, 1.5065]
+    normal: [0.0154, 0.9912, 0.1313]
+    stamp: 207.3
+    reprojection_error_px: 0.225
 - id: placard_7
   text: '3.422'
   text_confidence: 1.0
-  position: [16.7237, 15.971, 1.5071]
-  normal: [0.025, -0.9921, 0.1232]
-  orientation: [0.662068, 0.008349, 0.009449, 0.749338]
+  position: [16.725, 15.9692, 1.5067]
+  normal: [0.0064, -0.9917, 0.1287]
+  orientation: [0.660029, 0.002124, 0.002417, 0.751234]
   width: 0.151
   height: 0.051
   n_observations: 1
-  first_seen: 421.0
-  last_seen: 421.0
+  first_seen: 371.3
+  last_seen: 371.3
   observations:
   - text: '3.422'
-    confidence: 0.94
-    position: [16.7237, 15.971, 1.5071]
-    normal: [0.025, -0.9921, 0.1232]
-    stamp: 421.0
-    reprojection_error_px: 0.21
+    confidence: 0.95
+    position: [16.725, 15.9692, 1.5067]
+    normal: [0.0064, -0.9917, 0.1287]
+    stamp: 371.3
+    reprojection_error_px: 0.228
 - id: placard_8
-  text: 3.414B
+  text: '3.420'
   text_confidence: 1.0
-  position: [25.5743, 8.8184, 1.5063]
-  normal: [0.0161, -0.9913, 0.131]
-  orientation: [0.659146, 0.005342, 0.006094, 0.751972]
+  position: [14.2735, 15.9699, 1.5068]
+  normal: [0.0136, -0.9917, 0.1276]
+  orientation: [0.660428, 0.004519, 0.005138, 0.750858]
   width: 0.151
   height: 0.051
   n_observations: 1
-  first_seen: 675.8
-  last_seen: 675.8
+  first_seen: 386.2
+  last_seen: 386.2
   observations:
-  - text: 3.414B
-    confidence: 0.91
-    position: [25.5743, 8.8184, 1.5063]
-    normal: [0.0161, -0.9913, 0.131]
-    stamp: 675.8
-    reprojection_error_px: 0.237
+  - text: '3.420'
+    confidence: 0.95
+    position: [14.2735, 15.9699, 1.5068]
+    normal: [0.0136, -0.9917, 0.1276]
+    stamp: 386.2
+    reprojection_error_px: 0.225
 - id: placard_9
-  text: '3.512'
+  text: '3.418'
   text_confidence: 1.0
-  position: [14.1727, 7.4293, 1.5069]
-  normal: [0.0252, 0.9915, 0.1274]
-  orientation: [0.008378, 0.660485, 0.750732, 0.009523]
+  position: [8.9746, 15.9686, 1.5065]
+  normal: [0.0125, -0.9916, 0.1288]
+  orientation: [0.659999, 0.004162, 0.004738, 0.75124]
   width: 0.151
   height: 0.051
   n_observations: 1
-  first_seen: 759.5
-  last_seen: 759.5
+  first_seen: 435.6
+  last_seen: 435.6
   observations:
-  - text: '3.512'
-    confidence: 0.96
-    position: [14.1727, 7.4293, 1.5069]
-    normal: [0.0252, 0.9915, 0.1274]
-    stamp: 759.5
-    reprojection_error_px: 0.24
+  - text: '3.418'
+    confidence: 0.95
+    position: [8.9746, 15.9686, 1.5065]
+    normal: [0.0125, -0.9916, 0.1288]
+    stamp: 435.6
+    reprojection_error_px: 0.229
 - id: placard_10
-  text: 3.516A
+  text: '3.416'
   text_confidence: 1.0
-  position: [19.4296, 3.6754, 1.5067]
-  normal: [0.9916, -0.0131, 0.1287]
-  orientation: [0.469806, 0.463621, 0.527664, 0.534703]
+  position: [6.5236, 15.9691, 1.5066]
+  normal: [0.0131, -0.9915, 0.1292]
+  orientation: [0.659852, 0.004367, 0.004972, 0.751366]
   width: 0.151
   height: 0.051
   n_observations: 1
-  first_seen: 818.6
-  last_seen: 818.6
+  first_seen: 448.6
+  last_seen: 448.6
   observations:
-  - text: 3.516A
-    confidence: 0.92
-    position: [19.4296, 3.6754, 1.5067]
-    normal: [0.9916, -0.0131, 0.1287]
-    stamp: 818.6
-    reprojection_error_px: 0.222
-- id: placard_11
-  text: 3.516B
-  text_confidence: 1.0
-  position: [25.6722, 7.1218, 1.5071]
-  normal: [0.032, -0.9916, 0.1255]
-  orientation: [0.661158, 0.010655, 0.012088, 0.750074]
-  width: 0.151
-  height: 0.051
-  n_observations: 1
-  first_seen: 846.5
-  last_seen: 846.5
-  observations:
-  - text: 3.516B
-    confidence: 0.91
-    position: [25.6722, 7.1218, 1.5071]
-    normal: [0.032, -0.9916, 0.1255]
-    stamp: 846.5
-    reprojection_error_px: 0.202
-- id: placard_12
-  text: 3.414B
-  text_confidence: 1.0
-  position: [17.9704, 13.2737, 1.5066]
-  normal: [-0.9912, 0.014, 0.1317]
-  orientation: [0.462609, -0.469179, -0.53565, 0.52815]
-  width: 0.151
-  height: 0.051
-  n_observations: 1
-  first_seen: 938.5
-  last_seen: 938.5
-  observations:
-  - text: 3.414B
-    confidence: 0.91
-    position: [17.9704, 13.2737, 1.5066]
-    normal: [-0.9912, 0.014, 0.1317]
-    stamp: 938.5
+  - text: '3.416'
+    confidence: 0.95
+    position: [6.5236, 15.9691, 1.5066]
+    normal: [0.0131, -0.9915, 0.1292]
+    stamp: 448.6
     reprojection_error_px: 0.24
-- id: placard_13
+- id: placard_11
+  text: '3.412'
+  text_confidence: 1.0
+  position: [4.3731, 14.6267, 1.5079]
+  normal: [0.013, 0.9929, 0.1181]
+  orientation: [0.004359, 0.664023, 0.747683, 0.004908]
+  width: 0.151
+  height: 0.051
+  n_observations: 1
+  first_seen: 460.3
+  last_seen: 460.3
+  observations:
+  - text: '3.412'
+    confidence: 0.95
+    position: [4.3731, 14.6267, 1.5079]
+    normal: [0.013, 0.9929, 0.1181]
+    stamp: 460.3
+    reprojection_error_px: 0.205
+- id: placard_12
   text: 3.414A
   text_confidence: 1.0
-  position: [12.7766, 13.2775, 1.5075]
-  normal: [0.9915, -0.0367, 0.1248]
-  orientation: [0.476332, 0.459029, 0.520385, 0.54]
+  position: [7.6766, 14.6301, 1.5068]
+  normal: [-0.0157, 0.9917, 0.1274]
+  orientation: [-0.005214, 0.660519, 0.750768, -0.005926]
   width: 0.151
   height: 0.051
   n_observations: 1
-  first_seen: 953.1
-  last_seen: 953.1
+  first_seen: 500.7
+  last_seen: 500.7
   observations:
   - text: 3.414A
     confidence: 0.9
-    position: [12.7766, 13.2775, 1.5075]
-    normal: [0.9915, -0.0367, 0.1248]
-    stamp: 953.1
-    reprojection_error_px: 0.212
+    position: [7.6766, 14.6301, 1.5068]
+    normal: [-0.0157, 0.9917, 0.1274]
+    stamp: 500.7
+    reprojection_error_px: 0.217
+- id: placard_13
+  text: '3.508'
+  text_confidence: 1.0
+  position: [6.5253, 7.4318, 1.5063]
+  normal: [-0.0117, 0.9917, 0.1281]
+  orientation: [-0.003891, 0.660249, 0.751024, -0.004426]
+  width: 0.151
+  height: 0.051
+  n_observations: 1
+  first_seen: 666.1
+  last_seen: 666.1
+  observations:
+  - text: '3.508'
+    confidence: 0.92
+    position: [6.5253, 7.4318, 1.5063]
+    normal: [-0.0117, 0.9917, 0.1281]
+    stamp: 666.1
+    reprojection_error_px: 0.225
 - id: placard_14
-  text: '3.420'
-  text_confidence: 1.0
-  position: [14.2737, 15.9696, 1.5067]
-  normal: [0.0104, -0.9917, 0.1279]
-  orientation: [0.660337, 0.003474, 0.00395, 0.750951]
-  width: 0.151
-  height: 0.051
-  n_observations: 1
-  first_seen: 1013.0
-  last_seen: 1013.0
-  observations:
-  - text: '3.420'
-    confidence: 0.94
-    position: [14.2737, 15.9696, 1.5067]
-    normal: [0.0104, -0.9917, 0.1279]
-    stamp: 1013.0
-    reprojection_error_px: 0.233
-- id: placard_15
-  text: '3.418'
-  text_confidence: 1.0
-  position: [8.9735, 15.971, 1.5071]
-  normal: [0.0274, -0.992, 0.123]
-  orientation: [0.662146, 0.009151, 0.010355, 0.749248]
-  width: 0.151
-  height: 0.051
-  n_observations: 1
-  first_seen: 1061.3
-  last_seen: 1061.3
-  observations:
-  - text: '3.418'
-    confidence: 0.94
-    position: [8.9735, 15.971, 1.5071]
-    normal: [0.0274, -0.992, 0.123]
-    stamp: 1061.3
-    reprojection_error_px: 0.222
-- id: placard_16
-  text: '3.416'
-  text_confidence: 1.0
-  position: [6.5233, 15.9689, 1.5066]
-  normal: [0.018, -0.9915, 0.1289]
-  orientation: [0.659927, 0.005994, 0.006824, 0.751275]
-  width: 0.151
-  height: 0.051
-  n_observations: 1
-  first_seen: 1074.3
-  last_seen: 1074.3
-  observations:
-  - text: '3.416'
-    confidence: 0.96
-    position: [6.5233, 15.9689, 1.5066]
-    normal: [0.018, -0.9915, 0.1289]
-    stamp: 1074.3
-    reprojection_error_px: 0.251
-- id: placard_17
-  text: '3.412'
-  text_confidence: 1.0
-  position: [4.3733, 14.627, 1.5078]
-  normal: [0.0111, 0.9928, 0.1195]
-  orientation: [0.003696, 0.663496, 0.748159, 0.004167]
-  width: 0.151
-  height: 0.051
-  n_observations: 1
-  first_seen: 1086.2
-  last_seen: 1086.2
-  observations:
-  - text: '3.412'
-    confidence: 0.94
-    position: [4.3733, 14.627, 1.5078]
-    normal: [0.0111, 0.9928, 0.1195]
-    stamp: 1086.2
-    reprojection_error_px: 0.222
-- id: placard_18
-  text: 3.414A
-  text_confidence: 1.0
-  position: [7.6761, 14.6312, 1.5064]
-  normal: [-0.0094, 0.9915, 0.1297]
-  orientation: [-0.003116, 0.659653, 0.751555, -0.003551]
-  width: 0.151
-  height: 0.051
-  n_observations: 1
-  first_seen: 1126.9
-  last_seen: 1126.9
-  observations:
-  - text: 3.414A
-    confidence: 0.89
-    position: [7.6761, 14.6312, 1.5064]
-    normal: [-0.0094, 0.9915, 0.1297]
-    stamp: 1126.9
-    reprojection_error_px: 0.233
-- id: placard_19
   text: '3.510'
   text_confidence: 1.0
-  position: [9.1247, 7.4288, 1.5066]
-  normal: [0.0088, 0.9907, 0.1358]
-  orientation: [0.002911, 0.657348, 0.753574, 0.003338]
+  position: [9.1252, 7.4306, 1.5066]
+  normal: [0.0074, 0.9918, 0.1276]
+  orientation: [0.002457, 0.660459, 0.750853, 0.002793]
   width: 0.151
   height: 0.051
   n_observations: 1
-  first_seen: 1325.1
-  last_seen: 1325.1
+  first_seen: 790.4
+  last_seen: 790.4
   observations:
   - text: '3.510'
     confidence: 0.96
-    position: [9.1247, 7.4288, 1.5066]
-    normal: [0.0088, 0.9907, 0.1358]
-    stamp: 1325.1
-    reprojection_error_px: 0.258
-- id: placard_20
-  text: '3.508'
-  text_confidence: 1.0
-  position: [6.5238, 7.4318, 1.5062]
-  normal: [0.0116, 0.9912, 0.1317]
-  orientation: [0.003847, 0.658899, 0.752208, 0.004392]
-  width: 0.151
-  height: 0.051
-  n_observations: 1
-  first_seen: 1337.9
-  last_seen: 1337.9
-  observations:
-  - text: '3.508'
-    confidence: 0.96
-    position: [6.5238, 7.4318, 1.5062]
-    normal: [0.0116, 0.9912, 0.1317]
-    stamp: 1337.9
-    reprojection_error_px: 0.227
-- id: placard_21
-  text: '3.502'
-  text_confidence: 1.0
-  position: [-4.9751, 7.4322, 1.5061]
-  normal: [-0.0098, 0.9919, 0.1269]
-  orientation: [-0.003272, 0.66071, 0.750625, -0.003718]
-  width: 0.151
-  height: 0.051
-  n_observations: 1
-  first_seen: 1487.5
-  last_seen: 1487.5
-  observations:
-  - text: '3.502'
-    confidence: 0.96
-    position: [-4.9751, 7.4322, 1.5061]
-    normal: [-0.0098, 0.9919, 0.1269]
-    stamp: 1487.5
-    reprojection_error_px: 0.225
-- id: placard_22
-  text: '3.404'
-  text_confidence: 1.0
-  position: [-6.3241, 15.97, 1.5064]
-  normal: [-0.0055, -0.9913, 0.1319]
-  orientation: [0.658839, -0.001817, -0.002075, 0.752279]
-  width: 0.151
-  height: 0.051
-  n_observations: 1
-  first_seen: 1530.6
-  last_seen: 1530.6
-  observations:
-  - text: '3.404'
-    confidence: 0.96
-    position: [-6.3241, 15.97, 1.5064]
-    normal: [-0.0055, -0.9913, 0.1319]
-    stamp: 1530.6
-    reprojection_error_px: 0.207
-- id: placard_23
-  text: '3.402'
-  text_confidence: 1.0
-  position: [-8.7764, 15.9694, 1.5067]
-  normal: [0.0152, -0.9916, 0.1282]
-  orientation: [0.660209, 0.005075, 0.005773, 0.751043]
-  width: 0.151
-  height: 0.051
-  n_observations: 1
-  first_seen: 1543.1
-  last_seen: 1543.1
-  observations:
-  - text: '3.402'
-    confidence: 0.95
-    position: [-8.7764, 15.9694, 1.5067]
-    normal: [0.0152, -0.9916, 0.1282]
-    stamp: 1543.1
-    reprojection_error_px: 0.243
-- id: placard_24
+    position: [9.1252, 7.4306, 1.5066]
+    normal: [0.0074, 0.9918, 0.1276]
+    stamp: 790.4
+    reprojection_error_px: 0.272
+- id: placard_15
   text: 3.414A
   text_confidence: 1.0
-  position: [6.7764, 8.8198, 1.5067]
-  normal: [-0.0129, -0.9917, 0.1277]
-  orientation: [0.66042, -0.004309, -0.004899, 0.750868]
+  position: [6.7751, 8.8186, 1.5063]
+  normal: [0.0057, -0.9918, 0.1278]
+  orientation: [0.660381, 0.001913, 0.002175, 0.750925]
   width: 0.151
   height: 0.051
   n_observations: 1
-  first_seen: 1819.5
-  last_seen: 1819.5
+  first_seen: 802.5
+  last_seen: 802.5
   observations:
   - text: 3.414A
     confidence: 0.91
-    position: [6.7764, 8.8198, 1.5067]
-    normal: [-0.0129, -0.9917, 0.1277]
-    stamp: 1819.5
-    reprojection_error_px: 0.216
+    position: [6.7751, 8.8186, 1.5063]
+    normal: [0.0057, -0.9918, 0.1278]
+    stamp: 802.5
+    reprojection_error_px: 0.22
+- id: placard_16
+  text: '3.512'
+  text_confidence: 1.0
+  position: [14.1838, 7.4185, 1.5107]
+  normal: [-0.0625, 0.9938, 0.0924]
+  orientation: [-0.021144, 0.673301, 0.738702, -0.023198]
+  width: 0.151
+  height: 0.051
+  n_observations: 1
+  first_seen: 870.4
+  last_seen: 870.4
+  observations:
+  - text: '3.512'
+    confidence: 0.83
+    position: [14.1838, 7.4185, 1.5107]
+    normal: [-0.0625, 0.9938, 0.0924]
+    stamp: 870.4
+    reprojection_error_px: 0.188
+- id: placard_17
+  text: 3.516A
+  text_confidence: 1.0
+  position: [19.4313, 3.6742, 1.5067]
+  normal: [0.9922, 0.0065, 0.1245]
+  orientation: [0.466294, 0.469376, 0.531959, 0.528465]
+  width: 0.151
+  height: 0.051
+  n_observations: 1
+  first_seen: 977.7
+  last_seen: 977.7
+  observations:
+  - text: 3.516A
+    confidence: 0.9
+    position: [19.4313, 3.6742, 1.5067]
+    normal: [0.9922, 0.0065, 0.1245]
+    stamp: 977.7
+    reprojection_error_px: 0.244
+- id: placard_18
+  text: 3.516B
+  text_confidence: 1.0
+  position: [25.6728, 7.1208, 1.5067]
+  normal: [0.0255, -0.9913, 0.1288]
+  orientation: [0.659932, 0.008479, 0.009651, 0.751215]
+  width: 0.151
+  height: 0.051
+  n_observations: 1
+  first_seen: 1002.6
+  last_seen: 1002.6
+  observations:
+  - text: 3.516B
+    confidence: 0.92
+    position: [25.6728, 7.1208, 1.5067]
+    normal: [0.0255, -0.9913, 0.1288]
+    stamp: 1002.6
+    reprojection_error_px: 0.242
+- id: placard_19
+  text: 3.414B
+  text_confidence: 1.0
+  position: [25.547, 8.8452, 1.5158]
+  normal: [0.0622, -0.9972, 0.0419]
+  orientation: [0.691782, 0.021546, 0.022469, 0.721435]
+  width: 0.151
+  height: 0.051
+  n_observations: 1
+  first_seen: 1014.2
+  last_seen: 1014.2
+  observations:
+  - text: 3.414B
+    confidence: 0.92
+    position: [25.547, 8.8452, 1.5158]
+    normal: [0.0622, -0.9972, 0.0419]
+    stamp: 1014.2
+    reprojection_error_px: 0.101
+- id: placard_20
+  text: 3.414B
+  text_confidence: 1.0
+  position: [17.9703, 13.2746, 1.5065]
+  normal: [-0.991, 0.0025, 0.1339]
+  orientation: [0.464745, -0.465907, -0.533085, 0.531755]
+  width: 0.151
+  height: 0.051
+  n_observations: 1
+  first_seen: 1242.2
+  last_seen: 1242.2
+  observations:
+  - text: 3.414B
+    confidence: 0.9
+    position: [17.9703, 13.2746, 1.5065]
+    normal: [-0.991, 0.0025, 0.1339]
+    stamp: 1242.2
+    reprojection_error_px: 0.274
+- id: placard_21
+  text: 3.414A
+  text_confidence: 1.0
+  position: [12.7799, 13.2753, 1.5064]
+  normal: [0.9911, -0.012, 0.1326]
+  orientation: [0.468463, 0.462847, 0.528907, 0.535325]
+  width: 0.151
+  height: 0.051
+  n_observations: 1
+  first_seen: 1256.4
+  last_seen: 1256.4
+  observations:
+  - text: 3.414A
+    confidence: 0.92
+    position: [12.7799, 13.2753, 1.5064]
+    normal: [0.9911, -0.012, 0.1326]
+    stamp: 1256.4
+    reprojection_error_px: 0.204
+- id: placard_22
+  text: '3.502'
+  text_confidence: 1.0
+  position: [-4.976, 7.4308, 1.5067]
+  normal: [0.004, 0.9921, 0.1252]
+  orientation: [0.001345, 0.661374, 0.750053, 0.001525]
+  width: 0.151
+  height: 0.051
+  n_observations: 1
+  first_seen: 1349.3
+  last_seen: 1349.3
+  observations:
+  - text: '3.502'
+    confidence: 0.94
+    position: [-4.976, 7.4308, 1.5067]
+    normal: [0.004, 0.9921, 0.1252]
+    stamp: 1349.3
+    reprojection_error_px: 0.223
+- id: placard_23
+  text: '3.404'
+  text_confidence: 1.0
+  position: [-6.3236, 15.9714, 1.5067]
+  normal: [-0.0155, -0.993, 0.1168]
+  orientation: [0.664511, -0.005191, -0.005837, 0.747237]
+  width: 0.151
+  height: 0.051
+  n_observations: 1
+  first_seen: 1391.0
+  last_seen: 1391.0
+  observations:
+  - text: '3.404'
+    confidence: 0.95
+    position: [-6.3236, 15.9714, 1.5067]
+    normal: [-0.0155, -0.993, 0.1168]
+    stamp: 1391.0
+    reprojection_error_px: 0.181
+- id: placard_24
+  text: '3.402'
+  text_confidence: 1.0
+  position: [-8.7799, 15.9694, 1.5069]
+  normal: [0.08, -0.9888, 0.1259]
+  orientation: [0.660544, 0.026672, 0.030273, 0.749703]
+  width: 0.151
+  height: 0.051
+  n_observations: 1
+  first_seen: 1402.5
+  last_seen: 1402.5
+  observations:
+  - text: '3.402'
+    confidence: 0.95
+    position: [-8.7799, 15.9694, 1.5069]
+    normal: [0.08, -0.9888, 0.1259]
+    stamp: 1402.5
+    reprojection_error_px: 0.271
