@@ -159,6 +159,27 @@ def test_ife_failed_drive_resumes_and_far_detections_wait():
     assert not any(c[0] == "scan" for c in port.calls)
 
 
+def test_ife_unreachable_viewpoint_is_not_an_attempt_but_a_failed_drive_is():
+    port = ScriptedPort()
+    ife = InterruptableFrontierExploration(port, IFEParams(max_attempts=2, viewpoint_retry_s=3.0))
+    for k in range(3):   # the planner finds no path three times: the robot never moves
+        port.t = 3.5 * k
+        ife.on_detections(frame_facing_wall(1.0, stamp=port.t), [Detection(PLACARD_BOX, 0.9)])
+        assert ife.state == "approaching"
+        ife.on_drive_result(False, "no path: the goal is not reachable from the start")
+        assert ife.attempts[0].count == 0 and ife.attempts[0].searches == k + 1
+        ife.on_detections(frame_facing_wall(1.0, stamp=port.t + 0.2), [Detection(PLACARD_BOX, 0.9)])
+        assert ife.state == "exploring"     # inside the retry wait
+    assert ife.n_interrupts == 3
+    # drives that moved the robot and then failed are attempts, max_attempts of them
+    for k in range(3):
+        port.t = 20.0 + 3.5 * k
+        ife.on_detections(frame_facing_wall(1.0, stamp=port.t), [Detection(PLACARD_BOX, 0.9)])
+        port.pose = (0.5 * (k + 1), 0.0, 0.0)
+        ife.on_drive_result(False, "blocked")
+    assert ife.attempts[0].count == 2 and ife.n_interrupts == 5
+
+
 def test_wd_waits_for_exploration_then_visits_every_waypoint():
     port = ScriptedPort()
 

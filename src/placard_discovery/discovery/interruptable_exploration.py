@@ -16,6 +16,11 @@ Beyond the paper, so that the robot does not loop on one placard:
   not mapped yet) is not an attempt: it is looked at again ``viewpoint_retry_s`` later,
   when the robot has come nearer (counting it as an attempt lost 5 of 25 placards on
   gdc_3ne, seed 0: two detections 0.2 s apart spent both attempts);
+- nor is a drive that fails before the robot has moved (``unmoved_m``; the planner found
+  no path to a free viewpoint, e.g. one in a pocket the map does not connect yet): the
+  placard is looked at again ``viewpoint_retry_s`` later, as above (on gdc_3ne, seed 0,
+  3.502 was lost so: two unreachable viewpoints 0.2 s apart spent both attempts, and
+  the robot passed 0.6 m from it half a minute later);
 - a placard seen but never looked at (no viewpoint was free while exploring, or the drive
   failed) is visited when exploration is done, nearest first, from a viewpoint on the
   final costmap (``sweep``): on gdc_3ne, seed 0, a placard seen from a corridor the
@@ -52,7 +57,8 @@ class IFEParams:
     min_inlier_ratio: float = 0.5    # plane fit quality needed to trust the box's depth
     confirm_frames: int = 1          # frames that must see a placard (within revisit_radius_m)
     confirm_window_s: float = 2.0    # ... within this time before it interrupts [s]
-    viewpoint_retry_s: float = 3.0   # no free viewpoint yet: look at that placard again after [s]
+    viewpoint_retry_s: float = 3.0   # no free or reachable viewpoint yet: look again after [s]
+    unmoved_m: float = 0.1           # a failed drive that moved the robot less is no attempt [m]
     sweep: bool = True               # exploration done: visit placards seen but never scanned
     # no viewpoint free along the normal: try directions turned this far from it [deg]
     oblique_deg: Tuple[float, ...] = (15.0, 30.0)
@@ -84,6 +90,7 @@ class InterruptableFrontierExploration(Strategy):
         self._sightings: List[tuple] = []  # (stamp, plane centre) of recent candidates
         self._target: Optional[Attempt] = None
         self._viewpoint: Optional[Viewpoint] = None
+        self._drive_from: Tuple[float, float] = (math.nan, math.nan)   # robot (x, y) at the drive's start
         self.n_sweep_visits = 0            # placards visited after exploration (sweep)
 
     # -- events ---------------------------------------------------------------------------
@@ -148,7 +155,17 @@ class InterruptableFrontierExploration(Strategy):
             self.port.log(f"ife: scanned: {[o.text for o in observations]}"
                           + ("" if near else " (not the placard that interrupted)"))
         else:
-            self.port.log(f"ife: viewpoint not reached ({reason})")
+            x, y, _ = self.port.robot_pose()
+            moved = math.hypot(x - self._drive_from[0], y - self._drive_from[1])
+            if moved < self.params.unmoved_m and not self.port.exploration_done():
+                # nothing was spent: as when no viewpoint was free, look again later
+                target.count -= 1
+                target.searches += 1
+                target.retry_at = self.port.now() + self.params.viewpoint_retry_s
+                self.port.log(f"ife: viewpoint not reachable from here ({reason}); looked at again "
+                              f"in {self.params.viewpoint_retry_s:.0f} s (search {target.searches})")
+            else:
+                self.port.log(f"ife: viewpoint not reached ({reason})")
         self._target = self._viewpoint = None
         self.state = "exploring"
         if not self.port.exploration_done():   # not after a visit of the sweep
@@ -220,4 +237,5 @@ class InterruptableFrontierExploration(Strategy):
         self.state = "approaching"
         self.port.log(f"ife: interrupt #{self.n_interrupts}: {reason}, viewpoint "
                       f"{viewpoint.describe()}")
+        self._drive_from = self.port.robot_pose()[:2]
         self.port.drive_to(viewpoint.x, viewpoint.y, viewpoint.yaw)
