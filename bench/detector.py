@@ -109,8 +109,8 @@ def run(args) -> dict:
 
 def _figure(path, fs, names, rows, dets, thr, dets0, thr0, per_kind: int = 8) -> None:
     """A gallery of 640 x 480 crops: placards within 3 m the net alone missed and the
-    shipped detector found (green: its box and score; grey: the net's best), then the
-    shipped detector's misses (red: ground truth) and false detections (red)."""
+    shipped detector found (green: its box; the net's best score -> the shipped one), then
+    the shipped detector's misses (red: ground truth) and false detections (red)."""
     import cv2
     from placard_discovery.perception.detector import box_iou
     from placard_discovery.perception.detector_data import CLASS_PLACARD, MIN_BOX_HEIGHT_PX
