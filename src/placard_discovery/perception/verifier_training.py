@@ -162,6 +162,7 @@ def render_part(part: dict, detector_path: Optional[str], path: Optional[str], p
             rows = np.array(rows, np.float32).reshape(-1, 8)
             rows = np.concatenate([np.zeros((len(rows), 1), np.float32), rows], 1)
             if name in val_worlds or part["look"] == VAL_LOOK:
+                rows[:, 0] = len(val_images)
                 val_images.append(rgb)
                 val_rows.append(rows)
                 val_names.append(name)
@@ -186,10 +187,8 @@ def render_part(part: dict, detector_path: Optional[str], path: Optional[str], p
            "target": np.concatenate(tgt) if tgt else np.zeros((0, 4), np.float32),
            "det_score": np.concatenate(score) if score else np.zeros(0, np.float32),
            "val_images": np.stack(val_images) if val_images else np.zeros((0, 480, 640, 3), np.uint8),
-           "val_rows": np.concatenate([np.concatenate([np.full((len(r), 1), i, np.float32), r[:, 1:]], 1)
-                                       for i, r in enumerate(val_rows)]) if val_rows
-           else np.zeros((0, 9), np.float32),
-           "meta": np.array(json.dumps({"part": part, "val_worlds": val_names}))}
+           "val_rows": np.concatenate(val_rows) if val_rows else np.zeros((0, 9), np.float32),
+           "meta": np.array(json.dumps({"part": part, "val_frame_world": val_names}))}
     if path is not None:
         Path(path).parent.mkdir(parents=True, exist_ok=True)
         tmp = Path(path).with_name(Path(path).name + ".tmp.npz")
