@@ -1,8 +1,6 @@
 """The passive placard detector: its parts (anchors, NMS, loss targets, metrics), a short
 training that lowers the loss, and the committed weights on a freshly rendered frame."""
 
-import math
-
 import numpy as np
 import pytest
 
@@ -177,24 +175,13 @@ def test_a_short_training_lowers_the_loss(tiny_set):
     assert after < 0.8 * before, (before, after)
 
 
-def test_committed_weights_detect_a_placard_in_a_fresh_frame():
+def test_committed_weights_detect_a_placard_in_a_fresh_frame(placard_view):
     import torch
-    from placard_discovery.perception.detector_data import label_frame
-    from placard_discovery.sim import Simulator
-    from placard_discovery.world import load_world
     ckpt = torch.load(Detector.default_path(), map_location="cpu", weights_only=True)
     assert set(ckpt) >= {"state_dict", "config"}
     assert Detector.default_path().stat().st_size <= 20 * 2 ** 20
-    det = Detector.load(threads=2)
-    world = load_world("office_small")
-    p = world.placards[0]
-    with Simulator(world, seed=11) as sim:
-        x, y = p.centre[:2] + p.normal[:2] * 1.6
-        yaw = math.atan2(-p.normal[1], -p.normal[0]) + 0.2
-        frame = sim.render(mask=True, pose=(x, y, yaw))
-        rows = [r for r in label_frame(sim, frame) if r[0] == 1]
-    assert rows
-    gt = np.array([r[1:5] for r in rows], float)
-    dets = det.detect(frame.rgb)
-    assert dets, "no detection"
-    assert box_iou(np.array([d.box for d in dets]), gt).max() >= 0.5
+    rgb, gt = placard_view
+    for det in (Detector.load(threads=2), Detector.load(threads=2, verifier=None)):
+        dets = det.detect(rgb)
+        assert dets, "no detection"
+        assert box_iou(np.array([d.box for d in dets]), gt).max() >= 0.5

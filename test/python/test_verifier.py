@@ -1,7 +1,5 @@
 """The detector's second-look verifier: crops, labels, training, the committed weights."""
 
-import math
-
 import numpy as np
 import pytest
 
@@ -68,36 +66,24 @@ def test_a_short_training_separates_bright_boxes_from_dark_ones():
     assert acc > 0.95
 
 
-def test_committed_verifier_confirms_a_placard_and_refines_its_box():
+def test_committed_verifier_confirms_a_placard_and_refines_its_box(placard_view):
     import torch
-    from placard_discovery.perception.detector_data import label_frame
-    from placard_discovery.sim import Simulator
-    from placard_discovery.world import load_world
     ckpt = torch.load(Verifier.default_path(), map_location="cpu", weights_only=True)
     assert set(ckpt) >= {"state_dict", "config"}
     v = Verifier.load()
     net_alone = Detector.load(threads=2, verifier=None)
     cascade = Detector.load(threads=2)
     assert cascade.verifier is not None and cascade.score_threshold == v.score_threshold
-    world = load_world("office_small")
-    p = world.placards[0]
-    with Simulator(world, seed=11) as sim:
-        x, y = p.centre[:2] + p.normal[:2] * 1.6
-        yaw = math.atan2(-p.normal[1], -p.normal[0]) + 0.2
-        frame = sim.render(mask=True, pose=(x, y, yaw))
-        rows = [r for r in label_frame(sim, frame) if r[0] == 1]
-    gt = np.array([r[1:5] for r in rows], float)
-    props = net_alone.detect(frame.rgb, score_threshold=0.1)
+    rgb, gt = placard_view
+    props = net_alone.detect(rgb, score_threshold=0.1)
     assert props
-    prob, refined = v(frame.rgb, np.array([d.box for d in props]))
+    prob, refined = v(rgb, np.array([d.box for d in props]))
     best = int(np.argmax(box_iou(np.array([d.box for d in props]), gt).max(1)))
     assert prob[best] >= v.score_threshold
     assert box_iou(refined[best:best + 1], gt).max() >= 0.5
-    dets = cascade.detect(frame.rgb)
-    assert dets and box_iou(np.array([d.box for d in dets]), gt).max() >= 0.5
     # an empty wall crop is not a placard
     wall = np.array([[0, 0, 40, 20]], float) + np.array([gt[0, 0] - 200, gt[0, 1], gt[0, 0] - 200, gt[0, 1]])
-    assert v(frame.rgb, wall.clip(0))[0][0] < v.score_threshold
+    assert v(rgb, wall.clip(0))[0][0] < v.score_threshold
 
 
 def test_the_verifier_net_has_the_documented_shape():
