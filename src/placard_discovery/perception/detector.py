@@ -228,20 +228,12 @@ class Detector:
         """Load weights saved by :func:`save_checkpoint` (``weights_only=True``);
         ``verifier``: a :class:`~placard_discovery.perception.verifier.Verifier`, the path
         of its weights, ``"default"`` (``models/verifier.pt``) or None (the net alone)."""
-        import torch
         from placard_discovery.perception.verifier import Verifier
         if isinstance(verifier, (str, Path)):
             verifier = Verifier.load(None if verifier == "default" else verifier)
-        path = Path(path) if path else cls.default_path()
-        if not path.is_file():
-            raise FileNotFoundError(f"detector weights not found: {path} "
-                                    "(train them: placard-discovery train detector)")
-        ckpt = torch.load(path, map_location="cpu", weights_only=True)
-        if not isinstance(ckpt, dict) or "state_dict" not in ckpt or "config" not in ckpt:
-            raise ValueError(f"{path}: not a detector checkpoint (needs 'state_dict' and 'config')")
-        config = ckpt["config"]
+        state, config = read_checkpoint(Path(path) if path else cls.default_path(), "detector")
         net = build_model(config)
-        net.load_state_dict(ckpt["state_dict"])
+        net.load_state_dict(state)
         return cls(net.eval(), config, threads=threads, score_threshold=score_threshold, verifier=verifier)
 
     def scores_and_boxes(self, rgb: np.ndarray) -> Tuple[np.ndarray, np.ndarray]:
@@ -259,23 +251,47 @@ class Detector:
         b[:, [1, 3]] = b[:, [1, 3]].clip(0, rgb.shape[0])
         return 1.0 / (1.0 + np.exp(-logits[keep])), b
 
+    def proposals(self, rgb: np.ndarray, floor: float, max_out: int) -> Tuple[np.ndarray, np.ndarray]:
+        """The net's (scores, boxes) in ``rgb``'s pixels with score >= ``floor`` after greedy
+        NMS, at most ``max_out``, by decreasing score."""
+        scores, boxes = self.scores_and_boxes(rgb)
+        m = scores >= floor
+        scores, boxes = scores[m], boxes[m]
+        keep = nms(boxes, scores, float(self.config["nms_iou"]), max_out)
+        return scores[keep], boxes[keep]
+
     def detect(self, rgb: np.ndarray, score_threshold: Optional[float] = None) -> List[Detection]:
         """Placards in ``rgb`` (H, W, 3) uint8, by decreasing score, boxes in its pixels."""
         t0 = time.perf_counter()
         thr = self.score_threshold if score_threshold is None else float(score_threshold)
-        scores, boxes = self.scores_and_boxes(rgb)
-        iou, max_out = float(self.config["nms_iou"]), int(self.config["max_detections"])
-        if self.verifier is not None:
+        max_out = int(self.config["max_detections"])
+        if self.verifier is None:
+            scores, boxes = self.proposals(rgb, thr, max_out)
+        else:
             v = self.verifier.config
-            m = scores >= float(v["proposal_threshold"])
-            keep = nms(boxes[m], scores[m], iou, int(v["max_proposals"]))
-            scores, boxes = self.verifier(rgb, boxes[m][keep])
-        m = scores >= thr
-        scores, boxes = scores[m], boxes[m]
-        keep = nms(boxes, scores, iou, max_out)
-        out = [Detection(*(float(v) for v in boxes[i]), float(scores[i])) for i in keep]
+            _, boxes = self.proposals(rgb, float(v["proposal_threshold"]), int(v["max_proposals"]))
+            scores, boxes = self.verifier(rgb, boxes)
+            m = scores >= thr
+            scores, boxes = scores[m], boxes[m]
+            keep = nms(boxes, scores, float(self.config["nms_iou"]), max_out)
+            scores, boxes = scores[keep], boxes[keep]
+        out = [Detection(*(float(v) for v in b), float(sc)) for b, sc in zip(boxes, scores)]
         self.last_ms = (time.perf_counter() - t0) * 1e3
         return out
+
+
+def read_checkpoint(path: Path, what: str) -> Tuple[dict, dict]:
+    """(state_dict, config) of a checkpoint saved by :func:`save_checkpoint`, read with
+    ``torch.load(weights_only=True)``; ``what`` ("detector", "verifier") names it and its
+    training command in the errors."""
+    import torch
+    if not path.is_file():
+        raise FileNotFoundError(f"{what} weights not found: {path} "
+                                f"(train them: placard-discovery train {what})")
+    ckpt = torch.load(path, map_location="cpu", weights_only=True)
+    if not isinstance(ckpt, dict) or "state_dict" not in ckpt or "config" not in ckpt:
+        raise ValueError(f"{path}: not a {what} checkpoint (needs 'state_dict' and 'config')")
+    return ckpt["state_dict"], ckpt["config"]
 
 
 def save_checkpoint(path: Union[str, Path], net, config: dict, extra: Optional[dict] = None) -> Path:

@@ -283,9 +283,29 @@ def _render_part(n_procedural: int, per: List[int], seed: int, look: int,
     return fs
 
 
-def _render_part_to_file(args) -> str:   # a spawned worker's entry point
-    _render_part(*args)
-    return args[4]
+def _call_and_drop(job) -> None:   # a spawned worker's entry point: results stay in its files
+    fn, args = job
+    fn(*args)
+
+
+def run_parts(fn: Callable, todo: Sequence[tuple], jobs: int) -> dict:
+    """``fn(*t)`` for each ``t`` of ``todo``: in ``jobs`` spawned processes when ``jobs`` > 1
+    and there are several (each part then saves its own cache file; returns {}), else
+    here in turn (returns {index in todo: result})."""
+    if jobs > 1 and len(todo) > 1:
+        import multiprocessing as mp
+        from concurrent.futures import ProcessPoolExecutor
+        with ProcessPoolExecutor(min(jobs, len(todo)), mp_context=mp.get_context("spawn")) as pool:
+            list(pool.map(_call_and_drop, [(fn, t) for t in todo]))
+        return {}
+    return {k: fn(*t) for k, t in enumerate(todo)}
+
+
+def held_out_worlds(names: Sequence[str]) -> set:
+    """The validation worlds among training world ``names``: every 10th procedural office
+    (never fewer than one; gdc_2 never)."""
+    proc = [n for n in names if n.startswith("office_")]
+    return set(proc[::10][:max(1, len(proc) // 10)])
 
 
 def concat_framesets(parts: Sequence[FrameSet]) -> FrameSet:
@@ -354,15 +374,7 @@ def training_set(n_frames: int, n_procedural: int, seed: int, gdc_share: float =
         todo_all.append((n_procedural, per, seed, a,
                          cached(f"detector_train_ragged_{n_frames}_{n_procedural}_{seed}_look{a}.npz"), True))
     todo = [t for t in todo_all if t[4] is None or not Path(t[4]).is_file()]
-    done = {}
-    if jobs > 1 and len(todo) > 1 and cache_dir is not None:
-        import multiprocessing as mp
-        from concurrent.futures import ProcessPoolExecutor
-        with ProcessPoolExecutor(min(jobs, len(todo)), mp_context=mp.get_context("spawn")) as pool:
-            list(pool.map(_render_part_to_file, todo))
-    else:
-        for t in todo:
-            done[t[3]] = _render_part(*t)
+    done = {todo[k][3]: fs for k, fs in run_parts(_render_part, todo, jobs if cache_dir is not None else 1).items()}
     return concat_framesets([done[t[3]] if t[3] in done else FrameSet.load(t[4]) for t in todo_all])
 
 

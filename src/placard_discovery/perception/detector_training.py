@@ -322,7 +322,7 @@ def main(args) -> int:
     # two or more SLAM-building parts the last one: gdc_2 in a look training never saw
     names = fs.meta["frame_world"]
     world_names = fs.meta["worlds"]
-    val_worlds = set(world_names[:-1][::10][:max(1, (len(world_names) - 1) // 10)])
+    val_worlds = dd.held_out_worlds(world_names)
     val_look = dd.slam_look_ids(looks, slam_looks)[-1] if slam_looks >= 2 else None
     frame_look = fs.meta["frame_look"]
     held = [n in val_worlds or frame_look[i] == val_look for i, n in enumerate(names)]

@@ -112,17 +112,11 @@ class Verifier:
     @classmethod
     def load(cls, path: Union[str, Path, None] = None) -> "Verifier":
         """Load weights saved by :func:`~placard_discovery.perception.detector.save_checkpoint`."""
-        import torch
-        path = Path(path) if path else cls.default_path()
-        if not path.is_file():
-            raise FileNotFoundError(f"verifier weights not found: {path} "
-                                    "(train them: placard-discovery train verifier)")
-        ckpt = torch.load(path, map_location="cpu", weights_only=True)
-        if not isinstance(ckpt, dict) or "state_dict" not in ckpt or "config" not in ckpt:
-            raise ValueError(f"{path}: not a verifier checkpoint (needs 'state_dict' and 'config')")
-        net = build_verifier(ckpt["config"])
-        net.load_state_dict(ckpt["state_dict"])
-        return cls(net.eval(), ckpt["config"])
+        from placard_discovery.perception.detector import read_checkpoint
+        state, config = read_checkpoint(Path(path) if path else cls.default_path(), "verifier")
+        net = build_verifier(config)
+        net.load_state_dict(state)
+        return cls(net.eval(), config)
 
     def __call__(self, rgb: np.ndarray, boxes: np.ndarray) -> Tuple[np.ndarray, np.ndarray]:
         """(probabilities (K,), refined boxes (K, 4)) of proposal ``boxes`` in ``rgb``."""

@@ -31,7 +31,8 @@ from typing import List, Optional
 
 import numpy as np
 
-from placard_discovery.perception.detector import box_iou, nms
+from placard_discovery.perception.detector import box_iou
+from placard_discovery.perception.detector_data import run_parts
 from placard_discovery.perception.detector_training import warmup_cosine
 from placard_discovery.perception.verifier import (Verifier, build_verifier, crop_squares,
                                                    default_config, to_input)
@@ -100,15 +101,6 @@ def jittered(boxes: np.ndarray, rng: np.random.Generator, copies: int) -> np.nda
     return np.stack([cx - w / 2, cy - h / 2, cx + w / 2, cy + h / 2], 1)
 
 
-def proposals(detector, rgb: np.ndarray, floor: float, max_out: int):
-    """The detector's (scores, boxes) in ``rgb``'s pixels above ``floor`` after NMS."""
-    scores, boxes = detector.scores_and_boxes(rgb)
-    m = scores >= floor
-    scores, boxes = scores[m], boxes[m]
-    keep = nms(boxes, scores, float(detector.config["nms_iou"]), max_out)
-    return scores[keep], boxes[keep]
-
-
 # ---------------------------------------------------------------- data
 def parts(frames: int, worlds: int, seed: int) -> List[dict]:
     """The data's parts (cf. detector_data.training_set): look 0 over every training world
@@ -133,19 +125,14 @@ def parts(frames: int, worlds: int, seed: int) -> List[dict]:
 VAL_LOOK = 8
 
 
-def held_out_worlds(names: List[str]) -> set:
-    """Every 10th procedural world (never fewer than one), as the detector holds out."""
-    proc = [n for n in names if n.startswith("office_")]
-    return set(proc[::10][:max(1, len(proc) // 10)])
-
-
 def render_part(part: dict, detector_path: Optional[str], path: Optional[str], position: int = 0) -> dict:
     """Crops (training frames) and whole frames (held-out ones) of one part; saved to
     ``path`` (npz, no pickle) when given."""
     import torch
     from tqdm import tqdm
     from placard_discovery.perception.detector import Detector
-    from placard_discovery.perception.detector_data import CLASS_DISTRACTOR, iter_dataset, training_worlds
+    from placard_discovery.perception.detector_data import (CLASS_DISTRACTOR, held_out_worlds, iter_dataset,
+                                                            training_worlds)
     torch.set_num_threads(1)
     det = Detector.load(detector_path, threads=1, verifier=None)
     rng = np.random.default_rng([part["seed"], part["look"], 0x5EC])
@@ -153,7 +140,7 @@ def render_part(part: dict, detector_path: Optional[str], path: Optional[str], p
     val_worlds = held_out_worlds([n for n, _ in training_worlds(part["procedural"], part["seed"])]) \
         if part["procedural"] else set()
     cfg = default_config()
-    crops, prop, cls, tgt, score = [], [], [], [], []
+    crops, prop, cls, tgt = [], [], [], []
     val_images, val_rows, val_names = [], [], []
     total = int(sum(part["per"]))
     with tqdm(total=total, desc=f"render verifier data (look {part['look']})", unit="frame",
@@ -167,7 +154,7 @@ def render_part(part: dict, detector_path: Optional[str], path: Optional[str], p
                 val_rows.append(rows)
                 val_names.append(name)
             else:
-                s, b = proposals(det, rgb, TRAIN_PROPOSAL_FLOOR, TRAIN_MAX_PROPOSALS)
+                _, b = det.proposals(rgb, TRAIN_PROPOSAL_FLOOR, TRAIN_MAX_PROPOSALS)
                 placards = rows[rows[:, 1] == 1, 2:6]
                 distractors = rows[rows[:, 1] == CLASS_DISTRACTOR, 2:6]
                 extra = np.concatenate([jittered(placards, rng, 2), jittered(distractors, rng, 1)])
@@ -178,14 +165,12 @@ def render_part(part: dict, detector_path: Optional[str], path: Optional[str], p
                 prop.append(boxes)
                 cls.append(c)
                 tgt.append(t)
-                score.append(np.concatenate([s, np.full(len(extra), np.nan)]).astype(np.float32))
             bar.update(1)
     c = cfg["crop_px"]
     out = {"crops": np.concatenate(crops) if crops else np.zeros((0, c, c, 3), np.uint8),
            "boxes": np.concatenate(prop) if prop else np.zeros((0, 4), np.float32),
            "cls": np.concatenate(cls) if cls else np.zeros(0, np.int8),
            "target": np.concatenate(tgt) if tgt else np.zeros((0, 4), np.float32),
-           "det_score": np.concatenate(score) if score else np.zeros(0, np.float32),
            "val_images": np.stack(val_images) if val_images else np.zeros((0, 480, 640, 3), np.uint8),
            "val_rows": np.concatenate(val_rows) if val_rows else np.zeros((0, 9), np.float32),
            "meta": np.array(json.dumps({"part": part, "val_frame_world": val_names}))}
@@ -197,33 +182,18 @@ def render_part(part: dict, detector_path: Optional[str], path: Optional[str], p
     return out
 
 
-def _render_part_to_file(args) -> str:   # a spawned worker's entry point
-    render_part(*args)
-    return args[2]
-
-
 def load_parts(plist: List[dict], detector_path: Optional[str], cache: Optional[Path], jobs: int):
     """The parts' arrays, rendered where not cached (in ``jobs`` processes)."""
     paths = [None if cache is None else str(cache / f"verifier_{p['seed']}_look{p['look']}_"
                                              f"{sum(p['per'])}_{p['procedural']}.npz") for p in plist]
-    todo = [(p, detector_path, path, k % 8) for k, (p, path) in enumerate(zip(plist, paths))
-            if path is None or not Path(path).is_file()]
-    done = {}
-    if jobs > 1 and len(todo) > 1 and cache is not None:
-        import multiprocessing as mp
-        from concurrent.futures import ProcessPoolExecutor
-        with ProcessPoolExecutor(min(jobs, len(todo)), mp_context=mp.get_context("spawn")) as pool:
-            list(pool.map(_render_part_to_file, todo))
-    else:
-        for t in todo:
-            done[t[2]] = render_part(*t)
+    todo_idx = [k for k, path in enumerate(paths) if path is None or not Path(path).is_file()]
+    todo = [(plist[k], detector_path, paths[k], k % 8) for k in todo_idx]
+    done = {todo_idx[j]: d for j, d in run_parts(render_part, todo, jobs if cache is not None else 1).items()}
 
-    def get(path, k):
-        if path in done:
-            return done[path]
+    def load(path):
         with np.load(path, allow_pickle=False) as z:
             return {key: z[key] for key in z.files}
-    return [get(path, k) for k, path in enumerate(paths)]
+    return [done[k] if k in done else load(paths[k]) for k in range(len(plist))]
 
 
 # ---------------------------------------------------------------- training
