@@ -52,8 +52,7 @@ def run(args) -> dict:
     fs = test_set(args.frames, seed=1000 + args.seed, cache_dir=cache, full_res=True)
     rows = [fs.frame_boxes(i) for i in range(len(fs))]
     names = np.array(fs.meta["frame_world"])
-    verifier = None if args.verifier.lower() == "none" else args.verifier
-    shipped = Detector.load(args.weights, threads=args.threads, verifier=verifier)
+    shipped = Detector.load(args.weights, threads=args.threads, verifier=args.verifier)
     net_alone = Detector.load(args.weights, threads=args.threads, verifier=None)
 
     def accuracy(det):

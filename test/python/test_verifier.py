@@ -74,6 +74,7 @@ def test_committed_verifier_confirms_a_placard_and_refines_its_box(placard_view)
     net_alone = Detector.load(threads=2, verifier=None)
     cascade = Detector.load(threads=2)
     assert cascade.verifier is not None and cascade.score_threshold == v.score_threshold
+    assert Detector.load(threads=2, verifier="none").verifier is None
     rgb, gt = placard_view
     props = net_alone.detect(rgb, score_threshold=0.1)
     assert props

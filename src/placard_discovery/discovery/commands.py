@@ -42,7 +42,7 @@ def _run(args) -> int:
     cfg = RunConfig(world=args.world, strategy=args.strategy, seed=args.seed, out_dir=args.out,
                     resume=args.resume, time_limit_s=args.time_limit, detector=args.detector,
                     detector_threshold=args.detector_threshold, detector_weights=args.detector_weights,
-                    verifier_weights=None if args.verifier_weights.lower() == "none" else args.verifier_weights,
+                    verifier_weights=args.verifier_weights,
                     progress=not args.no_progress)
     if args.confirm_frames is not None:
         cfg.ife.confirm_frames = args.confirm_frames

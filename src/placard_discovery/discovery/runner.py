@@ -78,7 +78,7 @@ class RunConfig:
     detector: str = "yolo"            # "yolo" (trained) or "oracle" (ground-truth boxes)
     detector_threshold: Optional[float] = None   # None: the model's operating threshold
     detector_weights: Optional[str] = None   # None: models/detector.pt
-    verifier_weights: Optional[str] = "default"   # the detector's second look; None: the net alone
+    verifier_weights: Optional[str] = "default"   # the detector's second look; None or "none": the net alone
     segmenter_weights: Optional[str] = None  # None: models/segmenter.pt
     # One torch thread: the trial is one process doing one thing at a time, and with two
     # OpenMP threads on a busy 2-core machine the spinning workers cost 20x (measured:

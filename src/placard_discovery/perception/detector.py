@@ -227,10 +227,12 @@ class Detector:
              score_threshold: Optional[float] = None, verifier="default") -> "Detector":
         """Load weights saved by :func:`save_checkpoint` (``weights_only=True``);
         ``verifier``: a :class:`~placard_discovery.perception.verifier.Verifier`, the path
-        of its weights, ``"default"`` (``models/verifier.pt``) or None (the net alone)."""
+        of its weights, ``"default"`` (``models/verifier.pt``), or None or ``"none"`` (the
+        net alone)."""
         from placard_discovery.perception.verifier import Verifier
         if isinstance(verifier, (str, Path)):
-            verifier = Verifier.load(None if verifier == "default" else verifier)
+            verifier = (None if str(verifier).lower() == "none"
+                        else Verifier.load(None if verifier == "default" else verifier))
         state, config = read_checkpoint(Path(path) if path else cls.default_path(), "detector")
         net = build_model(config)
         net.load_state_dict(state)
