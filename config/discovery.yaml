@@ -25,3 +25,4 @@ wd:
   spacing: 1.0                   # default: 1.0 [m] — waypoint spacing along a wall
   distance: 1.0                  # default: 1.0 [m] — scanning distance from the wall
   min_distance: 0.5              # default: 0.5 [m] — a waypoint not free at distance comes nearer, down to this
+  scan: always                   # default: always — always: active scan at every reached waypoint (the paper); detected: only where the passive detector fires

@@ -64,3 +64,94 @@ def test_a_narrow_corridor_brings_the_waypoints_nearer_their_wall():
         assert 0 <= cells[r, c] < p.threshold, w
         wall_y = 1.6 if math.sin(w.yaw) < 0 else 2.5     # the face it looks at
         assert p.min_distance_m - 0.06 <= abs(w.y - wall_y) < p.distance_m, w
+
+
+class _WallPort:
+    """A port over one closed room's costmap: every drive's result is given by the test;
+    the passive detector fires only at waypoints with x > 3 m (the east half)."""
+
+    def __init__(self):
+        cells = np.full((80, 120), -1, np.int8)
+        cells[10:70, 10:110] = 100
+        cells[12:68, 12:108] = 0
+        self.cells = cells
+        self.pose = (1.0, 1.0, 0.0)
+        self.goal = None
+        self.scans, self.detects = [], 0
+        self.done = False
+
+    def costmap(self):
+        port = self
+
+        class C:
+            cells, resolution, origin = port.cells, 0.05, (0.0, 0.0)
+        return C
+
+    def exploration_done(self): return self.done
+    def robot_pose(self): return self.pose
+    def now(self): return 0.0
+    def log(self, m): pass
+    def drive_to(self, x, y, yaw): self.goal = (x, y, yaw)
+    def register(self, obs): pass
+
+    def detect(self):
+        from placard_discovery.discovery.port import Detection
+        self.detects += 1
+        return [Detection((300.0, 150.0, 340.0, 165.0), 0.9)] if self.goal[0] > 3.0 else []
+
+    def scan(self, box=None):
+        self.scans.append(self.goal)
+        return []
+
+
+def _run_wd(wd_scan, fail_every=3, stop_after=None):
+    from placard_discovery.discovery.wall_scanning import WallScanningDiscovery
+    port = _WallPort()
+    wd = WallScanningDiscovery(port, WallScanParams(spacing_m=1.0, distance_m=0.8, wd_scan=wd_scan))
+    port.done = True
+    wd.tick()
+    k = 0
+    while not wd.finished and (stop_after is None or k < stop_after):
+        port.pose = port.goal
+        wd.on_drive_result(k % fail_every != 0)      # every third drive fails
+        k += 1
+    return wd, port
+
+
+def test_wd_scan_always_scans_every_reached_waypoint_as_the_paper():
+    wd, port = _run_wd("always")
+    s = wd.stats()
+    assert s["wd_scan"] == "always" and s["waypoints_planned"] >= 10
+    assert s["waypoints_reached"] + s["waypoints_failed"] == s["waypoints_planned"]
+    assert s["waypoints_failed"] == (s["waypoints_planned"] + 2) // 3 and s["waypoints_skipped"] == 0
+    assert len(port.scans) == wd.n_scans == s["waypoints_reached"]
+    assert port.detects == 0                        # ScanImage alone, no passive check first
+    assert any(g[0] < 3.0 for g in port.scans)      # also where a detector would see nothing
+
+
+def test_wd_scan_detected_scans_only_where_the_detector_fires():
+    wd, port = _run_wd("detected")
+    s = wd.stats()
+    assert s["wd_scan"] == "detected"
+    assert port.detects == s["waypoints_reached"]   # the detector at every reached waypoint
+    assert 0 < len(port.scans) < s["waypoints_reached"]
+    assert all(g[0] > 3.0 for g in port.scans)
+    # the same waypoints and drives as "always"
+    wd2, _ = _run_wd("always")
+    assert wd2.stats()["waypoints_planned"] == s["waypoints_planned"]
+    assert wd2.stats()["waypoints_reached"] == s["waypoints_reached"]
+
+
+def test_wd_stats_count_waypoints_left_when_the_run_ends():
+    wd, _ = _run_wd("always", stop_after=4)
+    s = wd.stats()
+    assert not wd.finished
+    assert s["waypoints_reached"] == 2 and s["waypoints_failed"] == 2   # drives 0 and 3 failed
+    assert s["waypoints_skipped"] == s["waypoints_planned"] - 4
+
+
+def test_wd_scan_rejects_an_unknown_mode():
+    import pytest
+    from placard_discovery.discovery.wall_scanning import WallScanningDiscovery
+    with pytest.raises(ValueError, match="wd_scan"):
+        WallScanningDiscovery(_WallPort(), WallScanParams(wd_scan="sometimes"))

@@ -31,6 +31,9 @@ def register_group(p) -> None:
                         "'none': the detector's net alone)")
     p.add_argument("--confirm-frames", type=int, default=None, metavar="N",
                    help="IFE: frames that must see a placard before it interrupts (default: 1)")
+    p.add_argument("--wd-scan", choices=("always", "detected"), default=None,
+                   help="WD: at each reached wall waypoint, always the active scan (the paper's "
+                        "Algorithm 1; default) or only where the passive detector fires there")
     p.add_argument("--no-progress", action="store_true", help="no progress bar")
     p.set_defaults(func=_run)
 
@@ -46,16 +49,19 @@ def _run(args) -> int:
                     progress=not args.no_progress)
     if args.confirm_frames is not None:
         cfg.ife.confirm_frames = args.confirm_frames
+    if args.wd_scan is not None:
+        cfg.wd.wd_scan = args.wd_scan
     try:
         trial = Trial(cfg)
     except WorldError as e:
         raise UsageError(str(e)) from None
     m = trial.run()
     keys = ("world", "strategy", "seed", "runtime_s", "n_gt", "tp", "fp", "fn", "tpr", "read_err",
-            "loc_err_m", "n_interrupts", "collisions", "coverage_passive", "coverage_active", "rtf")
+            "loc_err_m", "n_interrupts", "collisions", "coverage_passive", "coverage_active",
+            "explored_fraction", "rtf")
     width = max(len(k) for k in keys)
     for k in keys:
-        print(f"{k:<{width}}  {m[k]}")
+        print(f"{k:<{width}}  {m.get(k, '–')}")
     print(f"results in {args.out}/ (metrics.json, semantic_map.yaml, trajectory.csv, map.png, report.md)",
           file=sys.stderr)
     return 0

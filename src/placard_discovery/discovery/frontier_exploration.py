@@ -23,6 +23,9 @@ class FrontierExploration(Strategy):
             self.state = "done"
             self.port.log(f"fe: exploration done; detections in {self.n_detection_frames} frames")
 
+    def stats(self) -> dict:
+        return {"detection_frames": self.n_detection_frames}
+
     def on_detections(self, frame, detections) -> None:
         if detections:
             self.n_detection_frames += 1

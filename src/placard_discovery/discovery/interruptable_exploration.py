@@ -93,6 +93,10 @@ class InterruptableFrontierExploration(Strategy):
         self._drive_from: Tuple[float, float] = (math.nan, math.nan)   # robot (x, y) at the drive's start
         self.n_sweep_visits = 0            # placards visited after exploration (sweep)
 
+    def stats(self) -> dict:
+        """Placards attempted (each with its bounded tries) and sweep visits after exploration."""
+        return {"placard_attempts": len(self.attempts), "sweep_visits": self.n_sweep_visits}
+
     # -- events ---------------------------------------------------------------------------
     def tick(self) -> None:
         if self.state == "exploring" and self.port.exploration_done():

@@ -108,6 +108,11 @@ class Strategy:
     def finished(self) -> bool:
         return self.state == "done"
 
+    def stats(self) -> dict:
+        """Strategy-specific counters (JSON scalars) the runner merges into metrics.json,
+        e.g. WD's waypoints planned and reached; none here."""
+        return {}
+
     def scan_and_register(self) -> List[Observation]:
         """An active scan of the current view; its observations go to the semantic map."""
         observations = self.port.scan()

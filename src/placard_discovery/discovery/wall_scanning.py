@@ -13,9 +13,13 @@ On the final costmap of a full exploration:
    the perpendicular wall at a corner.
 
 The robot then visits the nearest waypoint first, removing each after success or
-failure, and scans at each. Hough returns overlapping segments for one wall; waypoints
-closer than ``spacing / 2`` to an earlier one facing the same way are merged, which
-only spares WD duplicate stops (it is the baseline: built at its best).
+failure, and runs ScanImage at each it reaches. ``WallScanParams.wd_scan`` says how:
+``"always"`` (the paper's Algorithm 1, the default) runs the active scan at every
+reached waypoint; ``"detected"`` runs the passive detector there first and the active
+scan only when it finds something (this package's WD before; a cheaper stop). Hough
+returns overlapping segments for one wall; waypoints closer than ``spacing / 2`` to an
+earlier one facing the same way are merged, which only spares WD duplicate stops (it is
+the baseline: built at its best).
 """
 
 from __future__ import annotations
@@ -49,6 +53,12 @@ class WallScanParams:
     hough_threshold: int = 8       # accumulator votes
     min_segment_m: float = 0.4     # shortest wall segment kept [m]
     max_gap_m: float = 0.15        # gap bridged inside one segment [m]
+    # ScanImage at a reached waypoint: "always" the active scan (the paper's Algorithm 1);
+    # "detected" only when the passive detector finds something in the frame there
+    wd_scan: str = "always"
+
+
+WD_SCAN_MODES = ("always", "detected")
 
 
 def preprocess(cells: np.ndarray, threshold: int) -> np.ndarray:
@@ -166,18 +176,29 @@ def nearest(waypoints: List[WallWaypoint], x: float, y: float) -> int:
 class WallScanningDiscovery(Strategy):
     """The WD strategy (Algorithm 1, WallScanningDiscovery): explore fully without
     interrupts, then visit the GetWaypoints of the final costmap nearest first, removing
-    each after success or failure, and at each reached one run ScanImage (the passive
-    detector, then the active scan when it finds something)."""
+    each after success or failure, and at each reached one run ScanImage: the active scan
+    (``wd_scan="always"``, the paper's), or the passive detector and then the active scan
+    when it finds something (``"detected"``)."""
 
     name = "wd"
 
     def __init__(self, port, params: WallScanParams = None):
         super().__init__(port)            # states: exploring | scanning | done
         self.params = params or WallScanParams()
+        if self.params.wd_scan not in WD_SCAN_MODES:
+            raise ValueError(f"wd_scan must be one of {WD_SCAN_MODES}, got {self.params.wd_scan!r}")
         self.waypoints: List[WallWaypoint] = []
         self.n_waypoints = 0
         self.n_reached = 0                # (n_interrupts stays 0: WD never interrupts)
+        self.n_failed = 0                 # drives that ended without reaching the waypoint
         self._current: Optional[WallWaypoint] = None
+
+    def stats(self) -> dict:
+        """Waypoints planned, reached, failed and not tried (left when the run ended)."""
+        tried = self.n_reached + self.n_failed
+        return {"wd_scan": self.params.wd_scan, "waypoints_planned": self.n_waypoints,
+                "waypoints_reached": self.n_reached, "waypoints_failed": self.n_failed,
+                "waypoints_skipped": max(0, self.n_waypoints - tried)}
 
     def tick(self) -> None:
         if self.state == "exploring" and self.port.exploration_done():
@@ -196,8 +217,10 @@ class WallScanningDiscovery(Strategy):
             return
         if success:
             self.n_reached += 1
-            if self.port.detect():
+            if self.params.wd_scan == "always" or self.port.detect():
                 self.scan_and_register()
+        else:
+            self.n_failed += 1
         self.waypoints.remove(self._current)
         self._current = None
         self._next()
@@ -205,7 +228,8 @@ class WallScanningDiscovery(Strategy):
     def _next(self) -> None:
         if not self.waypoints:
             self.state = "done"
-            self.port.log(f"wd: done; reached {self.n_reached} of {self.n_waypoints} waypoints")
+            self.port.log(f"wd: done; reached {self.n_reached} of {self.n_waypoints} waypoints "
+                          f"({self.n_failed} failed; scan {self.params.wd_scan}, {self.n_scans} scans)")
             return
         x, y, _ = self.port.robot_pose()
         self._current = self.waypoints[nearest(self.waypoints, x, y)]

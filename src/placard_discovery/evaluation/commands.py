@@ -16,6 +16,9 @@ def register_group(p) -> None:
     p.add_argument("--detector", choices=("yolo", "oracle"), default="yolo",
                    help="passive detector (oracle: ground-truth boxes; default: yolo)")
     p.add_argument("--time-limit", type=float, default=None, metavar="S", help="simulated seconds per trial")
+    p.add_argument("--wd-scan", choices=("always", "detected"), default=None,
+                   help="WD: active scan at every reached wall waypoint (always, the paper's; "
+                        "default) or only where the passive detector fires (detected)")
     p.add_argument("--rerun", action="store_true", help="run trials again even if DIR has their metrics")
     p.add_argument("--no-progress", action="store_true")
     p.set_defaults(func=_evaluate)
@@ -38,6 +41,8 @@ def _evaluate(args) -> int:
         raise UsageError(str(e)) from None
     os.makedirs(args.out, exist_ok=True)
     base = RunConfig(world=args.world, detector=args.detector, time_limit_s=args.time_limit)
+    if args.wd_scan is not None:
+        base.wd.wd_scan = args.wd_scan
     summary = run_evaluation(base, strategies, args.trials, args.jobs, args.out,
                              progress=not args.no_progress, rerun=args.rerun)
     print(main_table(summary))
