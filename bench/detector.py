@@ -37,6 +37,12 @@ def add_arguments(parser) -> None:
                         help="rendered-frame cache folder (default: results/detector/cache)")
 
 
+def models(args) -> dict:
+    """The model files this benchmark loads (their hashes go into the JSON's provenance)."""
+    from placard_discovery.evaluation.provenance import model_paths
+    return model_paths(args.weights, args.verifier, use_segmenter=False)
+
+
 def run(args) -> dict:
     from tqdm import tqdm
 

@@ -73,6 +73,12 @@ def _match(cands, gt):
     return cands[i], errs[i]
 
 
+def models(args) -> dict:
+    """The model files this benchmark loads (their hashes go into the JSON's provenance)."""
+    from placard_discovery.evaluation.provenance import model_paths
+    return model_paths(segmenter=args.weights, use_detector=False)
+
+
 def run(args) -> dict:
     import cv2
     from tqdm import tqdm

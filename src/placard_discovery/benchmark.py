@@ -3,7 +3,10 @@
 A benchmark file defines ``DESCRIPTION`` (one line), ``add_arguments(parser)`` and
 ``run(args) -> dict``: the figures its issue names, each measured against the named
 baseline in the same run. The command prints them and writes them as JSON to
-``--json F``. Every benchmark gets ``--json`` and ``--seed``.
+``--json F``. Every benchmark gets ``--json`` and ``--seed``. A benchmark that loads
+model files also defines ``models(args) -> {name: path}`` (see
+:func:`placard_discovery.evaluation.provenance.model_paths`); the JSON file carries
+their hashes, the source revision and the command under ``"provenance"``.
 """
 
 from __future__ import annotations
@@ -57,14 +60,18 @@ def _run(name: str, module, args) -> int:
     meta = {"bench": name, "wall_s": round(time.perf_counter() - t0, 2),
             "machine": f"{platform.machine()}, {os.cpu_count()} cores", "python": sys.version.split()[0]}
     print(json.dumps(figures, indent=2))
-    write_json(args.json, {**figures, "_meta": meta})
+    models = getattr(module, "models", None)
+    write_json(args.json, {**figures, "_meta": meta}, models=models(args) if models else {})
     return 0
 
 
-def write_json(path: Optional[str], doc: dict) -> None:
-    """Write ``doc`` to ``path`` (nothing when path is None), creating the folder."""
+def write_json(path: Optional[str], doc: dict, models: Optional[dict] = None) -> None:
+    """Write ``doc`` to ``path`` (nothing when path is None), creating the folder, with
+    its ``"provenance"`` (revision, the hashes of ``models`` {name: path}, command)."""
     if not path:
         return
+    from placard_discovery.evaluation.provenance import provenance
+    doc = {**doc, "provenance": provenance(models or {})}
     os.makedirs(os.path.dirname(os.path.abspath(path)), exist_ok=True)
     with open(path, "w", encoding="utf-8") as f:
         json.dump(doc, f, indent=2)

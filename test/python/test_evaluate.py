@@ -18,7 +18,18 @@ def test_evaluate_runs_trials_in_workers_and_writes_summary_and_report(tmp_path)
     report = (out / "report.md").read_text()
     assert "Table 1: wall coverage" in report and "Table 2: placard discovery" in report
     for s in ("ife", "fe"):
-        assert (out / s / "seed_0" / "metrics.json").exists()
+        m = json.loads((out / s / "seed_0" / "metrics.json").read_text())
+        assert 0 < m["explored_fraction"] <= 1 and m["reachable_m2"] > 10
+        assert m["provenance"]["git_revision"] == summary["provenance"]["git_revision"]
+        assert "detector.pt" not in m["provenance"]["models"]        # oracle boxes: no detector
+        assert ("segmenter.pt" in m["provenance"]["models"]) == (s == "ife")
+    # one trial: no spread (n/a, not 0); the revision and the explored floor are shown
+    assert summary["strategies"]["ife"]["tpr"]["std"] is None
+    assert "± n/a" in report and "± 0.00" not in report
+    assert "reachable floor seen" in report and "floor seen %" in report
+    assert summary["provenance"]["command"][1:3] == ["evaluate", "--world"]
+    rev = summary["provenance"]["git_revision"]
+    assert (f"revision {rev[:12]}" if rev else "not a git checkout") in report
     assert (out / "map.png").stat().st_size > 0 and (out / "timeline.png").stat().st_size > 0
 
 

@@ -33,3 +33,28 @@ def test_assignment_beats_greedy():
 def test_empty_inputs():
     assert score_placards([], GT).fn == 3
     assert score_placards([((0, 0, 0), "x")], []).fp == 1
+
+
+# ---------------------------------------------------------------- spreads over trials
+def test_summary_spreads_are_sample_standard_deviations():
+    import numpy as np
+
+    from placard_discovery.evaluation.trials import _ms, summarize
+    trials = [{"tpr": 0.76, "tp": 19, "ended": "finished", "collided": False},
+              {"tpr": 0.84, "tp": 21, "ended": "finished", "collided": False},
+              {"tpr": 0.76, "tp": 19, "ended": "finished", "collided": False}]
+    s = summarize(trials)
+    assert set(s) == {"tpr", "tp"}                       # numbers only, no bools or text
+    assert s["tp"]["mean"] == pytest.approx(59 / 3, abs=1e-4) and s["tp"]["n"] == 3
+    assert s["tp"]["std"] == pytest.approx(np.std([19, 21, 19], ddof=1), abs=1e-4)
+    assert s["tp"]["std"] == pytest.approx(1.1547, abs=1e-4)   # not the population's 0.9428
+    assert _ms({"strategies": {"wd": s}}, "wd", "tpr") == "0.79 ± 0.05"
+
+
+def test_a_single_trial_has_no_spread():
+    from placard_discovery.evaluation.trials import _ms, main_table, summarize
+    s = summarize([{"tpr": 1.0, "runtime_s": 1734.0}])
+    assert s["tpr"] == {"mean": 1.0, "std": None, "n": 1}
+    assert _ms({"strategies": {"ife": s}}, "ife", "tpr") == "1.00 ± n/a"
+    assert _ms({"strategies": {"ife": s}}, "ife", "fp") == "–"
+    assert "ife" in main_table({"strategies": {"ife": s}})

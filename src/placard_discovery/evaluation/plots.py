@@ -17,26 +17,36 @@ TP_COLOR, FP_COLOR, FN_COLOR, WRONG_COLOR = "#1a9850", "#f46d43", "#d73027", "#f
 TRAJECTORY_COLORS = {"ife": "#2166ac", "wd": "#762a83", "fe": "#4d4d4d"}
 
 
-def _draw_grid(ax, world, explored: Optional[np.ndarray] = None) -> None:
+UNSEEN_COLOR = (0.99, 0.85, 0.55)   # reachable floor the camera never saw
+
+
+def _draw_grid(ax, world, explored: Optional[np.ndarray] = None,
+               unseen: Optional[np.ndarray] = None) -> None:
     x0, y0, x1, y1 = world.extent
     img = np.where(world.grid >= 100, 0.15, 1.0)
     if explored is not None and explored.shape == world.grid.shape:
-        img = np.where((explored < 0) & (world.grid < 100), 0.8, img)  # never seen: grey
-    ax.imshow(img, cmap="gray", vmin=0, vmax=1, origin="lower", extent=(x0, x1, y0, y1),
+        img = np.where((explored < 0) & (world.grid < 100), 0.8, img)  # never mapped: grey
+    rgb = np.repeat(img[:, :, None], 3, axis=2)
+    if unseen is not None and unseen.shape == world.grid.shape:
+        rgb[unseen] = UNSEEN_COLOR
+    ax.imshow(rgb, vmin=0, vmax=1, origin="lower", extent=(x0, x1, y0, y1),
               interpolation="nearest")
 
 
 def draw_run_map(world, out_path: str, trajectories: Dict[str, np.ndarray],
                  registered: Sequence[Tuple[Sequence[float], str]],
                  scores: Optional[PlacardScores], title: str = "",
-                 explored: Optional[np.ndarray] = None, dpi: int = 110) -> None:
+                 explored: Optional[np.ndarray] = None, dpi: int = 110,
+                 unseen: Optional[np.ndarray] = None) -> None:
     """The world's walls, each strategy's trajectory (name -> (N, >=2) x, y), and the
     placards: ground truth matched (TP, green, with the text read: orange when wrong),
-    missed (FN, red x), registered with no ground truth near (FP, orange triangle)."""
+    missed (FN, red x), registered with no ground truth near (FP, orange triangle).
+    ``explored``: the robot's map on the world's grid (cells it never mapped grey);
+    ``unseen``: reachable floor the camera never saw (light orange)."""
     x0, y0, x1, y1 = world.extent
     aspect = (y1 - y0) / max(x1 - x0, 1e-6)
     fig, ax = plt.subplots(figsize=(14, max(3.5, 14 * aspect + 1.0)))
-    _draw_grid(ax, world, explored)
+    _draw_grid(ax, world, explored, unseen)
     for name, traj in trajectories.items():
         traj = np.asarray(traj)
         if len(traj):
@@ -67,6 +77,9 @@ def draw_run_map(world, out_path: str, trajectories: Dict[str, np.ndarray],
     handles = [plt.Line2D([], [], ls="", marker="o", color=TP_COLOR, label="TP (text read)"),
                plt.Line2D([], [], ls="", marker="x", color=FN_COLOR, mew=2, label="FN (missed)"),
                plt.Line2D([], [], ls="", marker="^", color=FP_COLOR, label="FP")]
+    if unseen is not None and unseen.any():
+        handles.append(plt.Line2D([], [], ls="", marker="s", color=UNSEEN_COLOR,
+                                  label="reachable floor never seen"))
     ax.legend(handles=ax.get_legend_handles_labels()[0] + handles, loc="upper right", fontsize=7)
     ax.set_xlabel("x [m]")
     ax.set_ylabel("y [m]")

@@ -20,13 +20,13 @@ PAPER = {
 
 ROWS = [("tpr", "TPR"), ("fp", "E[FP]"), ("read_err", "P(err | TP)"), ("loc_err_m", "E[Δx | TP] (m)"),
         ("coverage_passive", "wall coverage, passive"), ("coverage_active", "wall coverage, active"),
-        ("runtime_s", "runtime (simulated s)")]
+        ("explored_fraction", "reachable floor seen"), ("runtime_s", "runtime (simulated s)")]
 
 
 def _fmt(key: str, v) -> str:
     if v is None:
         return "–"
-    if key.startswith("coverage"):
+    if key.startswith("coverage") or key == "explored_fraction":
         return f"{100 * v:.2f} %"
     if key == "runtime_s":
         return f"{v:.0f}"
@@ -35,20 +35,33 @@ def _fmt(key: str, v) -> str:
 
 def write_run_report(out_dir: str, world, metrics: Dict, scores: PlacardScores,
                      registered: Sequence[Tuple[Sequence[float], str]], trajectory: np.ndarray,
-                     explored: Optional[np.ndarray] = None) -> None:
+                     explored: Optional[np.ndarray] = None, unseen: Optional[np.ndarray] = None) -> None:
+    """report.md and map.png of one run into ``out_dir``; ``explored``: the robot's map on
+    the world's grid; ``unseen``: reachable floor the camera never saw (shaded)."""
     from placard_discovery.evaluation.plots import draw_run_map
+    from placard_discovery.evaluation.provenance import describe
 
     s = metrics["strategy"]
     draw_run_map(world, os.path.join(out_dir, "map.png"), {s: trajectory}, registered, scores,
                  title=f"{s.upper()} on {world.name}, seed {metrics['seed']}: "
                        f"{scores.tp}/{scores.n_gt} placards, {scores.fp} FP, "
-                       f"{metrics['runtime_s']:.0f} s", explored=explored)
+                       f"{metrics['runtime_s']:.0f} s", explored=explored, unseen=unseen)
     paper = PAPER.get(s, {})
     lines = [f"# {s.upper()} on {world.name}, seed {metrics['seed']}", "",
              f"Ended: {metrics.get('ended', '')}; simulated {metrics['runtime_s']:.0f} s in "
              f"{metrics['wall_s']:.0f} s wall (rtf {metrics['rtf']}); {metrics['n_interrupts']} "
-             f"interrupts, {metrics['n_scans']} active scans, {metrics['collisions']} collisions.", "",
-             "| metric | this run | paper (" + s.upper() + ") |", "|---|---|---|"]
+             f"interrupts, {metrics.get('n_scans', 0)} active scans, {metrics['collisions']} collisions.", ""]
+    if "explored_fraction" in metrics:
+        lines += [f"Reachable floor (0.27 m from walls, connected to the start): "
+                  f"{metrics.get('reachable_m2', 0):.1f} m², {100 * metrics['explored_fraction']:.2f} % "
+                  f"of it seen by the camera (from the true map and the trajectory).", ""]
+    if "waypoints_planned" in metrics:
+        lines += [f"Wall waypoints ({metrics.get('wd_scan', '')} scan): {metrics['waypoints_planned']} "
+                  f"planned, {metrics.get('waypoints_reached', 0)} reached, "
+                  f"{metrics.get('waypoints_failed', 0)} failed, {metrics.get('waypoints_skipped', 0)} "
+                  f"not tried.", ""]
+    lines += [f"Produced by {describe(metrics.get('provenance'))}.", "",
+              "| metric | this run | paper (" + s.upper() + ") |", "|---|---|---|"]
     for key, label in ROWS:
         lines.append(f"| {label} | {_fmt(key, metrics.get(key))} | {_fmt(key, paper.get(key))} |")
     lines += ["", f"TP {scores.tp}, FP {scores.fp}, FN {scores.fn} of {scores.n_gt} placards.", "",

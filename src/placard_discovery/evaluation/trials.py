@@ -3,10 +3,12 @@
 Trials of each strategy with seeds 0..N-1 (each seed changes the world's look, the sensor
 noise and, for seeds > 0, the start pose) run in parallel worker processes, each in its
 own folder ``DIR/<strategy>/seed_<k>/`` with the files of ``placard-discovery run``.
-Then ``DIR/summary.json`` holds mean and standard deviation of every numeric metric per
-strategy, and ``DIR/report.md`` the paper's two tables with the paper's figures beside
-ours, the runtimes, IFE's overhead per placard against FE, and pictures: the final map
-with every strategy's trajectory (seed 0) and the timeline of discoveries.
+Then ``DIR/summary.json`` holds mean, sample standard deviation (ddof = 1; null for a
+single trial, shown as n/a) and count of every numeric metric per strategy, and the
+provenance (revision, models, command; the revisions of the trials' own metrics), and
+``DIR/report.md`` the paper's two tables with the paper's figures beside ours, the
+runtimes, IFE's overhead per placard against FE, and pictures: the final map with every
+strategy's trajectory (seed 0) and the timeline of discoveries.
 """
 
 from __future__ import annotations
@@ -46,13 +48,33 @@ def torch_threads(n: int) -> None:
 
 
 def summarize(results: List[Dict]) -> Dict[str, Dict[str, float]]:
-    """Mean and std over the trials of every numeric metric."""
+    """Mean, sample standard deviation (ddof = 1; None for one trial) and count ``n``
+    over the trials of every numeric metric."""
     out: Dict[str, Dict[str, float]] = {}
     keys = [k for k, v in results[0].items() if isinstance(v, (int, float)) and not isinstance(v, bool)]
     for k in keys:
-        vals = np.array([r[k] for r in results if isinstance(r.get(k), (int, float))], float)
-        out[k] = {"mean": round(float(vals.mean()), 4), "std": round(float(vals.std(ddof=0)), 4)}
+        vals = np.array([r[k] for r in results if isinstance(r.get(k), (int, float))
+                         and not isinstance(r.get(k), bool)], float)
+        if not len(vals):
+            continue
+        out[k] = {"mean": round(float(vals.mean()), 4),
+                  "std": round(float(vals.std(ddof=1)), 4) if len(vals) > 1 else None,
+                  "n": int(len(vals))}
     return out
+
+
+def evaluation_provenance(base, strategies: List[str], results: Dict[str, List[Dict]]) -> Dict:
+    """The evaluation's provenance: its own (revision, the models of ``base``, command),
+    with the revisions recorded by its trials (an evaluate resumed after a commit mixes
+    them) and whether any trial ran with uncommitted changes."""
+    from placard_discovery.evaluation.provenance import model_paths, provenance
+    prov = provenance(model_paths(base.detector_weights, base.verifier_weights, base.segmenter_weights,
+                                  use_detector=base.detector == "yolo",
+                                  use_segmenter=any(s != "fe" for s in strategies)))
+    trial_prov = [m.get("provenance") or {} for ms in results.values() for m in ms]
+    prov["trial_revisions"] = sorted({p.get("git_revision") or "unknown" for p in trial_prov})
+    prov["trials_dirty"] = any(bool(p.get("git_dirty")) for p in trial_prov)
+    return prov
 
 
 def run_evaluation(base, strategies: List[str], trials: int, jobs: int, out_dir: str,
@@ -81,7 +103,8 @@ def run_evaluation(base, strategies: List[str], trials: int, jobs: int, out_dir:
         results[s].sort(key=lambda m: m["seed"])
     summary = {"world": world.name, "trials": trials,
                "strategies": {s: summarize(results[s]) for s in strategies if results[s]},
-               "wall_s": round(time.perf_counter() - t0, 1)}
+               "wall_s": round(time.perf_counter() - t0, 1),
+               "provenance": evaluation_provenance(base, strategies, results)}
     with open(os.path.join(out_dir, "summary.json"), "w") as f:
         json.dump(summary, f, indent=2)
         f.write("\n")
@@ -90,17 +113,21 @@ def run_evaluation(base, strategies: List[str], trials: int, jobs: int, out_dir:
 
 
 def _ms(summary, s, k, pct=False, digits=2):
+    """``mean ± sample std`` of a metric; ``mean ± n/a`` for a single trial."""
     e = summary["strategies"].get(s, {}).get(k)
     if e is None:
         return "–"
     scale = 100.0 if pct else 1.0
-    return f"{scale * e['mean']:.{digits}f} ± {scale * e['std']:.{digits}f}"
+    std = e.get("std")
+    spread = "n/a" if std is None else f"{scale * std:.{digits}f}"
+    return f"{scale * e['mean']:.{digits}f} ± {spread}"
 
 
 def write_evaluation_report(out_dir: str, world, results: Dict[str, List[Dict]], summary: Dict) -> None:
     from placard_discovery.discovery.semantic_map import SemanticMap
     from placard_discovery.evaluation.metrics import score_placards
     from placard_discovery.evaluation.plots import draw_run_map, draw_timeline
+    from placard_discovery.evaluation.provenance import describe
 
     strategies = [s for s in results if results[s]]
     # pictures: every strategy's seed-0 trajectory on one map; registered placards of IFE
@@ -125,16 +152,18 @@ def write_evaluation_report(out_dir: str, world, results: Dict[str, List[Dict]],
 
     L = [f"# Evaluation on {world.name}", "",
          f"{summary['trials']} trials per strategy (seeds 0..{summary['trials'] - 1}); "
-         f"mean ± std; the paper's figures (Gazebo model of GDC 3, 10 IFE and 5 WD trials) beside ours.", "",
-         "## Table 1: wall coverage", "", "| % wall coverage | passive | active | paper passive | paper active |",
-         "|---|---|---|---|---|"]
+         f"mean ± sample std (n/a for one trial); the paper's figures (Gazebo model of GDC 3, "
+         f"10 IFE and 5 WD trials) beside ours.", "",
+         f"Produced by {describe(summary.get('provenance'))}{_trial_revisions(summary)}.", "",
+         "## Table 1: wall coverage", "",
+         "| % wall coverage | passive | active | paper passive | paper active | % reachable floor seen |",
+         "|---|---|---|---|---|---|"]
     for s in strategies:
         p = PAPER.get(s, {})
+        paper = f"{100 * p['coverage_passive']:.2f} | {100 * p['coverage_active']:.2f}" if p else "– | –"
         L.append(f"| {s.upper()} | {_ms(summary, s, 'coverage_passive', True)} | "
-                 f"{_ms(summary, s, 'coverage_active', True)} | "
-                 f"{100 * p['coverage_passive']:.2f} | {100 * p['coverage_active']:.2f} |" if p else
-                 f"| {s.upper()} | {_ms(summary, s, 'coverage_passive', True)} | "
-                 f"{_ms(summary, s, 'coverage_active', True)} | – | – |")
+                 f"{_ms(summary, s, 'coverage_active', True)} | {paper} | "
+                 f"{_ms(summary, s, 'explored_fraction', True)} |")
     L += ["", "## Table 2: placard discovery", "",
           "| placards | TPR | E[FP] | P(err \\| TP) | E[Δx \\| TP] (m) | paper TPR | paper E[FP] | paper P(err) | paper E[Δx] |",
           "|---|---|---|---|---|---|---|---|---|"]
@@ -166,21 +195,37 @@ def write_evaluation_report(out_dir: str, world, results: Dict[str, List[Dict]],
             L += ["", f"IFE's extra time over FE per placard found: {np.mean(per):.1f} s "
                       f"(paper: \"on the order of ten seconds\")."]
     L += ["", "## Pictures", "", "![map](map.png)", "", "![timeline](timeline.png)", "",
-          "## Trials", "", "| strategy | seed | runtime s | TP | FP | FN | read err | loc err m | folder |",
-          "|---|---|---|---|---|---|---|---|---|"]
+          "## Trials", "",
+          "| strategy | seed | runtime s | TP | FP | FN | read err | loc err m | floor seen % | folder |",
+          "|---|---|---|---|---|---|---|---|---|---|"]
     for s in strategies:
         for m in results[s]:
+            floor = f"{100 * m['explored_fraction']:.1f}" if "explored_fraction" in m else "–"
             L.append(f"| {s} | {m['seed']} | {m['runtime_s']:.0f} | {m['tp']} | {m['fp']} | {m['fn']} | "
-                     f"{m['read_err']:.2f} | {m['loc_err_m']:.3f} | [{s}/seed_{m['seed']}]({s}/seed_{m['seed']}/report.md) |")
+                     f"{m['read_err']:.2f} | {m['loc_err_m']:.3f} | {floor} | "
+                     f"[{s}/seed_{m['seed']}]({s}/seed_{m['seed']}/report.md) |")
     with open(os.path.join(out_dir, "report.md"), "w", encoding="utf-8") as f:
         f.write("\n".join(L) + "\n")
 
 
+def _trial_revisions(summary: Dict) -> str:
+    """What the trials' own provenance adds to the evaluation's: other revisions, dirt."""
+    prov = summary.get("provenance") or {}
+    revs = [r for r in prov.get("trial_revisions", []) if r != prov.get("git_revision")]
+    text = ""
+    if revs:
+        text += "; trials at " + ", ".join(r[:12] for r in revs)
+    if prov.get("trials_dirty") and not prov.get("git_dirty"):
+        text += "; some trials ran with uncommitted changes"
+    return text
+
+
 def main_table(summary: Dict) -> str:
     """A short text table of the summary (printed at the end of evaluate and demo)."""
-    rows = ["strategy  TPR    E[FP]  P(err)  E[dx] m  runtime s  passive  active"]
+    rows = ["strategy  TPR    E[FP]  P(err)  E[dx] m  runtime s  passive  active  floor"]
     for s, m in summary["strategies"].items():
         g = lambda k: m.get(k, {}).get("mean", math.nan)
         rows.append(f"{s:<8}  {g('tpr'):.2f}   {g('fp'):.2f}   {g('read_err'):.2f}    {g('loc_err_m'):.3f}    "
-                    f"{g('runtime_s'):7.0f}    {100 * g('coverage_passive'):5.1f}%  {100 * g('coverage_active'):5.1f}%")
+                    f"{g('runtime_s'):7.0f}    {100 * g('coverage_passive'):5.1f}%  {100 * g('coverage_active'):5.1f}%"
+                    f"  {100 * g('explored_fraction'):5.1f}%")
     return "\n".join(rows)
