@@ -12,6 +12,13 @@ detector: ewfd                   # default: ewfd — ewfd | wfd (explore_lite's 
 free_max: 0                      # default: 0 — cells 0..free_max are free space
 traversable_max: -1              # default: -1 — cells 0..this passable for goal_rule path (-1: free_max)
 blacklist_uncleared: true        # default: true — blacklist a reached goal whose blob is at once the best again
+goal_search_radius: 1.0          # default: 1.0 [m] — a blob with no clear cell: goal at the nearest clear cell this close
+blob_link_cells: 2               # default: 2 [cells] — frontier cells this close are one blob (1: 8-connected, the paper)
+check_reachable: true            # default: true — drop blobs with no path (with goal_clearance) to their goal
+retry_changed_cells: 25          # default: 25 [cells] — retry a blacklisted goal once this many cells near it changed; 0: never
+retry_radius: 1.0                # default: 1.0 [m] — the neighbourhood of retry_changed_cells
+retry_distance: 3.0              # default: 3.0 [m] — ... or once the robot is this far from where it failed; 0: never
+max_failures: 4                  # default: 4 — failures after which a goal stays blacklisted
 goal_timeout: 0.0                # default: 0.0 [s] — cancel and blacklist a goal after this; 0: never
 replan_on_cleared_goal: false    # default: false — re-plan when the goal's frontier is explored on the way
 cleared_radius: 0.5              # default: 0.5 [m] — "explored": no frontier cell this close to the goal

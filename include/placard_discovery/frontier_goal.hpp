@@ -20,12 +20,16 @@ struct FrontierBlob {
   long closest_cell = -1;     ///< the blob's cell nearest its centroid (a free cell)
 };
 
-/// Groups frontier cells into 8-connected blobs and drops blobs smaller than
-/// min_blob_cells. Blobs come in ascending order of their first cell.
+/// Groups frontier cells into blobs and drops blobs smaller than min_blob_cells. Two
+/// frontier cells belong to one blob when they lie within link_cells of each other in
+/// both x and y (Chebyshev distance): 1 is 8-connectivity (the paper's); 2 also joins
+/// cells across a one-cell gap, as a stray occupied speck of a SLAM map cuts a frontier
+/// into pieces that are each below min_blob_cells. Blobs come in ascending order of their
+/// first cell.
 class FrontierBlobber {
  public:
   std::vector<FrontierBlob> blobs(const Grid2D& grid, const std::vector<long>& frontier,
-                                  int min_blob_cells = 10);
+                                  int min_blob_cells = 10, int link_cells = 1);
 
  private:
   std::vector<uint32_t> mark_;

@@ -76,13 +76,18 @@ PD_BINDING(ewfd) {
       .def_readonly("closest_cell", &FrontierBlob::closest_cell);
 
   py::class_<FrontierBlobber>(m, "FrontierBlobber",
-                              "Groups frontier cells into 8-connected blobs, pruning small ones.")
+                              "Groups frontier cells into blobs (8-connected or across small gaps), pruning small ones.")
       .def(py::init<>())
       .def("blobs",
            [](FrontierBlobber& b, const Grid2D& grid,
               const py::array_t<int64_t, py::array::c_style | py::array::forcecast>& frontier,
-              int min_blob_cells) { return b.blobs(grid, cellVector(frontier), min_blob_cells); },
-           py::arg("grid"), py::arg("frontier"), py::arg("min_blob_cells") = 10);
+              int min_blob_cells, int link_cells) {
+             return b.blobs(grid, cellVector(frontier), min_blob_cells, link_cells);
+           },
+           py::arg("grid"), py::arg("frontier"), py::arg("min_blob_cells") = 10,
+           py::arg("link_cells") = 1,
+           "Blobs of at least min_blob_cells frontier cells; cells within link_cells of each "
+           "other (Chebyshev) are joined (1: 8-connected).");
 
   m.def("path_distance_field",
         [](const Grid2D& grid, int x, int y, int traversable_max) {

@@ -5,12 +5,14 @@
 #include <cmath>
 #include <limits>
 #include <queue>
+#include <stdexcept>
 
 namespace placard_discovery {
 
 std::vector<FrontierBlob> FrontierBlobber::blobs(const Grid2D& grid,
                                                  const std::vector<long>& frontier,
-                                                 int min_blob_cells) {
+                                                 int min_blob_cells, int link_cells) {
+  if (link_cells < 1) throw std::invalid_argument("link_cells must be >= 1");
   const size_t n = grid.data.size();
   if (mark_.size() != n || epoch_ > 0xFFFFFFF0u) {
     mark_.assign(n, 0);
@@ -34,8 +36,8 @@ std::vector<FrontierBlob> FrontierBlobber::blobs(const Grid2D& grid,
     for (size_t head = 0; head < queue.size(); ++head) {
       const long i = queue[head];
       const int x = int(i % w), y = int(i / w);
-      for (int dy = -1; dy <= 1; ++dy)
-        for (int dx = -1; dx <= 1; ++dx) {
+      for (int dy = -link_cells; dy <= link_cells; ++dy)
+        for (int dx = -link_cells; dx <= link_cells; ++dx) {
           const int nx = x + dx, ny = y + dy;
           if (nx < 0 || ny < 0 || nx >= w || ny >= h) continue;
           const long nb = long(ny) * w + nx;

@@ -191,6 +191,26 @@ TEST(FrontierBlobs, PrunesNineKeepsTen) {
   EXPECT_EQ(blobber.blobs(g, {g.index(0, 0), g.index(1, 1), g.index(3, 1)}, 1).size(), 2u);
 }
 
+TEST(FrontierBlobs, LinkCellsJoinsAcrossASpeck) {
+  // A frontier line of 14 cells cut by a one-cell speck into 7 + 6: both pieces are
+  // pruned at 8-connectivity, one blob of 13 when a one-cell gap links.
+  Grid2D g(30, 10, 0.05, 0.0, 0.0, kFree);
+  std::vector<long> frontier;
+  for (int x = 0; x < 14; ++x)
+    if (x != 7) frontier.push_back(g.index(x, 4));
+  FrontierBlobber blobber;
+  EXPECT_TRUE(blobber.blobs(g, frontier, 10, 1).empty());
+  const auto joined = blobber.blobs(g, frontier, 10, 2);
+  ASSERT_EQ(joined.size(), 1u);
+  EXPECT_EQ(joined[0].cells.size(), 13u);
+  // a gap of two cells is not bridged at link 2
+  std::vector<long> two_gap;
+  for (int x = 0; x < 24; ++x)
+    if (x != 11 && x != 12) two_gap.push_back(g.index(x, 4));
+  EXPECT_EQ(blobber.blobs(g, two_gap, 10, 2).size(), 2u);
+  EXPECT_THROW(blobber.blobs(g, frontier, 10, 0), std::invalid_argument);
+}
+
 TEST(PathDistance, GoesAroundWallsWithoutCuttingCorners) {
   const Grid2D g = gridFrom({
       ".....",

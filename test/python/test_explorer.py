@@ -200,10 +200,10 @@ def test_path_rule_prefers_the_blob_that_is_nearer_by_path():
     # Two halves of a 4 m x 4 m room split by a wall (x = 2.0 m) with a door at the bottom.
     # Robot high in the left half. Left blob: low on the left edge, 3.3 m away by line and
     # 3.1 m by path. Right blob: high on the right edge, 2.3 m away in a straight line
-    # but some 7 m by path, down through the door and up again.
+    # but some 5 m by path, down through the door and up again.
     cells = np.full((40, 40), 100, np.int8)
     cells[1:39, 1:39] = 0
-    cells[3:39, 20] = 100                # the wall; door at rows 1..2
+    cells[10:39, 20] = 100               # the wall; door at rows 1..9
     cells[1:11, 0] = -1                  # unknown beyond the left edge, low
     cells[28:39, 39] = -1                # unknown beyond the right edge, high
     robot = (1.55, 3.55)
@@ -215,10 +215,90 @@ def test_path_rule_prefers_the_blob_that_is_nearer_by_path():
     assert gp.centroid == pytest.approx((0.15, 0.6))
     assert 14 * math.sqrt(2) * RES + 11 * RES == pytest.approx(gp.distance_m, abs=1e-5)  # to its nearest cell
     # A blob the path rule cannot reach is dropped: close the door.
-    cells[1:3, 20] = 100
+    cells[1:10, 20] = 100
     cells[1:11, 0] = 100
     e = make(cells, robot, goal_rule="path")
     assert e.next_goal() is None and e.done
+
+
+def test_a_frontier_behind_a_gap_narrower_than_the_robot_is_unreachable():
+    # As above, but the door is 0.2 m wide: the right blob is seen through it and has free
+    # cells with the clearance, but no path with the clearance leads there.
+    cells = np.full((40, 40), 100, np.int8)
+    cells[1:39, 1:39] = 0
+    cells[3:39, 20] = 100
+    cells[1:11, 0] = -1
+    cells[28:39, 39] = -1
+    robot = (1.55, 3.55)
+    e = make(cells, robot)
+    events = []
+    e.on_event = events.append
+    assert e.next_goal().centroid == pytest.approx((0.15, 0.6))
+    assert e.drops["unreachable"] == 1 and e.drops["blacklisted"] == 0
+    cells[1:11, 0] = 100                     # the left end is a wall after all
+    e.set_map(cells, RES, 0.0, 0.0)
+    e.on_goal_result(True)
+    assert e.next_goal() is None and e.done
+    assert "no reachable frontier left" in e.reason and "1 unreachable" in e.reason
+    assert any("done" in m for m in events)
+    assert e.stats()["dropped"]["unreachable"] == 1
+    # Without the check, the old rule: the nearest blob by line, whatever the path.
+    old = make(cells, robot, check_reachable=False)
+    assert old.next_goal().centroid == pytest.approx((3.85, 3.35))
+
+
+def test_a_blacklisted_goal_is_retried_when_the_map_near_it_changes():
+    cells = corridor_map()
+    e = make(cells, (1.5, 1.0))
+    g = e.next_goal()
+    e.on_goal_result(False, "no path")        # the left end: blacklisted
+    assert e.next_goal().centroid == pytest.approx((5.85, 1.0))
+    e.on_goal_result(False, "no path")        # the right end too: done
+    assert e.next_goal() is None and e.done
+    assert e.stats()["dropped"]["blacklisted"] == 2 and "2 blacklisted" in e.reason
+    # The map near the left goal changes (30 cells: a cabinet seen beside it): tried again.
+    cells[2:8, 3:8] = 100
+    e.set_map(cells, RES, 0.0, 0.0)
+    again = e.next_goal()
+    assert again is not None and again.centroid[0] < 1.0 and e.goals_retried == 1
+    assert not e.done
+    # A goal that fails max_failures times stays blacklisted, whatever changes.
+    strict = make(corridor_map(), (1.5, 1.0), max_failures=1, retry_changed_cells=1)
+    strict.next_goal()
+    strict.on_goal_result(False)
+    c2 = corridor_map()
+    c2[5:15, 1:4] = 100
+    strict.set_map(c2, RES, 0.0, 0.0)
+    assert strict.next_goal().centroid == pytest.approx((5.85, 1.0))
+
+
+def test_a_blacklisted_goal_is_retried_from_another_side():
+    e = make(corridor_map(), (1.5, 1.0), retry_changed_cells=0, retry_distance_m=3.0)
+    e.next_goal()
+    e.on_goal_result(False)
+    e.set_robot(2.0, 1.0)                     # 0.5 m from where it failed: still blocked
+    assert e.next_goal().centroid == pytest.approx((5.85, 1.0))
+    e.on_goal_result(True)
+    e.set_robot(5.0, 1.0)                     # 3.5 m away now: the left end is tried again
+    cells = corridor_map()
+    cells[1:19, 59] = 100                     # (the right end was a wall)
+    e.set_map(cells, RES, 0.0, 0.0)
+    assert e.next_goal().centroid == pytest.approx((0.15, 1.0)) and e.goals_retried == 1
+
+
+def test_a_frontier_cut_by_specks_is_one_blob():
+    # An 18-cell frontier at the left end cut by occupied specks every 6 cells: pieces of
+    # 5 cells each, all pruned at 8-connectivity; one blob when one-cell gaps link.
+    cells = corridor_map()
+    cells[1:19, 59] = 100
+    for y in (6, 12):
+        cells[y, 1] = 100
+    cells[1:19, 2:4] = 0
+    e8 = make(cells, (1.5, 1.0), blob_link_cells=1, min_blob_cells=8)
+    assert e8.next_goal() is None and e8.drops["too_small"] == 3
+    e = make(cells, (1.5, 1.0), min_blob_cells=8)
+    g = e.next_goal()
+    assert g is not None and g.blob_size == 16
 
 
 def test_bad_parameters():

@@ -158,14 +158,15 @@ class FrontierDetector:
         self._ran_for = (rx, ry)
         self._frontier = self._detector.frontier()
 
-    def blobs(self, min_blob_cells: int = 10) -> List[Blob]:
-        """8-connected blobs of at least min_blob_cells frontier cells."""
+    def blobs(self, min_blob_cells: int = 10, link_cells: int = 1) -> List[Blob]:
+        """Blobs of at least min_blob_cells frontier cells; cells within link_cells of each
+        other (Chebyshev) are one blob (1: 8-connected)."""
         f = self.frontier()
         if self.grid is None or f.size == 0:
             return []
         out = []
         w = self.grid.width
-        for b in self._blobber.blobs(self.grid, f, int(min_blob_cells)):
+        for b in self._blobber.blobs(self.grid, f, int(min_blob_cells), int(link_cells)):
             cx, cy = int(b.closest_cell % w), int(b.closest_cell // w)
             out.append(Blob(cells=b.cells, centroid=(b.centroid_x, b.centroid_y),
                             closest=self.grid.cell_to_world(cx, cy), closest_cell=(cx, cy)))

@@ -8,19 +8,33 @@ Frontier Exploration pauses it (``interrupt``) while a placard is scanned and go
 (``resume``) afterwards.
 
 Beyond the paper, as explore_lite does: a goal whose navigation fails is blacklisted (no
-blob whose goal lies within ``blacklist_radius_m`` of it is chosen again), so the robot never
-retries an unreachable frontier forever (m-explore issues #40 and #6); so is a goal that was
-reached (the robot stands within that radius of it) but whose blob is, right after, again
-the best choice within that radius (the sensor cannot clear it from there: it would be sent
-again and again; ``blacklist_uncleared``, on by default). Exploration is done
-when no reachable, non-blacklisted blob remains. Goal ranking is ``goal_rule="nearest"``
+blob whose goal lies within ``blacklist_radius_m`` of it is chosen), so the robot does not
+retry an unreachable frontier over and over (m-explore issues #40 and #6); so is a goal
+that was reached (the robot stands within that radius of it) but whose blob is, right
+after, again the best choice within that radius (the sensor cannot clear it from there;
+``blacklist_uncleared``, on by default). Unlike explore_lite, a blacklisting is not for
+ever: a drive fails on the robot's own partial map, and the map changes. A blacklisted goal
+is tried again once at least ``retry_changed_cells`` cells within ``retry_radius_m`` of it
+changed since its last failure, or once the robot stands ``retry_distance_m`` from every
+place it failed from (another side); after ``max_failures`` failures it stays blacklisted.
+
+Every refresh counts the blobs it drops by reason (``drops``): ``too_small`` (fewer than
+``min_blob_cells``), ``blacklisted``, ``no_clear_cell`` (no free cell with
+``goal_clearance_m`` on or within ``goal_search_radius_m`` of the blob) and ``unreachable``
+(no path over cells with that clearance from the robot to any such cell: a frontier seen
+through a gap narrower than the robot). Exploration is done when no blob is left, that is
+when no frontier is reachable on the current map; ``reason`` says so with the counts. A
+frontier SLAM specks cut into pieces is one blob: cells within ``blob_link_cells`` of each
+other are joined (1 is the paper's 8-connectivity). Goal ranking is ``goal_rule="nearest"``
 (straight-line distance robot to centroid, the paper's rule) or ``"path"`` (path length on
 the grid over cells 0..traversable_max; blobs it cannot reach are dropped).
 
 The blob is chosen by its centroid; the point sent to navigation is by default the
 centroid when its cell is free and at least ``goal_clearance_m`` from obstacles, else the
-blob's nearest such cell (``goal_point="free_centroid"``): a navigation stack refuses goals
-in unknown space or against walls (``goal_point="centroid"`` is the paper's pure rule).
+blob's nearest such cell, else the nearest such cell within ``goal_search_radius_m`` of the
+blob (``goal_point="free_centroid"``), reachable ones first: a navigation stack refuses
+goals in unknown space or against walls (``goal_point="centroid"`` is the paper's pure
+rule).
 
 No ROS here: the ``explorer`` node (scripts/explorer) wires this class to /map, move_base
 and its services.
@@ -30,8 +44,9 @@ from __future__ import annotations
 
 import enum
 import math
-from dataclasses import dataclass
-from typing import List, Optional, Tuple
+from collections import Counter
+from dataclasses import dataclass, field
+from typing import Callable, Dict, List, Optional, Tuple
 
 import numpy as np
 
@@ -40,6 +55,7 @@ from placard_discovery.exploration.ewfd import Blob, FrontierDetector
 
 GOAL_RULES = ("nearest", "path")
 GOAL_POINTS = ("centroid", "closest", "free_centroid")
+DROP_REASONS = ("too_small", "blacklisted", "no_clear_cell", "unreachable")
 
 
 class ExplorerState(enum.IntEnum):
@@ -66,6 +82,18 @@ class FrontierGoal:
 
 
 @dataclass
+class BlacklistEntry:
+    """A goal whose drive failed (or whose frontier the sensor could not clear from it)."""
+    x: float
+    y: float
+    failures: int                            # times a goal here failed
+    window: np.ndarray                       # the map around it at the last failure
+    box: Tuple[int, int, int, int]           # (x0, y0, x1, y1) of window, inclusive [cells]
+    failed_from: List[Tuple[float, float]] = field(default_factory=list)  # robot positions [m]
+    why: str = ""
+
+
+@dataclass
 class ExplorerParams:
     min_blob_cells: int = 10          # blobs smaller than this are pruned [cells]
     blacklist_radius_m: float = 0.5   # a failed goal blocks goals this close to it [m]
@@ -80,6 +108,17 @@ class ExplorerParams:
     blacklist_uncleared: bool = True  # blacklist a reached goal whose blob is at once the best again
     goal_clearance_m: float = 0.30    # > 0: goal points ("closest", "free_centroid") keep this far
                                       # from obstacle cells; blobs with no such cell are skipped [m]
+    goal_search_radius_m: float = 1.0 # a blob with no clear cell of its own: its goal is the
+                                      # nearest clear cell this close to it [m]; 0: none
+    blob_link_cells: int = 2          # frontier cells this close (Chebyshev, cells) are one blob;
+                                      # 1: 8-connected (the paper); 2 bridges a one-cell speck
+    check_reachable: bool = True      # drop blobs with no path over clear cells to their goal
+    retry_changed_cells: int = 25     # a blacklisted goal is retried once this many cells within
+                                      # retry_radius_m of it changed since it failed; 0: never
+    retry_radius_m: float = 1.0       # [m]
+    retry_distance_m: float = 3.0     # ... or once the robot is this far from every position it
+                                      # failed from [m]; 0: never
+    max_failures: int = 4             # after this many failures a goal stays blacklisted
 
     def validate(self) -> None:
         if self.min_blob_cells < 1:
@@ -94,6 +133,13 @@ class ExplorerParams:
             raise ValueError("free_max must be in 0..100")
         if not self.goal_clearance_m >= 0.0:
             raise ValueError("goal_clearance_m must be >= 0")
+        if self.blob_link_cells < 1:
+            raise ValueError("blob_link_cells must be >= 1")
+        for name in ("goal_search_radius_m", "retry_radius_m", "retry_distance_m"):
+            if not getattr(self, name) >= 0.0:
+                raise ValueError(f"{name} must be >= 0")
+        if self.retry_changed_cells < 0 or self.max_failures < 1:
+            raise ValueError("retry_changed_cells must be >= 0 and max_failures >= 1")
 
 
 class Explorer:
@@ -115,15 +161,26 @@ class Explorer:
         self.state = ExplorerState.IDLE
         self.reason = ""
         self.goal: Optional[FrontierGoal] = None
-        self.blacklist: List[Tuple[float, float]] = []
+        self.entries: List[BlacklistEntry] = []
         self.blobs: List[Blob] = []        # after pruning and the blacklist, at the last refresh
+        self.drops: Dict[str, int] = dict.fromkeys(DROP_REASONS, 0)  # at the last refresh
         self.goals_sent = 0
         self.goals_failed = 0
         self.goals_unclearable = 0         # reached, but their frontier stayed: blacklisted
+        self.goals_retried = 0             # blacklisted goals tried again
+        self.goals_invalidated = 0         # failed after the map changed under them: dropped
+        self.on_event: Optional[Callable[[str], None]] = None   # log sink (the driver's log)
         self._last_reached: Optional[Tuple[float, float]] = None
         self._clear_costmap = None         # the map inflated by goal_clearance_m
         self._clear_geometry = -1
+        self._reach = None                 # path lengths over clear cells from the robot
         self._robot: Optional[Tuple[float, float]] = None
+        self._goal_points: Dict[int, Optional[Tuple[float, float]]] = {}
+        self._done_at = None               # (map version, robot's 20-cell block) when found done
+
+    def _event(self, message: str) -> None:
+        if self.on_event is not None:
+            self.on_event(f"explorer: {message}")
 
     # ------------------------------------------------------------------ inputs
     def set_map(self, cells: np.ndarray, resolution: float, origin_x: float, origin_y: float,
@@ -140,14 +197,78 @@ class Explorer:
         self._robot = (float(x_m), float(y_m))
         self.detector.set_robot(x_m, y_m)
 
-    # ------------------------------------------------------------------ frontier list
+    # ------------------------------------------------------------------ the blacklist
+    @property
+    def blacklist(self) -> List[Tuple[float, float]]:
+        """Blacklisted goal points (x, y) [m], blocking or not."""
+        return [(e.x, e.y) for e in self.entries]
+
     def _near(self, p: Tuple[float, float], q: Tuple[float, float]) -> bool:
         return (p[0] - q[0]) ** 2 + (p[1] - q[1]) ** 2 <= max(self.params.blacklist_radius_m, 1e-9) ** 2
 
-    def _blacklisted(self, p: Tuple[float, float]) -> bool:
-        r2 = self.params.blacklist_radius_m ** 2
-        return any((p[0] - b[0]) ** 2 + (p[1] - b[1]) ** 2 <= r2 for b in self.blacklist)
+    def _window(self, x: float, y: float) -> Tuple[Optional[np.ndarray], Tuple[int, int, int, int]]:
+        grid, cells = self.detector.grid, self.detector.cells
+        r = int(math.ceil(self.params.retry_radius_m / grid.resolution))
+        cx = int(math.floor((x - grid.origin_x) / grid.resolution))
+        cy = int(math.floor((y - grid.origin_y) / grid.resolution))
+        x0, y0 = max(cx - r, 0), max(cy - r, 0)
+        x1, y1 = min(cx + r, grid.width - 1), min(cy + r, grid.height - 1)
+        if x1 < x0 or y1 < y0:
+            return None, (x0, y0, x1, y1)
+        return cells[y0:y1 + 1, x0:x1 + 1].copy(), (x0, y0, x1, y1)
 
+    def _changed_since(self, e: BlacklistEntry) -> int:
+        """Cells near e that differ from the map at its last failure (the grid may have
+        grown: its origin and size change, the cells keep their map positions)."""
+        now, box = self._window(e.x, e.y)
+        if now is None or e.window is None:
+            return 0
+        if now.shape != e.window.shape:
+            return now.size   # cut by a grid edge then or now: the grid grew there
+        return int(np.count_nonzero(now != e.window))
+
+    def _blacklist_add(self, x: float, y: float, why: str) -> BlacklistEntry:
+        e = next((b for b in self.entries if self._near((x, y), (b.x, b.y))), None)
+        window, box = self._window(x, y)
+        if e is None:
+            e = BlacklistEntry(x=x, y=y, failures=0, window=window, box=box)
+            self.entries.append(e)
+        e.failures += 1
+        e.window, e.box, e.why = window, box, why
+        if self._robot is not None:
+            e.failed_from.append(self._robot)
+        final = e.failures >= self.params.max_failures
+        self._event(f"goal ({x:.2f}, {y:.2f}) blacklisted ({why}; failure {e.failures} of "
+                    f"{self.params.max_failures}" + (": for good)" if final else
+                                                    ": retried when the map near it changes)"))
+        return e
+
+    def _blocking(self, e: BlacklistEntry) -> bool:
+        """Does this entry still block its goal? It does not once the map near it changed
+        or the robot can try from another side (below max_failures)."""
+        p = self.params
+        if e.failures >= p.max_failures:
+            return True
+        changed = self._changed_since(e) if p.retry_changed_cells > 0 else 0
+        if p.retry_changed_cells > 0 and changed >= p.retry_changed_cells:
+            why = f"{changed} cells near it changed"
+        elif (p.retry_distance_m > 0 and self._robot is not None and e.failed_from and
+              all(math.hypot(self._robot[0] - fx, self._robot[1] - fy) >= p.retry_distance_m
+                  for fx, fy in e.failed_from)):
+            why = "the robot can try from another side"
+        else:
+            return True
+        self._event(f"blacklisted goal ({e.x:.2f}, {e.y:.2f}) may be tried again: {why}")
+        e.window, e.box = self._window(e.x, e.y)
+        e.failed_from = []           # a new side: the next failure sets where it is
+        self.goals_retried += 1
+        e.why = f"retry ({why})"
+        return False
+
+    def _blacklisted(self, p: Tuple[float, float]) -> bool:
+        return any(self._near(p, (e.x, e.y)) and self._blocking(e) for e in self.entries)
+
+    # ------------------------------------------------------------------ goal points
     def _clearance_costmap(self):
         """The map inflated by goal_clearance_m (Grid2D; cost 0 = free and more than that
         from every obstacle cell, centre to centre, the costmap's inscribed rule), kept up to
@@ -171,41 +292,118 @@ class Explorer:
         v = _core.grid_values(costmap, cells)
         return (v >= 0) & (v <= self.params.free_max)
 
+    def _reachability(self):
+        """Path lengths [m] over clear cells from the robot's nearest clear cell ((h, w)
+        float32, inf where unreachable); None when not checked (no clearance, no robot, no
+        clear cell near the robot: then nothing is dropped as unreachable)."""
+        costmap = self._clearance_costmap()
+        if not self.params.check_reachable or costmap is None or self._robot is None:
+            return None
+        grid = self.detector.grid
+        cell = grid.world_to_cell(*self._robot)
+        if cell is None:
+            return None
+        # the robot may stand closer to a wall than the clearance: start from the nearest
+        # clear cell within 1 m
+        r = int(math.ceil(1.0 / grid.resolution))
+        x0, y0 = max(cell[0] - r, 0), max(cell[1] - r, 0)
+        x1, y1 = min(cell[0] + r, grid.width - 1), min(cell[1] + r, grid.height - 1)
+        win = costmap.to_array()[y0:y1 + 1, x0:x1 + 1]
+        ys, xs = np.nonzero((win >= 0) & (win <= self.params.free_max))
+        if xs.size == 0:
+            return None
+        i = int(np.argmin((xs + x0 - cell[0]) ** 2 + (ys + y0 - cell[1]) ** 2))
+        return _core.path_distance_field(costmap, int(xs[i] + x0), int(ys[i] + y0),
+                                         self.params.free_max).ravel()
+
     def _goal_point(self, blob: Blob) -> Optional[Tuple[float, float]]:
-        """Where to send the robot for a blob; None when the blob has no cell with the
-        clearance asked for."""
+        """Where to send the robot for a blob (cached per refresh); None when there is no
+        cell with the clearance asked for (``_drop_reason`` says why)."""
+        key = id(blob)
+        if key not in self._goal_points:
+            self._goal_points[key] = self._find_goal_point(blob)[0]
+        return self._goal_points[key]
+
+    def _find_goal_point(self, blob: Blob) -> Tuple[Optional[Tuple[float, float]], str]:
+        """(goal point, "") or (None, drop reason)."""
         mode = self.params.goal_point
         if mode == "centroid":
-            return blob.centroid
+            return blob.centroid, ""
         grid, cells = self.detector.grid, self.detector.cells
         costmap = self._clearance_costmap()
+        reach = self._reach
+        ok_reach = (lambda idx: np.isfinite(reach[idx])) if reach is not None else \
+            (lambda idx: np.ones(np.size(idx), bool))
         if mode == "free_centroid":
             cell = grid.world_to_cell(*blob.centroid)
-            if cell is not None and 0 <= int(cells[cell[1], cell[0]]) <= self.params.free_max and (
-                    costmap is None or self._clear(costmap, np.array([cell[1] * grid.width + cell[0]]))[0]):
-                return blob.centroid
+            if cell is not None and 0 <= int(cells[cell[1], cell[0]]) <= self.params.free_max:
+                idx = np.array([cell[1] * grid.width + cell[0]])
+                if costmap is None or (self._clear(costmap, idx)[0] and ok_reach(idx)[0]):
+                    return blob.centroid, ""
         if costmap is None:
-            return blob.closest
-        ok = self._clear(costmap, blob.cells)
-        if not ok.any():
-            return None
+            return blob.closest, ""
         w, res = grid.width, grid.resolution
-        c = blob.cells[ok]
-        xs = grid.origin_x + (c % w + 0.5) * res
-        ys = grid.origin_y + (c // w + 0.5) * res
+        ok = self._clear(costmap, blob.cells)
+        candidates = blob.cells[ok]
+        if candidates.size == 0 and self.params.goal_search_radius_m > 0:
+            candidates = self._clear_cells_near(costmap, blob)
+        if candidates.size == 0:
+            return None, "no_clear_cell"
+        candidates = candidates[ok_reach(candidates)]
+        if candidates.size == 0 and ok.any() and self.params.goal_search_radius_m > 0:
+            # the blob's own clear cells are cut off: a reachable clear cell near it
+            near = self._clear_cells_near(costmap, blob)
+            candidates = near[ok_reach(near)]
+        if candidates.size == 0:
+            return None, "unreachable"
+        xs = grid.origin_x + (candidates % w + 0.5) * res
+        ys = grid.origin_y + (candidates // w + 0.5) * res
         i = int(np.argmin((xs - blob.centroid[0]) ** 2 + (ys - blob.centroid[1]) ** 2))
-        return float(xs[i]), float(ys[i])
+        return (float(xs[i]), float(ys[i])), ""
+
+    def _clear_cells_near(self, costmap, blob: Blob) -> np.ndarray:
+        """Linear indices of clear cells within goal_search_radius_m of a blob cell."""
+        grid = self.detector.grid
+        w, h = grid.width, grid.height
+        r = self.params.goal_search_radius_m / grid.resolution
+        ri = int(math.ceil(r))
+        bx, by = blob.cells % w, blob.cells // w
+        x0, x1 = max(int(bx.min()) - ri, 0), min(int(bx.max()) + ri, w - 1)
+        y0, y1 = max(int(by.min()) - ri, 0), min(int(by.max()) + ri, h - 1)
+        win = costmap.to_array()[y0:y1 + 1, x0:x1 + 1]
+        ys, xs = np.nonzero((win >= 0) & (win <= self.params.free_max))
+        if xs.size == 0:
+            return np.zeros(0, np.int64)
+        xs, ys = xs + x0, ys + y0
+        # nearest blob cell of each candidate (blobs are small: a plain broadcast)
+        step = max(1, bx.size // 64)
+        d2 = ((xs[:, None] - bx[None, ::step]) ** 2 + (ys[:, None] - by[None, ::step]) ** 2).min(1)
+        keep = d2 <= r * r
+        return (ys[keep].astype(np.int64) * w + xs[keep]).astype(np.int64)
 
     def refresh(self) -> List[Blob]:
         """Re-detect frontiers (incrementally with EWFD) and rebuild the blob list without
-        pruned and blacklisted blobs."""
-        blobs = self.detector.blobs(self.params.min_blob_cells)
+        pruned, blacklisted, unclearable and unreachable blobs; ``drops`` counts them."""
+        p = self.params
+        blobs = self.detector.blobs(1, p.blob_link_cells)
+        self._goal_points = {}
+        self._reach = self._reachability() if blobs else None
+        drops = Counter()
         kept = []
         for b in blobs:
-            p = self._goal_point(b)
-            if p is not None and not self._blacklisted(p):
+            if b.size < p.min_blob_cells:
+                drops["too_small"] += 1
+                continue
+            point, why = self._find_goal_point(b)
+            self._goal_points[id(b)] = point
+            if point is None:
+                drops[why] += 1
+            elif self._blacklisted(point):
+                drops["blacklisted"] += 1
+            else:
                 kept.append(b)
         self.blobs = kept
+        self.drops = {k: int(drops.get(k, 0)) for k in DROP_REASONS}
         return self.blobs
 
     def _ranked(self) -> List[Tuple[float, Blob]]:
@@ -242,6 +440,12 @@ class Explorer:
         if not self.detector.has_map or self._robot is None:
             self.state = ExplorerState.IDLE
             return None
+        # done, and neither the map nor the robot's cell changed since: still done
+        rc = self.detector.robot_cell()
+        look = (self.detector.version, rc[0] // 20, rc[1] // 20)
+        if self.state == ExplorerState.DONE and look == self._done_at:
+            return None
+        self._done_at = None
         self.refresh()
         if self.detector.start_cell < 0:
             # Nothing known free at or near the robot (a first, empty map; the robot off
@@ -258,38 +462,79 @@ class Explorer:
         reached = (self.params.blacklist_uncleared and self._last_reached is not None
                    and self._near(self._robot, self._last_reached))
         while ranked and reached and self._near(self._goal_point(ranked[0][1]), self._last_reached):
-            self.blacklist.append(self._goal_point(ranked[0][1]))
+            gx, gy = self._goal_point(ranked[0][1])
+            self._blacklist_add(gx, gy, "reached, but its frontier stays")
             self.goals_unclearable += 1
             ranked.pop(0)
-            self.blobs = [b for b in self.blobs if not self._blacklisted(self._goal_point(b))]
-            ranked = [(d, b) for d, b in ranked if not self._blacklisted(self._goal_point(b))]
+            gone = {id(b) for b in self.blobs if self._blacklisted(self._goal_point(b))}
+            self.drops["blacklisted"] += len(gone)
+            self.blobs = [b for b in self.blobs if id(b) not in gone]
+            ranked = [(d, b) for d, b in ranked if id(b) not in gone]
         self._last_reached = None
         if not ranked:
             self.goal = None
+            if self.state != ExplorerState.DONE:
+                self.reason = self.done_reason()
+                self._event(f"done: {self.reason}")
             self.state = ExplorerState.DONE
+            self._done_at = look
             return None
         dist, blob = ranked[0]
         gx, gy = self._goal_point(blob)
         rx, ry = self._robot
         self.goal = FrontierGoal(x=gx, y=gy, yaw=math.atan2(gy - ry, gx - rx),
                                  centroid=blob.centroid, blob_size=blob.size, distance_m=dist)
+        if self.state == ExplorerState.DONE:
+            self.reason = ""
+            self._event("a frontier is reachable again: exploring")
         self.state = ExplorerState.EXPLORING
         self.goals_sent += 1
         return self.goal
 
-    def on_goal_result(self, success: bool) -> None:
-        """The outcome of navigating to the current goal. A failure blacklists it. The
-        frontier list is refreshed either way. Ignored when there is no current goal (a goal
+    def done_reason(self) -> str:
+        """Why no goal is left, with the blobs dropped at the last refresh by reason."""
+        n = sum(self.drops.values())
+        if n == 0:
+            return "no frontier left"
+        counts = ", ".join(f"{v} {k.replace('_', ' ')}" for k, v in self.drops.items() if v)
+        return f"no reachable frontier left ({n} blobs dropped: {counts})"
+
+    def on_goal_result(self, success: bool, why: str = "") -> None:
+        """The outcome of navigating to the current goal (``why``: the navigator's reason
+        for a failure). A failure blacklists it until the map near it changes. The frontier
+        list is refreshed either way. Ignored when there is no current goal (a goal
         abandoned by interrupt)."""
         if self.goal is None:
             return
-        if not success:
-            self.blacklist.append((self.goal.x, self.goal.y))
+        if not success and not self._goal_still_valid():
+            # The map changed under the goal while driving (it now lies against a wall or in
+            # unknown space): its frontier was seen, not proven unreachable. The blob's new
+            # goal point comes with the refresh.
+            self._event(f"goal ({self.goal.x:.2f}, {self.goal.y:.2f}) dropped, not blacklisted: "
+                        f"the map changed there ({why or 'drive failed'})")
+            self.goals_invalidated += 1
+        elif not success:
+            self._blacklist_add(self.goal.x, self.goal.y, why or "drive failed")
             self.goals_failed += 1
         else:
             self._last_reached = (self.goal.x, self.goal.y)
         self.goal = None
         self.refresh()
+
+    def _goal_still_valid(self) -> bool:
+        """The current goal's cell is still free with the goal clearance (always true for
+        goal_point "centroid" or no clearance)."""
+        if self.params.goal_point == "centroid":
+            return True
+        costmap = self._clearance_costmap()
+        cell = self.detector.grid.world_to_cell(self.goal.x, self.goal.y)
+        if cell is None:
+            return False
+        idx = np.array([cell[1] * self.detector.grid.width + cell[0]])
+        if costmap is None:
+            v = int(self.detector.cells[cell[1], cell[0]])
+            return 0 <= v <= self.params.free_max
+        return bool(self._clear(costmap, idx)[0])
 
     def goal_cleared(self, radius_m: float = 0.5) -> bool:
         """True when, after a refresh, no frontier cell is left within radius_m of the
@@ -297,7 +542,7 @@ class Explorer:
         without a goal."""
         if self.goal is None:
             return False
-        blobs = self.detector.blobs(self.params.min_blob_cells)
+        blobs = self.detector.blobs(self.params.min_blob_cells, self.params.blob_link_cells)
         grid = self.detector.grid
         w, res = grid.width, grid.resolution
         r2 = radius_m ** 2
@@ -337,3 +582,13 @@ class Explorer:
         return {"state": int(self.state), "state_name": self.state.label,
                 "frontiers_left": len(self.blobs), "has_goal": self.goal is not None,
                 "goal": self.goal, "reason": self.reason}
+
+    def stats(self) -> dict:
+        """Counters for a run's metrics: goals and the blobs dropped at the last refresh."""
+        return {"goals_sent": self.goals_sent, "goals_failed": self.goals_failed,
+                "goals_invalidated": self.goals_invalidated,
+                "goals_unclearable": self.goals_unclearable, "goals_retried": self.goals_retried,
+                "blacklisted": len(self.entries),
+                "blacklisted_for_good": sum(e.failures >= self.params.max_failures for e in self.entries),
+                "frontiers_left": len(self.blobs), "dropped": dict(self.drops),
+                "state": self.state.label, "reason": self.reason}

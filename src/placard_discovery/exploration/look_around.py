@@ -88,15 +88,16 @@ class LookAround:
         return any(math.hypot(b.centroid[0] - gx, b.centroid[1] - gy) < self.persist_radius_m
                    for b in self.explorer.blobs)
 
-    def on_goal_result(self, success: bool, now_s: float) -> bool:
-        """A frontier goal ended (set the explorer's robot position first). Starts a turn
-        and returns True when it was reached but its frontier persists; otherwise reports
-        the result to the explorer and returns False."""
+    def on_goal_result(self, success: bool, now_s: float, why: str = "") -> bool:
+        """A frontier goal ended (set the explorer's robot position first; ``why``: the
+        navigator's reason for a failure). Starts a turn and returns True when it was
+        reached but its frontier persists; otherwise reports the result to the explorer
+        and returns False."""
         goal = self.explorer.goal
         if success and goal is not None and self.frontier_persists(goal):
             self.start(now_s, goal)
             return True
-        self.explorer.on_goal_result(success)
+        self.explorer.on_goal_result(success, why)
         return False
 
     def step(self, now_s: float) -> Optional[float]:
@@ -109,5 +110,6 @@ class LookAround:
         self.active = False
         goal, self.goal = self.goal, None
         if goal is not None and self.explorer.goal is goal:
-            self.explorer.on_goal_result(not self.frontier_persists(goal))
+            persists = self.frontier_persists(goal)
+            self.explorer.on_goal_result(not persists, "its frontier survived a look-around" if persists else "")
         return None
