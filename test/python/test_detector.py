@@ -41,7 +41,9 @@ def test_metrics_count_tp_fp_and_ignored():
     ign = np.array([[300, 300, 310, 304]], float)
     det = np.array([[101, 100, 141, 112], [102, 101, 140, 112], [300, 300, 311, 304], [500, 50, 530, 60]], float)
     lab, matched = match_frame(det, np.array([0.9, 0.8, 0.7, 0.6]), gt, ign)
-    assert lab.tolist() == [1, -1, -1, 0] and matched.tolist() == [True]
+    # the second box on the matched placard is a false positive (VOC), the one on the
+    # ignored placard counts neither way
+    assert lab.tolist() == [1, 0, -1, 0] and matched.tolist() == [True]
     assert average_precision(np.array([0.9, 0.6]), np.array([True, False]), 1) == pytest.approx(1.0)
     assert average_precision(np.array([0.9, 0.6]), np.array([False, True]), 1) == pytest.approx(0.5)
     # rows: frame, cls, box, occluded, distance, visible
@@ -49,6 +51,25 @@ def test_metrics_count_tp_fp_and_ignored():
     m = evaluate([(np.array([0.9, 0.6]), det[[0, 3]])], [rows], threshold=0.5)
     assert m["ap50"] == pytest.approx(1.0)
     assert m["recall"] == 1.0 and m["recall_within_3m"] == 1.0 and m["fp_per_100_frames"] == 100.0
+
+
+def test_a_duplicate_detection_is_a_false_positive_whatever_the_order():
+    """VOC: the best-scored box on a placard is its TP; a second one, at IoU >= 0.5 too or
+    loose on it, is a FP, and lowers precision and AP."""
+    gt = np.array([[100, 100, 140, 112], [200, 100, 240, 112]], float)
+    none = np.zeros((0, 4))
+    # boxes 0 and 1 at IoU >= 0.5 with placard 0, box 2 loose on it (IoU 0.45)
+    det = np.array([[100, 100, 140, 112], [101, 100, 141, 112], [115, 100, 155, 112], [200, 100, 240, 112]], float)
+    lab, matched = match_frame(det, np.array([0.6, 0.9, 0.5, 0.8]), gt, none)
+    assert lab.tolist() == [0, 1, 0, 1] and matched.all()
+    rows = np.array([[0, 1, *g, 0, 2.0, 1.0] for g in gt], float)
+    m = evaluate([(np.array([0.6, 0.9, 0.5, 0.8]), det)], [rows], threshold=0.55)
+    assert m["recall"] == 1.0 and m["precision"] == pytest.approx(2 / 3)
+    assert m["fp_per_100_frames"] == 100.0
+    # the duplicates score below both TPs: AP stays 1; above one of them, it drops
+    assert m["ap50"] == pytest.approx(1.0)
+    m2 = evaluate([(np.array([0.6, 0.9, 0.5, 0.55]), det)], [rows], threshold=0.5)
+    assert m2["ap50"] == pytest.approx(0.5 + 0.5 * 2 / 3)
 
 
 def test_preprocess_downscales_to_the_input():

@@ -3,9 +3,11 @@
 Per frame, the placard rows of :mod:`~placard_discovery.perception.detector_data` split
 into *ground truth* (a population: e.g. boxes >= 12 px high and >= half visible) and
 *ignored* (every other visible placard). Detections are matched greedily by decreasing
-score at IoU >= 0.5 to unmatched ground truth (true positive); a detection that does not
-match but lies on an ignored or already-matched placard (IoU >= 0.3 or half of the
-detection inside it) counts neither way; every other one is a false positive.
+score at IoU >= 0.5 to unmatched ground truth (true positive). As in PASCAL VOC, every
+other detection is a false positive: a second detection of an already-matched placard
+and a loose box on one (IoU < 0.5) included; only a detection that lies on an ignored
+placard (IoU >= 0.3 with it, or half of the detection inside it; VOC's "difficult")
+counts neither way.
 
 * ``ap50``: area under the all-points interpolated precision/recall curve (VOC 2010+);
 * at the operating threshold: ``precision``, ``recall``, ``fp_per_100_frames``;
@@ -46,19 +48,18 @@ def _ioa(det: np.ndarray, boxes: np.ndarray) -> np.ndarray:
 
 def match_frame(det_boxes: np.ndarray, det_scores: np.ndarray, gt: np.ndarray, ignored: np.ndarray
                 ) -> Tuple[np.ndarray, np.ndarray]:
-    """Per detection: label 1 TP, 0 FP, -1 neither; and per gt: matched (bool)."""
+    """Per detection: label 1 TP, 0 FP, -1 neither (on an ignored placard); and per gt:
+    matched (bool). A duplicate of a matched placard is a FP (module doc)."""
     det_boxes = np.asarray(det_boxes, float).reshape(-1, 4)
     order = np.argsort(-np.asarray(det_scores), kind="stable")
     labels = np.zeros(len(det_boxes), int)
     matched = np.zeros(len(gt), bool)
     iou_g = box_iou(det_boxes, gt) if len(gt) else np.zeros((len(det_boxes), 0))
-    others = np.concatenate([ignored.reshape(-1, 4), gt.reshape(-1, 4)])
-    if len(others):
-        iou_o = box_iou(det_boxes, others)
-        ioa_o = _ioa(det_boxes, others)
-        on_other = ((iou_o >= IOU_IGNORE) | (ioa_o >= 0.5)).any(1)
+    ignored = ignored.reshape(-1, 4)
+    if len(ignored) and len(det_boxes):
+        on_ignored = ((box_iou(det_boxes, ignored) >= IOU_IGNORE) | (_ioa(det_boxes, ignored) >= 0.5)).any(1)
     else:
-        on_other = np.zeros(len(det_boxes), bool)
+        on_ignored = np.zeros(len(det_boxes), bool)
     for i in order:
         if len(gt):
             cand = np.where(~matched, iou_g[i], -1.0)
@@ -67,7 +68,7 @@ def match_frame(det_boxes: np.ndarray, det_scores: np.ndarray, gt: np.ndarray, i
                 matched[j] = True
                 labels[i] = 1
                 continue
-        labels[i] = -1 if on_other[i] else 0
+        labels[i] = -1 if on_ignored[i] else 0
     return labels, matched
 
 
