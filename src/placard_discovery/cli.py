@@ -24,6 +24,8 @@ GROUPS: Dict[str, Tuple[str, str]] = {
     "train": ("placard_discovery.perception.commands", "train the detector or the segmenter"),
     "run": ("placard_discovery.discovery.commands", "run one discovery trial (ife, wd, fe)"),
     "evaluate": ("placard_discovery.evaluation.commands", "run trials and write the paper's tables"),
+    "test-table": ("placard_discovery.evaluation.test_table",
+                   "IFE and FE on every test world, from frozen code: the release's table"),
 }
 
 

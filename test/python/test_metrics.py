@@ -58,3 +58,24 @@ def test_a_single_trial_has_no_spread():
     assert _ms({"strategies": {"ife": s}}, "ife", "tpr") == "1.00 ± n/a"
     assert _ms({"strategies": {"ife": s}}, "ife", "fp") == "–"
     assert "ife" in main_table({"strategies": {"ife": s}})
+
+
+def test_placard_fates_say_where_each_missed_placard_was_lost():
+    from placard_discovery.evaluation.metrics import placard_fates
+    gt = [((0, 0, 1.5), "2.101"), ((5, 0, 1.5), "2.102"), ((10, 0, 1.5), "2.103"),
+          ((15, 0, 1.5), "2.104"), ((20, 0, 1.5), "2.105"), ((25, 0, 1.5), "2.106"),
+          ((30, 0, 1.5), "2.107"), ((35, 0, 1.5), "2.108")]
+    registered = [((0.02, 0, 1.5), "2.101"), ((5.0, 0.03, 1.5), "2.1O2")]
+    scores = score_placards(registered, gt)
+    attempts = [{"position": [10.2, 0.1], "count": 1, "searches": 0, "scanned": True},
+                {"position": [15.3, 0.0], "count": 2, "searches": 1, "scanned": False},
+                {"position": [19.6, 0.2], "count": 0, "searches": 3, "scanned": False},
+                {"position": [40.0, 0.0], "count": 1, "searches": 0, "scanned": True}]
+    detected = [False] * 5 + [True, False, False]
+    seen = [True] * 7 + [False]
+    fates = placard_fates(scores, [p for p, _ in gt], attempts, detected, seen)
+    assert fates == ["found", "misread", "scanned_not_read", "drive_failed", "no_viewpoint",
+                     "detected_not_attempted", "seen_not_detected", "never_seen"]
+    # no strategy attempts (FE): only what the camera and the detector did
+    assert placard_fates(score_placards([], gt), [p for p, _ in gt], [], detected, seen)[4:] == \
+        ["seen_not_detected", "detected_not_attempted", "seen_not_detected", "never_seen"]

@@ -97,6 +97,12 @@ class InterruptableFrontierExploration(Strategy):
         """Placards attempted (each with its bounded tries) and sweep visits after exploration."""
         return {"placard_attempts": len(self.attempts), "sweep_visits": self.n_sweep_visits}
 
+    def attempt_records(self) -> List[dict]:
+        """Each attempt as a plain dict (for the evaluation's placard fates)."""
+        return [{"position": [round(float(v), 3) for v in a.position[:2]], "count": a.count,
+                 "searches": a.searches, "scanned": a.scanned, "registered": a.registered}
+                for a in self.attempts]
+
     # -- events ---------------------------------------------------------------------------
     def tick(self) -> None:
         if self.state == "exploring" and self.port.exploration_done():

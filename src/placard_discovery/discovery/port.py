@@ -113,6 +113,12 @@ class Strategy:
         e.g. WD's waypoints planned and reached; none here."""
         return {}
 
+    def attempt_records(self) -> List[dict]:
+        """The placards the strategy went for, as dicts with ``position`` (map x, y),
+        ``count`` (drives), ``searches`` (viewpoint searches that found none), ``scanned``,
+        ``registered``: for the evaluation's placard fates. None here."""
+        return []
+
     def scan_and_register(self) -> List[Observation]:
         """An active scan of the current view; its observations go to the semantic map."""
         observations = self.port.scan()

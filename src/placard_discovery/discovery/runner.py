@@ -30,6 +30,7 @@ import json
 import math
 import os
 import time
+from collections import Counter
 from dataclasses import asdict, dataclass, field
 from typing import Dict, List, Optional, Sequence
 
@@ -43,7 +44,7 @@ from placard_discovery.discovery.port import Detection, Frame
 from placard_discovery.discovery.semantic_map import Observation, SemanticMap
 from placard_discovery.discovery.wall_scanning import WallScanningDiscovery, WallScanParams
 from placard_discovery.evaluation.coverage import WallCoverage
-from placard_discovery.evaluation.metrics import score_placards
+from placard_discovery.evaluation.metrics import FATES, placard_fates, score_placards
 from placard_discovery.exploration.look_around import LookAround
 
 STRATEGIES = {"ife": InterruptableFrontierExploration, "wd": WallScanningDiscovery,
@@ -121,6 +122,7 @@ class Trial:
             inscribed_radius=config.inscribed_radius_m, inflation_radius=config.inflation_radius_m,
             cost_scaling_factor=config.cost_scaling_factor)
         self.explorer = Explorer()
+        self.explorer.on_event = self.log
         self.navigator = Navigator()
         if config.detector == "oracle":
             self.detector = GroundTruthDetector(self.sim)
@@ -158,6 +160,9 @@ class Trial:
         self.trajectory: List[Sequence[float]] = []
         self.registrations: List[float] = []           # simulated time of each new placard
         self.log_lines: List[str] = []
+        self.collision_events: List[dict] = []
+        self._gt_centres = np.array([p.centre for p in self.world.placards], float).reshape(-1, 3)
+        self._gt_detected = np.zeros(len(self._gt_centres), bool)
         self.n_frames = 0
         self.n_map_updates = 0
         self.timing = {"render": 0.0, "detect": 0.0, "map": 0.0, "plan_control": 0.0, "scan": 0.0}
@@ -221,7 +226,10 @@ class Trial:
                     reason = "finished"
                     break
                 v, w = self._control(dt)
+                hits = self.sim.collisions
                 self.sim.step(dt, v, w)
+                if self.sim.collisions > hits:
+                    self._log_collision(v, w)
                 x, y, yaw = self.sim.pose
                 self.trajectory.append((round(self.sim.time, 2), round(x, 3), round(y, 3), round(yaw, 3)))
                 if traj_file is not None and tick % 10 == 0:
@@ -237,7 +245,8 @@ class Trial:
             if traj_file is not None:
                 traj_file[0].close()
         wall_s = time.perf_counter() - wall0
-        self.log(f"run ended ({reason}) at t = {self.sim.time:.1f} s after {wall_s:.0f} s wall")
+        self.log(f"run ended ({reason}) at t = {self.sim.time:.1f} s after {wall_s:.0f} s wall; "
+                 f"exploration {self.explorer.state.label}: {self.explorer.reason or 'no reason'}")
         return self._finish(wall_s, reason)
 
     def _camera_tick(self) -> None:
@@ -249,6 +258,8 @@ class Trial:
         self._observe_coverage(active=False)
         detections = self._detect(self.frame)
         self.timing["detect"] += time.perf_counter() - t1
+        if detections:
+            self._note_detected(detections)
         self.strategy.on_detections(self._port_frame(), detections)
 
     def _detect(self, frame) -> List[Detection]:
@@ -256,6 +267,30 @@ class Trial:
             return self.detector.detect_frame(frame)
         return [Detection(tuple(float(v) for v in d.box), float(d.score))
                 for d in self.detector.detect(frame.rgb)]
+
+    def _note_detected(self, detections: List[Detection]) -> None:
+        """Evaluation only: mark the true placards whose centre lies in a detection's box
+        (within 6 m, in front of the camera), for the placard fates."""
+        T = np.linalg.inv(self.frame.T_map_camera)
+        P = (T[:3, :3] @ self._gt_centres.T).T + T[:3, 3]
+        front = (P[:, 2] > 0.1) & (np.linalg.norm(P, axis=1) < 6.0)
+        uv = (self.frame.K @ P.T).T
+        uv = uv[:, :2] / np.maximum(uv[:, 2:3], 1e-9)
+        for d in detections:
+            x0, y0, x1, y1 = d.box
+            self._gt_detected |= front & (uv[:, 0] >= x0 - 2) & (uv[:, 0] <= x1 + 2) & \
+                (uv[:, 1] >= y0 - 2) & (uv[:, 1] <= y1 + 2)
+
+    def _gt_seen(self) -> np.ndarray:
+        """Evaluation only: true placards whose wall (a face cell within 2 cells of the
+        centre) the camera saw."""
+        seen = self.coverage.seen
+        h, w = seen.shape
+        out = np.zeros(len(self._gt_centres), bool)
+        for i, (x, y, _) in enumerate(self._gt_centres):
+            r, c = self.world.world_to_cell(x, y)
+            out[i] = bool(seen[max(r - 2, 0):min(r + 3, h), max(c - 2, 0):min(c + 3, w)].any())
+        return out
 
     def _observe_coverage(self, active: bool) -> None:
         T = self.frame.T_map_camera
@@ -302,16 +337,43 @@ class Trial:
         status = self.navigator.set_goal((goal.x, goal.y, goal.yaw), self.sim.pose,
                                          self.costmap_grid, self.sim.time)
         if status.name == "ABORTED":
-            self.explorer.on_goal_result(False)
+            self.explorer.on_goal_result(False, self.navigator.reason)
         else:
             self._nav_owner = "explorer"
 
-    def _frontier_goal_result(self, ok: bool) -> None:
+    def _log_collision(self, v: float, w: float) -> None:
+        """Why the robot touched a wall: what its own map held where the true wall is."""
+        x, y, yaw = self.sim.pose
+        world = self.world
+        r = self.sim.robot.radius_m + world.resolution
+        rows, cols = np.nonzero(world.grid != 0)
+        xs = world.origin[0] + (cols + 0.5) * world.resolution
+        ys = world.origin[1] + (rows + 0.5) * world.resolution
+        near = (xs - x) ** 2 + (ys - y) ** 2 <= r * r
+        known = Counter()
+        if self.grid is not None and near.any():
+            g = self.grid
+            cx = np.floor((xs[near] - g.origin_x) / g.resolution).astype(np.int64)
+            cy = np.floor((ys[near] - g.origin_y) / g.resolution).astype(np.int64)
+            inside = (cx >= 0) & (cy >= 0) & (cx < g.width) & (cy < g.height)
+            vals = np.full(cx.size, -1, np.int64)
+            vals[inside] = _core.grid_values(g, cy[inside] * g.width + cx[inside])
+            known.update({"unknown": int((vals < 0).sum()), "free": int((vals == 0).sum()),
+                          "occupied": int((vals > 0).sum())})
+        event = {"t": round(self.sim.time, 1), "x": round(x, 2), "y": round(y, 2), "yaw": round(yaw, 2),
+                 "cmd": [round(v, 2), round(w, 2)], "driver": self._nav_owner or "none",
+                 "wall_cells_in_robot_map": dict(known)}
+        self.collision_events.append(event)
+        self.log(f"collision at ({x:.2f}, {y:.2f}), yaw {yaw:.2f}, cmd ({v:.2f}, {w:.2f}), "
+                 f"driver {event['driver']}; the true wall cells there are in the robot's map: "
+                 + ", ".join(f"{k} {n}" for k, n in sorted(known.items())))
+
+    def _frontier_goal_result(self, ok: bool, why: str = "") -> None:
         """A frontier goal ended: a reached goal whose frontier is still there earns one
         look-around (exploration.look_around), else the explorer gets the result."""
         x, y, _ = self.sim.pose
         self.explorer.set_robot(x, y)
-        if self.look.on_goal_result(ok, self.sim.time):
+        if self.look.on_goal_result(ok, self.sim.time, why):
             self._nav_owner = "look"
 
     def _control(self, dt: float):
@@ -330,7 +392,7 @@ class Trial:
             owner, self._nav_owner = self._nav_owner, None
             ok = cmd.status.name == "SUCCEEDED"
             if owner == "explorer":
-                self._frontier_goal_result(ok)
+                self._frontier_goal_result(ok, "" if ok else cmd.reason)
             elif owner == "strategy" and cmd.status.name != "PREEMPTED":
                 self._pending_result = (ok, cmd.reason)
             return 0.0, 0.0
@@ -464,11 +526,30 @@ class Trial:
              "coverage_passive": round(self.coverage.passive, 4),
              "coverage_active": round(self.coverage.active, 4),
              "registration_times": [round(t, 1) for t in self.registrations]}
+        # the floor the camera saw, of the floor the robot could reach from its start: on
+        # the true grid, from the camera's poses (evaluation.coverage), not the robot's map
+        from placard_discovery.evaluation.coverage import reachable_floor
+        from placard_discovery.evaluation.provenance import model_paths, provenance
+        start = self.trajectory[0][1:3] if self.trajectory else self.sim.pose[:2]
+        self.reachable = reachable_floor(self.world.grid, self.world.resolution, self.world.origin, start)
+        m.update(self.coverage.explored(self.reachable))
+        m.update(self.strategy.stats())
+        cfg = self.cfg
+        m["provenance"] = provenance(model_paths(cfg.detector_weights, cfg.verifier_weights,
+                                                 cfg.segmenter_weights, use_detector=cfg.detector == "yolo",
+                                                 use_segmenter=self.scanner is not None))
         return m, scores
 
     def _finish(self, wall_s: float, reason: str) -> Dict:
         m, scores = self.metrics(wall_s)
         m["ended"] = reason
+        # why exploration ended (or where it stood): goals, retries, blobs dropped by reason
+        m["exploration"] = self.explorer.stats()
+        m["collision_events"] = self.collision_events
+        fates = placard_fates(scores, [p.centre for p in self.world.placards],
+                              self.strategy.attempt_records(), self._gt_detected, self._gt_seen())
+        m["placard_fates"] = {k: fates.count(k) for k in FATES if k in fates}
+        m["placards"] = [{"text": p.text, "fate": f} for p, f in zip(self.world.placards, fates)]
         m["timing_s"] = {k: round(v, 1) for k, v in self.timing.items()}
         out = self.cfg.out_dir
         if out:
@@ -482,7 +563,7 @@ class Trial:
                              registered=[(p.position, p.text) for p in self.semantic_map.placards],
                              trajectory=np.array([r[1:3] for r in self.trajectory]) if self.trajectory
                              else np.zeros((0, 2)),
-                             explored=self.grid_on_world())
+                             explored=self.grid_on_world(), unseen=self.coverage.unseen(self.reachable))
         self.sim.close()
         return m
 

@@ -84,3 +84,44 @@ def score_placards(registered: Sequence[Tuple[Sequence[float], str]],
                 registered=int(r), ground_truth=int(c), distance_m=float(D[r, c]),
                 text_ok=normalize_text(registered[r][1]) == normalize_text(ground_truth[c][1])))
     return scores
+
+
+# What became of each ground-truth placard, first match wins (see placard_fates).
+FATES = ("found", "misread", "scanned_not_read", "drive_failed", "no_viewpoint",
+         "detected_not_attempted", "seen_not_detected", "never_seen")
+
+
+def placard_fates(scores: PlacardScores, ground_truth: Sequence[Sequence[float]],
+                  attempts: Sequence[Dict], detected: Sequence[bool], seen: Sequence[bool],
+                  attempt_radius_m: float = 1.0) -> List[str]:
+    """The fate of each ground-truth placard (one of FATES), to say where a missed one
+    was lost:
+
+    - ``found`` / ``misread``: registered within the match radius, text right / wrong;
+    - an attempt of the strategy (dicts with ``position``, ``count``, ``searches``,
+      ``scanned``) within ``attempt_radius_m``: ``scanned_not_read`` (a scan from its
+      viewpoint registered nothing here), ``drive_failed`` (interrupts spent on drives that
+      did not arrive), ``no_viewpoint`` (no free or reachable viewpoint was ever found);
+    - else ``detected_not_attempted`` (the passive detector boxed it, but no attempt
+      followed: plane fit refused, out of range, seen as registered), ``seen_not_detected``
+      (its wall was in the camera's view) or ``never_seen``.
+    """
+    G = np.asarray([np.asarray(p, float)[:2] for p in ground_truth]).reshape(-1, 2)
+    fates = [""] * len(G)
+    for m in scores.matches:
+        fates[m.ground_truth] = "found" if m.text_ok else "misread"
+    A = np.asarray([np.asarray(a["position"], float)[:2] for a in attempts]).reshape(-1, 2)
+    for i, g in enumerate(G):
+        if fates[i]:
+            continue
+        if len(A):
+            d = np.linalg.norm(A - g, axis=1)
+            j = int(np.argmin(d))
+            if d[j] <= attempt_radius_m:
+                a = attempts[j]
+                fates[i] = ("scanned_not_read" if a.get("scanned") else
+                            "drive_failed" if a.get("count", 0) > 0 else "no_viewpoint")
+                continue
+        fates[i] = ("detected_not_attempted" if detected[i] else
+                    "seen_not_detected" if seen[i] else "never_seen")
+    return fates

@@ -60,23 +60,37 @@ def write_run_report(out_dir: str, world, metrics: Dict, scores: PlacardScores,
                   f"planned, {metrics.get('waypoints_reached', 0)} reached, "
                   f"{metrics.get('waypoints_failed', 0)} failed, {metrics.get('waypoints_skipped', 0)} "
                   f"not tried.", ""]
+    ex = metrics.get("exploration")
+    if ex:
+        dropped = ", ".join(f"{n} {k.replace('_', ' ')}" for k, n in ex.get("dropped", {}).items() if n)
+        lines += [f"Exploration {ex.get('state', '')}: {ex.get('reason') or 'no reason given'}. "
+                  f"{ex.get('goals_sent', 0)} frontier goals, {ex.get('goals_failed', 0)} failed and "
+                  f"blacklisted ({ex.get('goals_retried', 0)} retried later, "
+                  f"{ex.get('blacklisted_for_good', 0)} for good), {ex.get('goals_invalidated', 0)} "
+                  f"dropped as the map changed under them; blobs dropped at the end: {dropped or 'none'}.", ""]
+    fates = metrics.get("placard_fates")
+    if fates:
+        lines += ["Placard fates: " + ", ".join(f"{n} {k.replace('_', ' ')}" for k, n in fates.items())
+                  + " (evaluation.metrics.placard_fates).", ""]
     lines += [f"Produced by {describe(metrics.get('provenance'))}.", "",
               "| metric | this run | paper (" + s.upper() + ") |", "|---|---|---|"]
     for key, label in ROWS:
         lines.append(f"| {label} | {_fmt(key, metrics.get(key))} | {_fmt(key, paper.get(key))} |")
     lines += ["", f"TP {scores.tp}, FP {scores.fp}, FN {scores.fn} of {scores.n_gt} placards.", "",
-              "![map](map.png)", "", "## Placards", "", "| ground truth | read | error (m) |",
-              "|---|---|---|"]
+              "![map](map.png)", "", "## Placards", "", "| ground truth | read | error (m) | fate |",
+              "|---|---|---|---|"]
     matched = {m.ground_truth: m for m in scores.matches}
+    fate_of = [f.get("fate", "") for f in metrics.get("placards", [])]
     for i, p in enumerate(world.placards):
         m = matched.get(i)
+        fate = fate_of[i].replace("_", " ") if i < len(fate_of) else ""
         if m is None:
-            lines.append(f"| {p.text} | missed | – |")
+            lines.append(f"| {p.text} | missed | – | {fate} |")
         else:
             read = registered[m.registered][1] or "?"
-            lines.append(f"| {p.text} | {read}{'' if m.text_ok else ' ✗'} | {m.distance_m:.3f} |")
+            lines.append(f"| {p.text} | {read}{'' if m.text_ok else ' ✗'} | {m.distance_m:.3f} | {fate} |")
     fps = [registered[j] for j in range(len(registered)) if j not in {m.registered for m in scores.matches}]
     for pos, text in fps:
-        lines.append(f"| (none: FP at {pos[0]:.2f}, {pos[1]:.2f}) | {text or '?'} | – |")
+        lines.append(f"| (none: FP at {pos[0]:.2f}, {pos[1]:.2f}) | {text or '?'} | – | false positive |")
     with open(os.path.join(out_dir, "report.md"), "w", encoding="utf-8") as f:
         f.write("\n".join(lines) + "\n")

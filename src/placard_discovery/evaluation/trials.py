@@ -196,14 +196,18 @@ def write_evaluation_report(out_dir: str, world, results: Dict[str, List[Dict]],
                       f"(paper: \"on the order of ten seconds\")."]
     L += ["", "## Pictures", "", "![map](map.png)", "", "![timeline](timeline.png)", "",
           "## Trials", "",
-          "| strategy | seed | runtime s | TP | FP | FN | read err | loc err m | floor seen % | folder |",
-          "|---|---|---|---|---|---|---|---|---|---|"]
+          "| strategy | seed | runtime s | TP | FP | FN | read err | loc err m | floor seen % | "
+          "collisions | missed placards' fates | exploration ended | folder |",
+          "|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
     for s in strategies:
         for m in results[s]:
             floor = f"{100 * m['explored_fraction']:.1f}" if "explored_fraction" in m else "–"
+            lost = ", ".join(f"{n} {k.replace('_', ' ')}" for k, n in m.get("placard_fates", {}).items()
+                             if k != "found") or "–"
+            ended = (m.get("exploration") or {}).get("reason", "–")
             L.append(f"| {s} | {m['seed']} | {m['runtime_s']:.0f} | {m['tp']} | {m['fp']} | {m['fn']} | "
-                     f"{m['read_err']:.2f} | {m['loc_err_m']:.3f} | {floor} | "
-                     f"[{s}/seed_{m['seed']}]({s}/seed_{m['seed']}/report.md) |")
+                     f"{m['read_err']:.2f} | {m['loc_err_m']:.3f} | {floor} | {m['collisions']} | "
+                     f"{lost} | {ended} | [{s}/seed_{m['seed']}]({s}/seed_{m['seed']}/report.md) |")
     with open(os.path.join(out_dir, "report.md"), "w", encoding="utf-8") as f:
         f.write("\n".join(L) + "\n")
 
