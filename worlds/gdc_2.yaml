@@ -1,6 +1,7 @@
 format: placard_discovery_world
 version: 1
 name: gdc_2
+role: training
 license: |
   The gdc_* worlds (gdc_3ne, gdc_2, gdc_4: *.yaml and *.walls.png) are derived from the occupancy
   maps and door lists of the utexas_gdc package of the utexas-bwi/bwi_common repository

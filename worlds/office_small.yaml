@@ -1,6 +1,7 @@
 format: placard_discovery_world
 version: 1
 name: office_small
+role: development
 walls:
   image: office_small.walls.png
   resolution: 0.05

@@ -157,6 +157,8 @@ def test_segment_walls_load(tmp_path):
     (lambda d: d["placards"][0].pop("text"), "placards[0].text"),
     (lambda d: d.update(start=[-3, -3, 0]), "start"),
     (lambda d: d.update(version=7), "version"),
+    (lambda d: d.update(role="production"), "role"),
+    (lambda d: d.update(role=["test"]), "role"),
     (lambda d: d.update(distractors=[{"id": "x", "kind": "ufo", "centre": [0, 0, 1],
                                       "normal": [1, 0, 0], "size": [1, 1]}]), "distractors[0].kind"),
 ])
@@ -170,6 +172,19 @@ def test_bad_world_names_the_field(tmp_path, mutate, field):
     r = subprocess.run([*CLI, "world", "check", str(path)],
                        capture_output=True, text=True, timeout=60)
     assert r.returncode == 2 and f"field '{field}'" in r.stderr
+
+
+def test_role_is_optional_and_kept(tmp_path):
+    doc = _valid_doc()
+    w = load_world(_write(tmp_path, doc))
+    assert w.role is None                      # a user's own file: unassigned
+    r = subprocess.run([*CLI, "world", "check", str(tmp_path / "w.yaml")],
+                       capture_output=True, text=True, timeout=60)
+    assert r.returncode == 0 and "role unassigned" in r.stdout
+    w.role = "training"
+    save_world(w, tmp_path / "r.yaml")
+    assert load_world(tmp_path / "r.yaml").role == "training"
+    assert (tmp_path / "r.yaml").read_text().splitlines()[3] == "role: training"
 
 
 def test_world_show_writes_a_picture(tmp_path):

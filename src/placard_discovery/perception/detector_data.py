@@ -19,7 +19,10 @@ Poses: a share ``aim_share`` looks at a random sign (placard or distractor) from
 are uniform over free space with a uniform heading (empty walls, doors, distractors).
 
 Training worlds are procedural offices over many seeds and gdc_2; ``TEST_WORLDS``
-(gdc_3ne, gdc_4) are refused by the training generator.
+(gdc_3ne, gdc_4: the detector's held-out frames) and every world whose role is test
+(worlds/README.md) are refused by the training generator, and the offices never take a
+seed reserved for the test or development floors (5001-5999, 9001-9999:
+:func:`~placard_discovery.world.floorplan.reserved_role`).
 """
 
 from __future__ import annotations
@@ -186,14 +189,19 @@ def training_worlds(n_procedural: int, seed: int, ragged: bool = False) -> List[
     """(name, factory) of the training worlds: procedural offices of varied sizes over
     ``n_procedural`` seeds, then gdc_2. Never the test worlds. ``ragged``: the offices'
     SLAM-map-like copies (:func:`~placard_discovery.world.ragged.ragged_copy`, same
-    names) and no gdc_2."""
+    names) and no gdc_2. The office seeds are drawn from [0, 2^30) and skip the seeds
+    reserved for the test and development floors (none of the committed models' seeds
+    drew one, so skipping changes none of their worlds)."""
     from placard_discovery.world import load_world
+    from placard_discovery.world.floorplan import reserved_role
     from placard_discovery.world.procedural import generate_office
     from placard_discovery.world.ragged import ragged_copy
     rng = np.random.default_rng([seed, 0xDE7])
     out = []
     for k in range(n_procedural):
         s = int(rng.integers(1 << 30))
+        while reserved_role(s) is not None:   # a floor's seed (and its ragged noise): never
+            s = int(rng.integers(1 << 30))
         wm, hm = float(rng.uniform(16, 36)), float(rng.uniform(12, 18))
         cm, dr = float(rng.uniform(1.6, 2.6)), float(rng.uniform(0.6, 1.5))
 
@@ -206,6 +214,13 @@ def training_worlds(n_procedural: int, seed: int, ragged: bool = False) -> List[
         for name in TRAIN_GDC_WORLDS:
             out.append((name, lambda name=name: load_world(name)))
     return out
+
+
+def refuse_test_role(world, name: str) -> None:
+    """Raise ValueError when ``world`` (built for training as ``name``) has the role test."""
+    if getattr(world, "role", None) == "test":
+        raise ValueError(f"world {name}: its role is test; no training data ever comes "
+                         f"from a test world (worlds/README.md)")
 
 
 def iter_dataset(worlds: Iterable[Tuple[str, Callable]], frames_per_world: Sequence[int],
@@ -224,6 +239,8 @@ def iter_dataset(worlds: Iterable[Tuple[str, Callable]], frames_per_world: Seque
             raise ValueError(f"world {name}: test worlds {TEST_WORLDS} are "
                              f"{'the only' if test else 'never'} {'test' if test else 'training'} worlds")
         world = factory()
+        if not test:
+            refuse_test_role(world, name)
         sim = Simulator(world, seed=int(np.random.default_rng(key(k)).integers(1 << 30)))
         try:
             for rgb, rows, _ in iter_frames(sim, int(n), np.random.default_rng(key(k, 7)), spec):

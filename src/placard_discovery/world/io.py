@@ -5,6 +5,8 @@ Format (``format: placard_discovery_world``, ``version: 1``)::
     format: placard_discovery_world
     version: 1
     name: gdc_3ne
+    role: development              # optional: development, training or test (absent:
+                                   #   unassigned; worlds/README.md says what each may be used for)
     license: "..."                 # optional, kept with imported maps
     walls:                         # either an image (map_server convention) ...
       image: gdc_3ne.pgm           #   path relative to this file; dark = wall
@@ -46,8 +48,8 @@ from typing import Any, List, Optional, Sequence, Union
 import numpy as np
 import yaml
 
-from placard_discovery.world.model import (DISTRACTOR_KINDS, FONTS, FREE, WALL, Distractor, Door,
-                                           Placard, PlacardStyle, World, WALL_HEIGHT_M)
+from placard_discovery.world.model import (DISTRACTOR_KINDS, FONTS, FREE, ROLES, WALL, Distractor,
+                                           Door, Placard, PlacardStyle, World, WALL_HEIGHT_M)
 
 FORMAT = "placard_discovery_world"
 VERSION = 1
@@ -201,6 +203,9 @@ def world_from_dict(doc: Any, base_dir: Union[str, Path] = ".", path: Optional[s
     if ver != VERSION:
         v.fail("version", f"must be {VERSION}, got {ver!r}")
     name = v.string(v.get(doc, "name", "name"), "name", allow_empty=False)
+    role = v.get(doc, "role", "role", None)
+    if role is not None and role not in ROLES:
+        v.fail("role", f"must be one of {', '.join(ROLES)} (or absent: unassigned), got {role!r}")
 
     walls = v.get(doc, "walls", "walls")
     if not isinstance(walls, dict):
@@ -253,7 +258,7 @@ def world_from_dict(doc: Any, base_dir: Union[str, Path] = ".", path: Optional[s
 
     world = World(name=name, grid=grid, resolution=res, origin=origin_xy, wall_height=height,
                   license=v.string(doc.get("license") or "", "license"),
-                  source=str(path or ""))
+                  source=str(path or ""), role=role)
     world.meta = dict(doc.get("meta") or {}) if isinstance(doc.get("meta"), dict) else {}
 
     start = v.vector(v.get(doc, "start", "start"), 3, "start")
@@ -364,6 +369,7 @@ def save_world(world: World, yaml_path: Union[str, Path]) -> Path:
         raise OSError(f"cannot write {yaml_path.parent / image_name}")
     doc = {
         "format": FORMAT, "version": VERSION, "name": world.name,
+        **({"role": world.role} if world.role else {}),
         "walls": {"image": image_name, "resolution": world.resolution,
                   "origin": [round(world.origin[0], 6), round(world.origin[1], 6), 0.0],
                   "negate": 0, "occupied_thresh": 0.65, "free_thresh": 0.196, "unknown": "wall",
@@ -384,8 +390,8 @@ def save_world(world: World, yaml_path: Union[str, Path]) -> Path:
     if world.meta:
         doc["meta"] = world.meta
     if world.license:
-        doc = {"format": doc.pop("format"), "version": doc.pop("version"), "name": doc.pop("name"),
-               "license": world.license, **doc}
+        head = {k: doc.pop(k) for k in ("format", "version", "name", "role") if k in doc}
+        doc = {**head, "license": world.license, **doc}
     with open(yaml_path, "w", encoding="utf-8") as f:
         yaml.dump(doc, f, Dumper=_Dumper, sort_keys=False, default_flow_style=None, width=100,
                   allow_unicode=True)

@@ -26,6 +26,11 @@ WALL_HEIGHT_M = 2.5
 WALL = 100
 FREE = 0
 
+# What a world is for (the top-level ``role`` of a world file; None: unassigned):
+# development worlds judge changes, training worlds feed the learned models, test worlds
+# are run once per release on frozen code (worlds/README.md).
+ROLES = ("development", "training", "test")
+
 DISTRACTOR_KINDS = ("exit_sign", "poster", "notice_board", "fire_extinguisher_sign",
                     "whiteboard", "number_sign")
 # Placard fonts: sans serif, as room signs are (the ADA Standards 703.2.3 ask for
@@ -124,6 +129,7 @@ class World:
     start: Tuple[float, float, float] = (0.0, 0.0, 0.0)   # x [m], y [m], yaw [rad]
     license: str = ""
     source: str = ""              # file it was loaded from
+    role: Optional[str] = None    # one of ROLES; None: unassigned (a user's own file)
     meta: Dict[str, object] = field(default_factory=dict)
 
     # --- grid geometry

@@ -13,6 +13,8 @@ import numpy as np
 
 from placard_discovery.world.model import FREE, WALL, Distractor, World
 
+ROBOT_CLEARANCE_M = 0.27   # robot radius 0.25 m + margin: what "reachable" asks of free space
+
 # kind -> (width [m], height [m], centre height [m], texts)
 DISTRACTOR_SPECS = {
     "exit_sign": (0.30, 0.15, 2.10, ["EXIT", "EXIT", "SORTIE EXIT"]),
@@ -192,6 +194,20 @@ def reachable_mask(grid: np.ndarray, seed_rc: Tuple[int, int]) -> np.ndarray:
     if lab == 0:
         return np.zeros_like(free, bool)
     return labels == lab
+
+
+def robot_reachable(world: World, clearance: float = ROBOT_CLEARANCE_M,
+                    start: Optional[Sequence[float]] = None) -> np.ndarray:
+    """Bool (H, W): the free cells with at least ``clearance`` [m] to the nearest wall
+    that are 4-connected to the start (``world.start`` unless given) through such cells:
+    where the robot's centre can go (empty when the start itself lacks the clearance)."""
+    ok = clearance_m(world.grid, world.resolution) >= clearance
+    x, y = (world.start if start is None else start)[:2]
+    r, c = world.world_to_cell(x, y)
+    h, w = ok.shape
+    if not (0 <= r < h and 0 <= c < w) or not ok[r, c]:
+        return np.zeros_like(ok)
+    return reachable_mask(np.where(ok, FREE, WALL).astype(np.int8), (r, c))
 
 
 def clearance_m(grid: np.ndarray, res: float) -> np.ndarray:

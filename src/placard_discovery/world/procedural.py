@@ -19,6 +19,16 @@ from placard_discovery.world.model import (FREE, PLACARD_CENTRE_HEIGHT_M, PLACAR
                                            Door, Placard, World, sign_axes)
 
 
+def next_room(rng: np.random.Generator, floor: int, numbers: dict, side) -> Tuple[str, str]:
+    """(room text, door name) of the next room on ``side`` of a corridor, US style:
+    ``numbers[side]`` is the side's next number (one side odd, the other even), counted
+    on by 2; one room in five has a letter (``2.403B``, door ``d2_403b``)."""
+    num = numbers[side]
+    numbers[side] += 2
+    suffix = "" if rng.random() < 0.8 else "ABC"[int(rng.integers(3))]
+    return f"{floor}.{num}{suffix}", f"d{floor}_{num}{suffix.lower()}"
+
+
 def generate_office(name: str = "office", seed: int = 0, width_m: float = 20.0,
                     height_m: float = 15.0, corridor_m: float = 2.0, room_min_m: float = 3.0,
                     room_max_m: float = 5.0, wall_m: float = 0.15, door_m: float = 0.9,
@@ -99,11 +109,7 @@ def generate_office(name: str = "office", seed: int = 0, width_m: float = 20.0,
         p1 = np.array([d0 * res, ycorr])
         p2 = np.array([(d0 + dcells) * res, ycorr])
         n2 = np.array([0.0, 1.0 if side < 0 else -1.0])
-        num = numbers[side]
-        numbers[side] += 2
-        suffix = "" if rng.random() < 0.8 else "ABC"[int(rng.integers(3))]
-        text = f"{floor}.{num}{suffix}"
-        dname = f"d{floor}_{num}{suffix.lower()}"
+        text, dname = next_room(rng, floor, numbers, side)
         world.doors.append(Door(name=dname, p1=p1, p2=p2, room=text, corridor_normal=n2))
     # placards beside each door (viewer's right, else left)
     for d in world.doors:

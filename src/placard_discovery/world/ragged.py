@@ -19,7 +19,9 @@ procedural office lacks, and which a detector trained on drawn offices alone has
    (a placard beside each room door, flat on the ragged wall; distractors scattered).
 
 Everything follows from the seed. Used for detector training data
-(:mod:`~placard_discovery.perception.detector_data`); the test worlds are never copied.
+(:mod:`~placard_discovery.perception.detector_data`; the test worlds are never copied)
+and by the whole-floor generator (:mod:`~placard_discovery.world.floorplan`). The copy
+keeps the world's role.
 """
 
 from __future__ import annotations
@@ -112,7 +114,7 @@ def ragged_copy(world: World, seed: int, max_rotation_deg: float = 12.0, min_rot
         doors.append(Door(name=d.name, p1=tf(d.p1), p2=tf(d.p2), room=d.room, corridor_normal=n))
         clear_door(grid, origin, world.resolution, doors[-1].p1, doors[-1].p2)
     out = World(name=world.name, grid=grid, resolution=world.resolution, origin=origin,
-                wall_height=world.wall_height, doors=doors, license=world.license,
+                wall_height=world.wall_height, doors=doors, license=world.license, role=world.role,
                 meta={**world.meta, "ragged": {"seed": seed, "rotation_deg": round(math.degrees(theta), 3),
                                                "max_bump_cells": max_bump_cells}})
     place_door_signs(out)
