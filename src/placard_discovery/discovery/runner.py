@@ -25,6 +25,7 @@ The runner is also the strategies' :class:`~placard_discovery.discovery.port.Dis
 
 from __future__ import annotations
 
+import copy
 import csv
 import json
 import math
@@ -74,6 +75,7 @@ class RunConfig:
     # reads "EXIT" or "JWT" is a sign, not a placard. A placard read wrongly once is
     # retried (IFE's bounded attempts).
     register_off_pattern: bool = False
+    explorer: Optional["ExplorerParams"] = None   # None: the explorer's defaults
     ife: IFEParams = field(default_factory=IFEParams)
     wd: WallScanParams = field(default_factory=WallScanParams)
     detector: str = "yolo"            # "yolo" (trained) or "oracle" (ground-truth boxes)
@@ -121,7 +123,7 @@ class Trial:
         self.inflation = _core.InflationParams(
             inscribed_radius=config.inscribed_radius_m, inflation_radius=config.inflation_radius_m,
             cost_scaling_factor=config.cost_scaling_factor)
-        self.explorer = Explorer()
+        self.explorer = Explorer(copy.deepcopy(config.explorer))
         self.explorer.on_event = self.log
         self.navigator = Navigator()
         if config.detector == "oracle":
