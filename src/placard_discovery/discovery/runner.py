@@ -172,25 +172,11 @@ class Trial:
     # ------------------------------------------------------------------ set-up
     def _start_pose(self):
         w, cfg = self.world, self.cfg
-        random_start = cfg.random_start if cfg.random_start is not None else cfg.seed != 0
-        if not random_start:
+        randomized = cfg.random_start if cfg.random_start is not None else cfg.seed != 0
+        if not randomized:
             return tuple(w.start)
-        # A random free pose, at least 0.6 m from walls, connected to the world's start.
-        from placard_discovery.world.placement import clearance_m
-        clear = clearance_m(w.grid, w.resolution)
-        rng = np.random.default_rng([cfg.seed, 0x57A27])
-        cells = np.argwhere(clear >= 0.6)
-        reach = _core.path_distance_field(_core.Grid2D(np.where(clear >= 0.3, 0, 100).astype(np.int8),
-                                                       w.resolution, *w.origin),
-                                          *self._cell_xy(w.start[0], w.start[1]), 0)
-        cells = [rc for rc in cells if math.isfinite(reach[rc[0], rc[1]])]
-        r, c = cells[rng.integers(len(cells))]
-        x, y = w.cell_to_world(int(r), int(c))
-        return (x, y, float(rng.uniform(-math.pi, math.pi)))
-
-    def _cell_xy(self, x, y):
-        r, c = self.world.world_to_cell(x, y)
-        return int(c), int(r)
+        from placard_discovery.world.placement import random_start
+        return random_start(w, cfg.seed)
 
     # ------------------------------------------------------------------ the loop
     def run(self) -> Dict:

@@ -119,6 +119,8 @@ class ExplorerParams:
     retry_distance_m: float = 3.0     # ... or once the robot is this far from every position it
                                       # failed from [m]; 0: never
     max_failures: int = 4             # after this many failures a goal stays blacklisted
+    forgive_invalidated: bool = True  # a goal that fails after the map changed under it (now
+                                      # against a wall or in unknown space) is not blacklisted
 
     def validate(self) -> None:
         if self.min_blob_cells < 1:
@@ -506,7 +508,7 @@ class Explorer:
         abandoned by interrupt)."""
         if self.goal is None:
             return
-        if not success and not self._goal_still_valid():
+        if not success and self.params.forgive_invalidated and not self._goal_still_valid():
             # The map changed under the goal while driving (it now lies against a wall or in
             # unknown space): its frontier was seen, not proven unreachable. The blob's new
             # goal point comes with the refresh.

@@ -7,6 +7,8 @@ signs on free wall stretches.
 
 from __future__ import annotations
 
+import math
+
 from typing import List, Optional, Sequence, Tuple
 
 import numpy as np
@@ -233,3 +235,22 @@ def best_start(world: World, near: Optional[Sequence[float]] = None,
     r, c = np.unravel_index(int(np.argmax(clear)), clear.shape)
     x, y = world.cell_to_world(int(r), int(c))
     return (float(x), float(y), 0.0)
+
+
+def random_start(world: World, seed: int, min_clearance_m: float = 0.6) -> Tuple[float, float, float]:
+    """A random start pose for a trial's seed: a cell at least ``min_clearance_m`` from
+    walls, connected to the world's start through cells with 0.3 m clearance, and a random
+    heading; everything follows from the seed (the runner's and the benches' starts)."""
+    from placard_discovery import _core
+    clear = clearance_m(world.grid, world.resolution)
+    rng = np.random.default_rng([seed, 0x57A27])
+    r0, c0 = world.world_to_cell(world.start[0], world.start[1])
+    passable = _core.Grid2D(np.where(clear >= 0.3, 0, 100).astype(np.int8), world.resolution,
+                            *world.origin)
+    reach = _core.path_distance_field(passable, int(c0), int(r0), 0)
+    cells = [rc for rc in np.argwhere(clear >= min_clearance_m) if math.isfinite(reach[rc[0], rc[1]])]
+    if not cells:
+        raise ValueError(f"{world.name}: no start cell with {min_clearance_m} m clearance")
+    r, c = cells[rng.integers(len(cells))]
+    x, y = world.cell_to_world(int(r), int(c))
+    return (x, y, float(rng.uniform(-math.pi, math.pi)))
