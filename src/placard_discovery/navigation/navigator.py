@@ -60,7 +60,12 @@ class NavigatorParams:
     recovery_backoff_vel: float = 0.1   # [m/s]
     recovery_timeout_s: float = 6.0     # the recovery gives up after this long
     blocked_replan_period_s: float = 1.0  # replan at most this often while blocked
-    unknown_is_obstacle: bool = False   # unknown cells count in the collision check
+    # Unknown cells count in the controller's collision check: the camera sees ahead only,
+    # so the side of a cabinet or a stray post beside the robot is often still unknown
+    # when it turns past it (issue 20: all 11 contacts of FE on floor_d1, seed 0, were
+    # against walls unknown or wrongly free in the robot's map). Cells already under the
+    # robot do not stop it (the check only forbids getting closer).
+    unknown_is_obstacle: bool = True
 
 
 class Navigator:
