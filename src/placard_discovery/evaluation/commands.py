@@ -24,10 +24,10 @@ def register_group(p) -> None:
     p.set_defaults(func=_evaluate)
 
 
-def _evaluate(args) -> int:
-    from placard_discovery.discovery.runner import STRATEGIES, RunConfig
-    from placard_discovery.evaluation.trials import main_table, run_evaluation
-    from placard_discovery.world.io import WorldError, load_world
+def trial_strategies(args) -> list:
+    """The strategies of ``--strategies`` (comma-separated), with ``--trials`` and ``--jobs``
+    checked; a UsageError names what is wrong (evaluate and test-table)."""
+    from placard_discovery.discovery.runner import STRATEGIES
 
     strategies = [s.strip() for s in args.strategies.split(",") if s.strip()]
     bad = [s for s in strategies if s not in STRATEGIES]
@@ -35,6 +35,15 @@ def _evaluate(args) -> int:
         raise UsageError(f"--strategies: unknown {bad}; choose from {sorted(STRATEGIES)}")
     if args.trials < 1 or args.jobs < 1:
         raise UsageError("--trials and --jobs must be at least 1")
+    return strategies
+
+
+def _evaluate(args) -> int:
+    from placard_discovery.discovery.runner import RunConfig
+    from placard_discovery.evaluation.trials import main_table, run_evaluation
+    from placard_discovery.world.io import WorldError, load_world
+
+    strategies = trial_strategies(args)
     try:
         load_world(args.world)
     except WorldError as e:

@@ -69,16 +69,11 @@ def register_group(p) -> None:
 
 
 def _main(args) -> int:
-    from placard_discovery.discovery.runner import STRATEGIES
+    from placard_discovery.evaluation.commands import trial_strategies
     from placard_discovery.evaluation.provenance import git_state
     from placard_discovery.world.io import WorldError, load_world
 
-    strategies = [s.strip() for s in args.strategies.split(",") if s.strip()]
-    bad = [s for s in strategies if s not in STRATEGIES]
-    if bad or not strategies:
-        raise UsageError(f"--strategies: unknown {bad}; choose from {sorted(STRATEGIES)}")
-    if args.trials < 1 or args.jobs < 1:
-        raise UsageError("--trials and --jobs must be at least 1")
+    strategies = trial_strategies(args)
     worlds = ([w.strip() for w in args.worlds.split(",") if w.strip()] if args.worlds
               else worlds_with_role(args.role))
     if not worlds:
@@ -90,7 +85,7 @@ def _main(args) -> int:
             raise UsageError(str(e)) from None
         if world.role != args.role:
             raise UsageError(f"--worlds: {w} has role {world.role!r}, not {args.role!r}")
-    revision, dirty = git_state()
+    _, dirty = git_state()
     if dirty and not args.allow_dirty:
         raise UsageError("the tree has uncommitted changes: the table is run on frozen code "
                          "(commit first, or --allow-dirty)")
@@ -118,14 +113,13 @@ def run_table(worlds: Sequence[str], strategies: Sequence[str], trials: int, job
                for w in worlds for k in range(trials) for s in strategies]
     results: Dict[str, Dict[str, List[Dict]]] = {w: {s: [] for s in strategies} for w in worlds}
     t0 = time.perf_counter()
-    by_name = {}
     with mp.get_context("spawn").Pool(processes=max(1, jobs)) as pool:
         it = pool.imap_unordered(_trial, [(c, rerun) for c in configs])
         for m in tqdm(it, total=len(configs), desc="test table", unit="trial", disable=not progress):
             results[m["world"]][m["strategy"]].append(m)
     rows = []
     for w in worlds:
-        world = by_name.setdefault(w, load_world(w))
+        world = load_world(w)
         res = {s: sorted(v, key=lambda m: m["seed"]) for s, v in results[w].items()}
         base = RunConfig(world=w, time_limit_s=time_limit_s)
         summary = {"world": world.name, "trials": trials,
