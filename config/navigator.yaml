@@ -24,7 +24,7 @@ recovery_backoff_m: 0.2           # default: 0.2 [m]
 recovery_backoff_vel: 0.1         # default: 0.1 [m/s]
 recovery_timeout_s: 6.0           # default: 6.0 [s]
 blocked_replan_period_s: 1.0      # default: 1.0 [s]
-unknown_is_obstacle: true         # default: true (unknown cells in the collision check)
+unknown_is_obstacle: false        # default: false (unknown cells in the collision check)
 controller:
   max_linear_vel: 0.5             # default: 0.5 [m/s]
   max_angular_vel: 1.0            # default: 1.0 [rad/s]

@@ -263,3 +263,41 @@ def test_bad_goals_abort_with_a_reason():
     assert nav.step(0.0, (1.0, 2.0, 0.0), costmap).status == NavStatus.ABORTED
     fresh = Navigator()
     assert fresh.step(0.0, (1.0, 2.0, 0.0), costmap).status == NavStatus.IDLE
+
+
+def test_unknown_cells_beside_the_path_stop_the_robot_but_not_its_own_footprint():
+    # A post beside the path that the camera has not seen: unknown cells 0.2 m to the side of
+    # the straight path. The controller refuses to brush past them ...
+    grid = room_grid()
+    grid[36:40, 40:44] = -1          # x 2.0..2.2, y 1.8..2.0: 0.15 m beside the path
+    costmap = costmap_of(grid)
+    ctrl = RegulatedPurePursuit()
+    path = np.array([[1.2, 2.15], [5.0, 2.15]])
+    ctrl.set_path(path, 0.0)
+    seen_free = LocalCostmap.from_grid(costmap)              # unknown as free: drives on
+    assert not ctrl.compute((1.6, 2.15, 0.0), seen_free, 0.1, 0.5, 0.0).blocked
+    strict = LocalCostmap.from_grid(costmap, unknown_is_obstacle=True)
+    ctrl.set_path(path, 0.0)
+    assert ctrl.compute((1.6, 2.15, 0.0), strict, 0.1, 0.5, 0.0).blocked
+    # ... unless the robot's footprint has covered them (it stood there: they are free)
+    covered = np.zeros(grid.shape, bool)
+    covered[36:40, 40:44] = True
+    swept = LocalCostmap.from_grid(costmap, unknown_is_obstacle=True, known_free=covered)
+    ctrl.set_path(path, 0.0)
+    assert not ctrl.compute((1.6, 2.15, 0.0), swept, 0.1, 0.5, 0.0).blocked
+
+
+def test_the_navigator_remembers_its_footprint_as_the_grid_grows():
+    from placard_discovery.navigation.navigator import carry_mask
+    nav = Navigator()
+    grid = room_grid()
+    grid[30:50, 10:30] = -1         # the robot starts in a patch the camera never saw
+    costmap = costmap_of(grid)
+    status, pose, _, _ = drive(nav, costmap, (1.0, 2.0, 0.0), (3.0, 2.0, 0.0), max_t=30.0)
+    assert status == NavStatus.SUCCEEDED
+    r, c = int(2.0 / RES), int(1.3 / RES)
+    assert nav._swept[r, c] and not nav._swept[r + 8, c]
+    # grown by 10 cells on the left and bottom: the same cells, moved
+    big = _core.Grid2D(np.zeros((grid.shape[0] + 10, grid.shape[1] + 10), np.int8), RES, -0.5, -0.5)
+    moved = carry_mask(nav._swept, nav._grid, big)
+    assert moved[r + 10, c + 10] and moved.sum() == nav._swept.sum()

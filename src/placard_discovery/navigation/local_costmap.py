@@ -4,7 +4,7 @@ lethal cell and a swept-disc collision check of a predicted motion (unicycle arc
 from __future__ import annotations
 
 import math
-from typing import Tuple
+from typing import Optional, Tuple
 
 import numpy as np
 
@@ -23,17 +23,22 @@ class LocalCostmap:
     """A view of a costmap as an (H, W) int8 array with its geometry.
 
     lethal_value: cells >= this are obstacles for the clearance (100: only obstacles, not
-    the inscribed zone); unknown_is_obstacle: count unknown (-1) cells as obstacles too.
+    the inscribed zone); unknown_is_obstacle: count unknown (-1) cells as obstacles too,
+    except those ``known_free`` marks (the cells the robot's footprint has covered).
     """
 
     def __init__(self, cells: np.ndarray, resolution: float, origin_x: float, origin_y: float,
-                 lethal_value: int = 100, unknown_is_obstacle: bool = False):
+                 lethal_value: int = 100, unknown_is_obstacle: bool = False,
+                 known_free: Optional[np.ndarray] = None):
         self.cells = cells
         self.resolution = float(resolution)
         self.origin_x = float(origin_x)
         self.origin_y = float(origin_y)
         self.lethal_value = lethal_value
         self.unknown_is_obstacle = unknown_is_obstacle
+        # (H, W) bool or None: unknown cells known to be free all the same (the robot's own
+        # footprint has been there), never obstacles
+        self.known_free = known_free
 
     @classmethod
     def from_grid(cls, grid, **kwargs) -> "LocalCostmap":
@@ -66,7 +71,10 @@ class LocalCostmap:
             win = self.cells[rr0:rr1 + 1, cc0:cc1 + 1]
             mask = win >= self.lethal_value
             if self.unknown_is_obstacle:
-                mask |= win < 0
+                unknown = win < 0
+                if self.known_free is not None:
+                    unknown &= ~self.known_free[rr0:rr1 + 1, cc0:cc1 + 1]
+                mask |= unknown
             rows, cols = np.nonzero(mask)
             pts.append(np.column_stack([self.origin_x + (cols + cc0 + 0.5) * res,
                                         self.origin_y + (rows + rr0 + 0.5) * res]))

@@ -60,12 +60,13 @@ class NavigatorParams:
     recovery_backoff_vel: float = 0.1   # [m/s]
     recovery_timeout_s: float = 6.0     # the recovery gives up after this long
     blocked_replan_period_s: float = 1.0  # replan at most this often while blocked
-    # Unknown cells count in the controller's collision check: the camera sees ahead only,
-    # so the side of a cabinet or a stray post beside the robot is often still unknown
-    # when it turns past it (issue 20: all 11 contacts of FE on floor_d1, seed 0, were
-    # against walls unknown or wrongly free in the robot's map). Cells already under the
-    # robot do not stop it (the check only forbids getting closer).
-    unknown_is_obstacle: bool = True
+    # Unknown cells count in the controller's collision check; the cells the robot's
+    # footprint has covered are free whatever the map says (costmap_2d's footprint
+    # clearing). Off by default: it stopped the contacts of FE on floor_d1 (seed 0, first
+    # 700 s: 0 against 4; every contact there was with wall cells unknown or wrongly free
+    # in the robot's map), but on gdc_3ne seed 1 it left the robot stuck at its start (the
+    # camera never sees the floor right beside it) and cost 2 placards (docs/navigation.md).
+    unknown_is_obstacle: bool = False
 
 
 class Navigator:
@@ -86,6 +87,7 @@ class Navigator:
         self.recoveries = 0
         self._grid = None
         self._local: Optional[LocalCostmap] = None
+        self._swept: Optional[np.ndarray] = None   # cells the footprint covered, on _grid
         self._last_cmd = (0.0, 0.0)
         self._last_t: Optional[float] = None
 
@@ -149,6 +151,7 @@ class Navigator:
                 if not self._replan(pose, "the map changed under the path"):
                     return self._command(0.0, 0.0)
 
+        self._sweep(pose)
         if self._recovery is not None:
             return self._command(*self._recover(t, pose, dt, v_now, w_now))
 
@@ -196,8 +199,27 @@ class Navigator:
         return self.status
 
     def _use_costmap(self, costmap) -> None:
-        self._grid = costmap
-        self._local = LocalCostmap.from_grid(costmap, unknown_is_obstacle=self.params.unknown_is_obstacle)
+        old, self._grid = self._grid, costmap
+        self._swept = carry_mask(self._swept, old, costmap)
+        self._local = LocalCostmap.from_grid(costmap, unknown_is_obstacle=self.params.unknown_is_obstacle,
+                                             known_free=self._swept)
+
+    def _sweep(self, pose) -> None:
+        """Mark the cells under the robot's footprint (centres within its radius) free."""
+        g, sw = self._grid, self._swept
+        if g is None or sw is None:
+            return
+        r = self.params.controller.robot_radius_m
+        res = g.resolution
+        c0 = int(math.floor((pose[0] - r - g.origin_x) / res))
+        r0 = int(math.floor((pose[1] - r - g.origin_y) / res))
+        n = int(math.ceil(2 * r / res)) + 2
+        cols, rows = np.meshgrid(np.arange(c0, c0 + n), np.arange(r0, r0 + n))
+        inside = (cols >= 0) & (rows >= 0) & (cols < g.width) & (rows < g.height)
+        cx = g.origin_x + (cols + 0.5) * res
+        cy = g.origin_y + (rows + 0.5) * res
+        under = inside & ((cx - pose[0]) ** 2 + (cy - pose[1]) ** 2 <= r * r)
+        sw[rows[under], cols[under]] = True
 
     def _replan(self, pose, why: str) -> bool:
         plan = self.planner.plan(self._grid, pose[:2], self.goal[:2])
@@ -259,6 +281,24 @@ class Navigator:
         self._best_remaining = math.inf
         self._best_yaw_err = math.inf
         return 0.0, 0.0
+
+
+def carry_mask(mask: Optional[np.ndarray], old, new) -> np.ndarray:
+    """A bool mask on grid ``old`` carried over to grid ``new`` (same resolution; a grown
+    or moved grid keeps the cells both cover; another resolution starts empty)."""
+    out = np.zeros((new.height, new.width), bool)
+    if mask is None or old is None or abs(old.resolution - new.resolution) > 1e-9:
+        return out
+    if same_geometry(old, new):
+        return mask
+    dc = int(round((old.origin_x - new.origin_x) / new.resolution))
+    dr = int(round((old.origin_y - new.origin_y) / new.resolution))
+    h, w = mask.shape
+    r0, c0 = max(dr, 0), max(dc, 0)
+    r1, c1 = min(dr + h, new.height), min(dc + w, new.width)
+    if r1 > r0 and c1 > c0:
+        out[r0:r1, c0:c1] = mask[r0 - dr:r1 - dr, c0 - dc:c1 - dc]
+    return out
 
 
 def same_geometry(a, b) -> bool:
