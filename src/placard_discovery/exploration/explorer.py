@@ -87,10 +87,8 @@ class BlacklistEntry:
     x: float
     y: float
     failures: int                            # times a goal here failed
-    window: np.ndarray                       # the map around it at the last failure
-    box: Tuple[int, int, int, int]           # (x0, y0, x1, y1) of window, inclusive [cells]
+    window: Optional[np.ndarray]             # the map around it at the last failure
     failed_from: List[Tuple[float, float]] = field(default_factory=list)  # robot positions [m]
-    why: str = ""
 
 
 @dataclass
@@ -208,7 +206,8 @@ class Explorer:
     def _near(self, p: Tuple[float, float], q: Tuple[float, float]) -> bool:
         return (p[0] - q[0]) ** 2 + (p[1] - q[1]) ** 2 <= max(self.params.blacklist_radius_m, 1e-9) ** 2
 
-    def _window(self, x: float, y: float) -> Tuple[Optional[np.ndarray], Tuple[int, int, int, int]]:
+    def _window(self, x: float, y: float) -> Optional[np.ndarray]:
+        """A copy of the map within retry_radius_m of (x, y); None off the grid."""
         grid, cells = self.detector.grid, self.detector.cells
         r = int(math.ceil(self.params.retry_radius_m / grid.resolution))
         cx = int(math.floor((x - grid.origin_x) / grid.resolution))
@@ -216,13 +215,13 @@ class Explorer:
         x0, y0 = max(cx - r, 0), max(cy - r, 0)
         x1, y1 = min(cx + r, grid.width - 1), min(cy + r, grid.height - 1)
         if x1 < x0 or y1 < y0:
-            return None, (x0, y0, x1, y1)
-        return cells[y0:y1 + 1, x0:x1 + 1].copy(), (x0, y0, x1, y1)
+            return None
+        return cells[y0:y1 + 1, x0:x1 + 1].copy()
 
     def _changed_since(self, e: BlacklistEntry) -> int:
         """Cells near e that differ from the map at its last failure (the grid may have
         grown: its origin and size change, the cells keep their map positions)."""
-        now, box = self._window(e.x, e.y)
+        now = self._window(e.x, e.y)
         if now is None or e.window is None:
             return 0
         if now.shape != e.window.shape:
@@ -231,12 +230,11 @@ class Explorer:
 
     def _blacklist_add(self, x: float, y: float, why: str) -> BlacklistEntry:
         e = next((b for b in self.entries if self._near((x, y), (b.x, b.y))), None)
-        window, box = self._window(x, y)
         if e is None:
-            e = BlacklistEntry(x=x, y=y, failures=0, window=window, box=box)
+            e = BlacklistEntry(x=x, y=y, failures=0, window=None)
             self.entries.append(e)
         e.failures += 1
-        e.window, e.box, e.why = window, box, why
+        e.window = self._window(x, y)
         if self._robot is not None:
             e.failed_from.append(self._robot)
         final = e.failures >= self.params.max_failures
@@ -261,10 +259,9 @@ class Explorer:
         else:
             return True
         self._event(f"blacklisted goal ({e.x:.2f}, {e.y:.2f}) may be tried again: {why}")
-        e.window, e.box = self._window(e.x, e.y)
+        e.window = self._window(e.x, e.y)
         e.failed_from = []           # a new side: the next failure sets where it is
         self.goals_retried += 1
-        e.why = f"retry ({why})"
         return False
 
     def _blacklisted(self, p: Tuple[float, float]) -> bool:
@@ -294,6 +291,17 @@ class Explorer:
         v = _core.grid_values(costmap, cells)
         return (v >= 0) & (v <= self.params.free_max)
 
+    def _clear_in_box(self, costmap, x0: int, y0: int, x1: int, y1: int):
+        """(xs, ys) of the clear cells in the box [x0, x1] x [y0, y1] (clipped to the
+        grid), looked up without copying the costmap."""
+        w, h = costmap.width, costmap.height
+        x0, y0, x1, y1 = max(x0, 0), max(y0, 0), min(x1, w - 1), min(y1, h - 1)
+        if x1 < x0 or y1 < y0:
+            return np.zeros(0, np.int64), np.zeros(0, np.int64)
+        idx = (np.arange(y0, y1 + 1, dtype=np.int64)[:, None] * w + np.arange(x0, x1 + 1)).ravel()
+        idx = idx[self._clear(costmap, idx)]
+        return idx % w, idx // w
+
     def _reachability(self):
         """Path lengths [m] over clear cells from the robot's nearest clear cell ((h, w)
         float32, inf where unreachable); None when not checked (no clearance, no robot, no
@@ -308,19 +316,15 @@ class Explorer:
         # the robot may stand closer to a wall than the clearance: start from the nearest
         # clear cell within 1 m
         r = int(math.ceil(1.0 / grid.resolution))
-        x0, y0 = max(cell[0] - r, 0), max(cell[1] - r, 0)
-        x1, y1 = min(cell[0] + r, grid.width - 1), min(cell[1] + r, grid.height - 1)
-        win = costmap.to_array()[y0:y1 + 1, x0:x1 + 1]
-        ys, xs = np.nonzero((win >= 0) & (win <= self.params.free_max))
+        xs, ys = self._clear_in_box(costmap, cell[0] - r, cell[1] - r, cell[0] + r, cell[1] + r)
         if xs.size == 0:
             return None
-        i = int(np.argmin((xs + x0 - cell[0]) ** 2 + (ys + y0 - cell[1]) ** 2))
-        return _core.path_distance_field(costmap, int(xs[i] + x0), int(ys[i] + y0),
-                                         self.params.free_max).ravel()
+        i = int(np.argmin((xs - cell[0]) ** 2 + (ys - cell[1]) ** 2))
+        return _core.path_distance_field(costmap, int(xs[i]), int(ys[i]), self.params.free_max).ravel()
 
     def _goal_point(self, blob: Blob) -> Optional[Tuple[float, float]]:
         """Where to send the robot for a blob (cached per refresh); None when there is no
-        cell with the clearance asked for (``_drop_reason`` says why)."""
+        cell with the clearance asked for (``_find_goal_point`` says why)."""
         key = id(blob)
         if key not in self._goal_points:
             self._goal_points[key] = self._find_goal_point(blob)[0]
@@ -366,17 +370,14 @@ class Explorer:
     def _clear_cells_near(self, costmap, blob: Blob) -> np.ndarray:
         """Linear indices of clear cells within goal_search_radius_m of a blob cell."""
         grid = self.detector.grid
-        w, h = grid.width, grid.height
+        w = grid.width
         r = self.params.goal_search_radius_m / grid.resolution
         ri = int(math.ceil(r))
         bx, by = blob.cells % w, blob.cells // w
-        x0, x1 = max(int(bx.min()) - ri, 0), min(int(bx.max()) + ri, w - 1)
-        y0, y1 = max(int(by.min()) - ri, 0), min(int(by.max()) + ri, h - 1)
-        win = costmap.to_array()[y0:y1 + 1, x0:x1 + 1]
-        ys, xs = np.nonzero((win >= 0) & (win <= self.params.free_max))
+        xs, ys = self._clear_in_box(costmap, int(bx.min()) - ri, int(by.min()) - ri,
+                                    int(bx.max()) + ri, int(by.max()) + ri)
         if xs.size == 0:
             return np.zeros(0, np.int64)
-        xs, ys = xs + x0, ys + y0
         # nearest blob cell of each candidate (blobs are small: a plain broadcast)
         step = max(1, bx.size // 64)
         d2 = ((xs[:, None] - bx[None, ::step]) ** 2 + (ys[:, None] - by[None, ::step]) ** 2).min(1)
