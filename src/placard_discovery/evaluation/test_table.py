@@ -103,8 +103,7 @@ def run_table(worlds: Sequence[str], strategies: Sequence[str], trials: int, job
     from tqdm import tqdm
 
     from placard_discovery.discovery.runner import RunConfig
-    from placard_discovery.evaluation.trials import (_trial, evaluation_provenance, summarize,
-                                                     write_evaluation_report)
+    from placard_discovery.evaluation.trials import _trial, write_summary
     from placard_discovery.world.io import load_world
 
     os.makedirs(out_dir, exist_ok=True)
@@ -120,16 +119,9 @@ def run_table(worlds: Sequence[str], strategies: Sequence[str], trials: int, job
     rows = []
     for w in worlds:
         world = load_world(w)
-        res = {s: sorted(v, key=lambda m: m["seed"]) for s, v in results[w].items()}
-        base = RunConfig(world=w, time_limit_s=time_limit_s)
-        summary = {"world": world.name, "trials": trials,
-                   "strategies": {s: summarize(res[s]) for s in strategies if res[s]},
-                   "provenance": evaluation_provenance(base, list(strategies), res)}
-        folder = os.path.join(out_dir, w)
-        with open(os.path.join(folder, "summary.json"), "w") as f:
-            json.dump(summary, f, indent=2)
-            f.write("\n")
-        write_evaluation_report(folder, world, res, summary)
+        res = results[w]
+        write_summary(os.path.join(out_dir, w), world, RunConfig(world=w, time_limit_s=time_limit_s),
+                      list(strategies), trials, res)
         rows.append(world_row(world, res))
     from placard_discovery.evaluation.provenance import model_paths, provenance
     table = {"worlds": rows, "strategies": list(strategies), "trials": trials,

@@ -99,12 +99,20 @@ def run_evaluation(base, strategies: List[str], trials: int, jobs: int, out_dir:
         for m in tqdm(it, total=len(configs), desc=f"evaluate {world.name}", unit="trial",
                       disable=not progress):
             results[m["strategy"]].append(m)
+    return write_summary(out_dir, world, base, strategies, trials, results,
+                         wall_s=round(time.perf_counter() - t0, 1))
+
+
+def write_summary(out_dir: str, world, base, strategies: List[str], trials: int,
+                  results: Dict[str, List[Dict]], wall_s=None) -> Dict:
+    """One world's trials (sorted by seed in place) -> DIR/summary.json and DIR/report.md;
+    returns the summary (evaluate and test-table)."""
     for s in strategies:
         results[s].sort(key=lambda m: m["seed"])
     summary = {"world": world.name, "trials": trials,
                "strategies": {s: summarize(results[s]) for s in strategies if results[s]},
-               "wall_s": round(time.perf_counter() - t0, 1),
-               "provenance": evaluation_provenance(base, strategies, results)}
+               **({"wall_s": wall_s} if wall_s is not None else {}),
+               "provenance": evaluation_provenance(base, list(strategies), results)}
     with open(os.path.join(out_dir, "summary.json"), "w") as f:
         json.dump(summary, f, indent=2)
         f.write("\n")
