@@ -286,6 +286,31 @@ def test_a_blacklisted_goal_is_retried_from_another_side():
     assert e.next_goal().centroid == pytest.approx((0.15, 1.0)) and e.goals_retried == 1
 
 
+def test_failures_in_a_row_without_moving_are_the_robot_not_the_frontiers():
+    cells = corridor_map()
+    cells[19, 30:40] = -1                     # a third frontier: a gap in the top wall
+    e = make(cells, (3.0, 1.0))
+    for i in range(2):
+        assert e.next_goal() is not None
+        e.on_goal_result(False, "no progress")
+    assert len(e.blacklist) == 2 and not e.done
+    e.next_goal()
+    e.on_goal_result(False, "no progress")   # the third in a row, still at (3.0, 1.0)
+    assert e.done and "cannot move" in e.reason and e.blacklist == []
+    assert e.stats()["goals_stuck"] == 3
+    assert e.next_goal() is None and e.done   # still stuck
+    e.set_robot(3.5, 1.0)                     # it moved: every frontier is open again
+    assert e.next_goal() is not None and not e.done
+    # Failures from different places are about the frontiers: blacklisted, not "stuck".
+    m = make(cells, (3.0, 1.0))
+    for x in (3.0, 3.5, 4.0):
+        m.set_robot(x, 1.0)
+        m.next_goal()
+        m.on_goal_result(False, "no progress")
+    assert m.next_goal() is None and m.done and "cannot move" not in m.reason
+    assert len(m.blacklist) == 3
+
+
 def test_a_frontier_cut_by_specks_is_one_blob():
     # An 18-cell frontier at the left end cut by occupied specks every 6 cells: pieces of
     # 5 cells each, all pruned at 8-connectivity; one blob when one-cell gaps link.

@@ -111,8 +111,20 @@ def test_drive_limits_and_collision(world):
         x, y, _ = s.pose
         r, c = world.world_to_cell(x, y + 0.25 + 0.03)
         assert s.in_collision(x, y + 0.03) and not s.in_collision(x, y)
+        # the wall ahead pressed the centre bumper: one point at the bumper's edge, read once
+        assert s.bumper == "centre"
+        assert s.bumper_points(0.2) == pytest.approx(np.array([[0.27, 0.0, 0.2]]))
+        assert s.bumper is None and s.bumper_points().shape == (0, 3)
+        # the same wall on the robot's left presses the left bumper (+60 deg)
+        s.set_pose(x, y, math.pi / 2 - 1.0)
+        while s.step(0.1, 0.3, 0.0):
+            pass
+        assert s.bumper == "left"
+        left = s.bumper_points()[0]
+        assert math.atan2(left[1], left[0]) == pytest.approx(math.radians(60))
         # turning in place is always allowed; backing away frees the robot
         assert s.step(0.1, 0.0, 1.0)
+        x, y, _ = s.pose
         s.set_pose(x, y, -math.pi / 2)
         assert s.step(0.5, 0.5, 0.0)
         assert s.step(0.1, (0.2, 0.1)) and s.omega > 0

@@ -167,6 +167,7 @@ class Trial:
         self._gt_detected = np.zeros(len(self._gt_centres), bool)
         self.n_frames = 0
         self.n_map_updates = 0
+        self.n_bumper_hits = 0
         self.timing = {"render": 0.0, "detect": 0.0, "map": 0.0, "plan_control": 0.0, "scan": 0.0}
 
     # ------------------------------------------------------------------ set-up
@@ -218,6 +219,8 @@ class Trial:
                 self.sim.step(dt, v, w)
                 if self.sim.collisions > hits:
                     self._log_collision(v, w)
+                if self.sim.bumper is not None:
+                    self._bumper_tick()
                 x, y, yaw = self.sim.pose
                 self.trajectory.append((round(self.sim.time, 2), round(x, 3), round(y, 3), round(yaw, 3)))
                 if traj_file is not None and tick % 10 == 0:
@@ -290,6 +293,25 @@ class Trial:
             return
         t0 = time.perf_counter()
         res = self.mapper.insert_depth(self.frame.depth, self.frame.K, self.frame.T_map_camera)
+        self._map_changed(res)
+        self.timing["map"] += time.perf_counter() - t0
+
+    def _bumper_tick(self) -> None:
+        """A pressed bumper marks the wall it touched in the map, as the mapper node does
+        with kobuki_bumper2pc's cloud: a wall beside or below the camera's view is then an
+        obstacle to the planner and the explorer as well."""
+        pts = self.sim.bumper_points()
+        if len(pts) == 0:
+            return
+        T = self.sim.T_map_base()
+        p_map = (T[:3, :3] @ pts.T).T + T[:3, 3]
+        origin = T[:3, 3] + np.array([0.0, 0.0, pts[0, 2]])
+        self._map_changed(self.mapper.insert_points(p_map, origin))
+        self.n_bumper_hits += 1
+
+    def _map_changed(self, res) -> None:
+        """Bring the projection, the costmap and the explorer's map up to date after an
+        insertion."""
         if self.grid is None or res.resized or not res.changed.empty():
             grid = self.mapper.grid()
             if self.costmap_grid is None or res.resized:
@@ -308,7 +330,6 @@ class Trial:
                                              grid.origin_x, grid.origin_y)
             self._costmap_view = None
             self.n_map_updates += 1
-        self.timing["map"] += time.perf_counter() - t0
 
     def _exploration_driver(self) -> None:
         """What the explorer node does: send the explorer's next frontier goal whenever
@@ -509,7 +530,7 @@ class Trial:
         m = {"world": self.world.name, "strategy": self.cfg.strategy, "seed": self.cfg.seed,
              "runtime_s": round(self.sim.time, 1), **scores.as_dict(),
              "n_interrupts": self.strategy.n_interrupts, "n_scans": self.strategy.n_scans,
-             "collisions": self.sim.collisions, "wall_s": round(wall_s, 1),
+             "collisions": self.sim.collisions, "bumper_hits": self.n_bumper_hits, "wall_s": round(wall_s, 1),
              "rtf": round(self.sim.time / wall_s, 2) if wall_s > 0 else 0.0,
              "coverage_passive": round(self.coverage.passive, 4),
              "coverage_active": round(self.coverage.active, 4),

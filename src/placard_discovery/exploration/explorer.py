@@ -17,6 +17,10 @@ ever: a drive fails on the robot's own partial map, and the map changes. A black
 is tried again once at least ``retry_changed_cells`` cells within ``retry_radius_m`` of it
 changed since its last failure, or once the robot stands ``retry_distance_m`` from every
 place it failed from (another side); after ``max_failures`` failures it stays blacklisted.
+A failure says something about the frontier only when the robot could move: after
+``stuck_failures`` goals in a row were blacklisted with the robot never leaving ``stuck_radius_m``
+of where it stood, their blacklistings are taken back and exploration ends with the reason
+"the robot cannot move" (it looks again once the robot has moved).
 
 Every refresh counts the blobs it drops by reason (``drops``): ``too_small`` (fewer than
 ``min_blob_cells``), ``blacklisted``, ``no_clear_cell`` (no free cell with
@@ -119,6 +123,10 @@ class ExplorerParams:
     max_failures: int = 4             # after this many failures a goal stays blacklisted
     forgive_invalidated: bool = True  # a goal that fails after the map changed under it (now
                                       # against a wall or in unknown space) is not blacklisted
+    stuck_failures: int = 3           # this many failures in a row without the robot moving:
+                                      # it is stuck, not the frontiers (0: never)
+    stuck_radius_m: float = 0.3       # "without moving": within this of where it stood (more
+                                      # than the navigator's recovery backs off) [m]
 
     def validate(self) -> None:
         if self.min_blob_cells < 1:
@@ -138,6 +146,8 @@ class ExplorerParams:
         for name in ("goal_search_radius_m", "retry_radius_m", "retry_distance_m"):
             if not getattr(self, name) >= 0.0:
                 raise ValueError(f"{name} must be >= 0")
+        if self.stuck_failures < 0 or not self.stuck_radius_m >= 0.0:
+            raise ValueError("stuck_failures and stuck_radius_m must be >= 0")
         if self.retry_changed_cells < 0 or self.max_failures < 1:
             raise ValueError("retry_changed_cells must be >= 0 and max_failures >= 1")
 
@@ -169,6 +179,7 @@ class Explorer:
         self.goals_unclearable = 0         # reached, but their frontier stayed: blacklisted
         self.goals_retried = 0             # blacklisted goals tried again
         self.goals_invalidated = 0         # failed after the map changed under them: dropped
+        self.goals_stuck = 0               # failed while the robot could not move: forgiven
         self.on_event: Optional[Callable[[str], None]] = None   # log sink (the driver's log)
         self._last_reached: Optional[Tuple[float, float]] = None
         self._clear_costmap = None         # the map inflated by goal_clearance_m
@@ -177,6 +188,9 @@ class Explorer:
         self._robot: Optional[Tuple[float, float]] = None
         self._goal_points: Dict[int, Optional[Tuple[float, float]]] = {}
         self._done_at = None               # (map version, robot's 20-cell block) when found done
+        self._stuck: List[Tuple[float, float, Optional[BlacklistEntry]]] = []  # failures in a
+                                           # row without moving: (robot x, y, entry added)
+        self._stuck_at: Optional[Tuple[float, float]] = None  # where the robot could not move
 
     def _event(self, message: str) -> None:
         if self.on_event is not None:
@@ -446,6 +460,15 @@ class Explorer:
         # done, and neither the map nor the robot's cell changed since: still done
         rc = self.detector.robot_cell()
         look = (self.detector.version, rc[0] // 20, rc[1] // 20)
+        if self._stuck_at is not None:
+            if math.hypot(self._robot[0] - self._stuck_at[0],
+                          self._robot[1] - self._stuck_at[1]) <= self.params.stuck_radius_m:
+                self.goal = None
+                self.state = ExplorerState.DONE
+                return None
+            self._stuck_at = None
+            self._event("the robot moved again: exploring")
+            self._done_at = None
         if self.state == ExplorerState.DONE and look == self._done_at:
             return None
         self._done_at = None
@@ -509,6 +532,7 @@ class Explorer:
         abandoned by interrupt)."""
         if self.goal is None:
             return
+        entry = None
         if not success and self.params.forgive_invalidated and not self._goal_still_valid():
             # The map changed under the goal while driving (it now lies against a wall or in
             # unknown space): its frontier was seen, not proven unreachable. The blob's new
@@ -517,12 +541,46 @@ class Explorer:
                         f"the map changed there ({why or 'drive failed'})")
             self.goals_invalidated += 1
         elif not success:
-            self._blacklist_add(self.goal.x, self.goal.y, why or "drive failed")
+            entry = self._blacklist_add(self.goal.x, self.goal.y, why or "drive failed")
             self.goals_failed += 1
         else:
             self._last_reached = (self.goal.x, self.goal.y)
+        if success or entry is not None:
+            self._note_motion(success, entry, (self.goal.x, self.goal.y))
         self.goal = None
         self.refresh()
+
+    def _note_motion(self, success: bool, entry: Optional[BlacklistEntry],
+                     goal: Tuple[float, float]) -> None:
+        """Count blacklisting failures in a row without the robot moving (a goal dropped
+        because the map changed under it neither counts nor breaks the row); at
+        ``stuck_failures`` the robot is stuck: take their blacklistings back and end with
+        that reason. A goal the robot stood at (within twice the radius) does not count."""
+        p, here = self.params, self._robot
+        if success or here is None or p.stuck_failures == 0:
+            self._stuck = []
+            return
+        if math.hypot(goal[0] - here[0], goal[1] - here[1]) <= 2 * p.stuck_radius_m:
+            return
+        if self._stuck and math.hypot(here[0] - self._stuck[0][0],
+                                      here[1] - self._stuck[0][1]) > p.stuck_radius_m:
+            self._stuck = []
+        self._stuck.append((here[0], here[1], entry))
+        if len(self._stuck) < p.stuck_failures:
+            return
+        for _, _, e in self._stuck:
+            if e is not None:
+                e.failures -= 1
+                if e.failures <= 0 and e in self.entries:
+                    self.entries.remove(e)
+        n = len(self._stuck)
+        self._stuck = []
+        self._stuck_at = here
+        self.goals_stuck += n
+        self.state = ExplorerState.DONE
+        self.reason = (f"the robot cannot move: {n} goals in a row failed at "
+                       f"({here[0]:.2f}, {here[1]:.2f}); their blacklistings are taken back")
+        self._event(f"done: {self.reason}")
 
     def _goal_still_valid(self) -> bool:
         """The current goal's cell is still free with the goal clearance (always true for
@@ -589,7 +647,7 @@ class Explorer:
     def stats(self) -> dict:
         """Counters for a run's metrics: goals and the blobs dropped at the last refresh."""
         return {"goals_sent": self.goals_sent, "goals_failed": self.goals_failed,
-                "goals_invalidated": self.goals_invalidated,
+                "goals_invalidated": self.goals_invalidated, "goals_stuck": self.goals_stuck,
                 "goals_unclearable": self.goals_unclearable, "goals_retried": self.goals_retried,
                 "blacklisted": len(self.entries),
                 "blacklisted_for_good": sum(e.failures >= self.params.max_failures for e in self.entries),

@@ -4,6 +4,8 @@ camera in a world built by :mod:`placard_discovery.sim.mjcf`.
 * Robot: radius 0.25 m, |v| <= 0.5 m/s, |omega| <= 1.0 rad/s, acceleration limits;
   a commanded motion that would bring the robot closer than its radius to a wall cell
   of the ground-truth grid stops it and counts a collision; odometry = ground truth.
+  A contact in the front half presses one of three bumpers (Kobuki's left, centre and
+  right, centred at +60, 0 and -60 deg): :meth:`Simulator.bumper_points` says where.
 * Camera: 640 x 480, vertical field of view 45 deg (58 deg horizontal), 1.25 m above
   the floor on the robot, facing forward. One render pass gives RGB (rgb8) and depth
   (float32 metres along the optical axis, REP 118: NaN outside 0.5-4.5 m) with the
@@ -62,6 +64,11 @@ class RobotConfig:
     max_acc: float = 1.0            # [m/s^2]
     max_alpha: float = 3.0          # [rad/s^2]
     max_substep_m: float = 0.02     # collision checks at least every ... of travel [m]
+
+
+# Kobuki-style bumpers: zone -> bearing of its centre in base_link [rad]; each covers the
+# front half's third around it (a rear contact presses none).
+BUMPER_ZONES = {"left": math.radians(60.0), "centre": 0.0, "right": math.radians(-60.0)}
 
 
 @dataclass
@@ -185,6 +192,7 @@ class Simulator:
         self.collisions = 0
         self._blocked = False
         self._blocked_at = (0.0, 0.0)
+        self.bumper: Optional[str] = None   # the zone pressed by the last contact, until read
         self.v, self.omega = 0.0, 0.0
         self._pose = np.array(start if start is not None else world.start, float)
 
@@ -287,6 +295,7 @@ class Simulator:
                 self.v = self.omega = 0.0
                 if not self._blocked:
                     self.collisions += 1
+                self.bumper = self._bumper_zone(x2, y2, th)
                 self._blocked = True
                 self._blocked_at = (x, y)
                 return False
@@ -296,6 +305,36 @@ class Simulator:
         if self._blocked and math.hypot(x - self._blocked_at[0], y - self._blocked_at[1]) > 0.05:
             self._blocked = False
         return True
+
+    def _bumper_zone(self, x: float, y: float, yaw: float) -> Optional[str]:
+        """The bumper a robot at (x, y, yaw) presses: the zone around the bearing of the
+        nearest wall cell it overlaps (None behind the robot)."""
+        world = self.world
+        res = world.resolution
+        r, c = world.world_to_cell(x, y)
+        n = int(math.ceil(self.robot.radius_m / res)) + 1
+        r0, c0 = max(r - n, 0), max(c - n, 0)
+        rows, cols = np.nonzero(world.grid[r0:r + n + 1, c0:c + n + 1] != 0)
+        if rows.size == 0:
+            return None
+        wx = world.origin[0] + (cols + c0 + 0.5) * res
+        wy = world.origin[1] + (rows + r0 + 0.5) * res
+        i = int(np.argmin((wx - x) ** 2 + (wy - y) ** 2))
+        bearing = math.atan2(math.sin(math.atan2(wy[i] - y, wx[i] - x) - yaw),
+                             math.cos(math.atan2(wy[i] - y, wx[i] - x) - yaw))
+        if abs(bearing) > math.pi / 2:
+            return None
+        return "left" if bearing > math.pi / 6 else "right" if bearing < -math.pi / 6 else "centre"
+
+    def bumper_points(self, height_m: float = 0.2) -> np.ndarray:
+        """Where the last contact pressed a bumper, as kobuki_bumper2pc reports it: (N, 3)
+        points in base_link at the bumper's edge (radius + 2 cm, ``height_m`` up), one per
+        pressed zone; empty when none. Reading clears it."""
+        zone, self.bumper = self.bumper, None
+        if zone is None:
+            return np.zeros((0, 3))
+        a, r = BUMPER_ZONES[zone], self.robot.radius_m + 0.02
+        return np.array([[r * math.cos(a), r * math.sin(a), height_m]])
 
     def _escaping(self, x, y, x2, y2) -> bool:
         """Moving from a colliding pose to one with more clearance is allowed (so that a
