@@ -8,6 +8,8 @@
   <arg name="depth_topic" default="/camera/depth/image"/>
   <arg name="depth_info_topic" default="/camera/depth/camera_info"/>
   <arg name="rgb_info_topic" default="/camera/rgb/camera_info"/>
+  <!-- bumper contacts as a point cloud (a Kobuki's: /mobile_base/sensors/bumper_pointcloud) -->
+  <arg name="bumper_topic" default="/bumper_pointcloud"/>
   <arg name="use_builtin_navigator" default="true"/>        <!-- false: the robot's own move_base -->
   <arg name="semantic_map_file" default="$(env HOME)/.ros/placard_discovery/$(arg world)_semantic_map.yaml"/>
   <arg name="resume" default="false"/>                      <!-- reload the semantic map file -->
@@ -18,6 +20,7 @@
     <rosparam command="load" file="$(find placard_discovery)/config/mapper.yaml"/>
     <remap from="camera/depth/image" to="$(arg depth_topic)"/>
     <remap from="camera/depth/camera_info" to="$(arg depth_info_topic)"/>
+    <remap from="bumper_pointcloud" to="$(arg bumper_topic)"/>
   </node>
 
   <node pkg="placard_discovery" type="explorer" name="explorer" output="screen" respawn="true">

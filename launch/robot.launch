@@ -9,6 +9,8 @@
   <arg name="depth_topic" default="/camera/depth_registered/image"/>
   <arg name="depth_info_topic" default="/camera/depth_registered/camera_info"/>  <!-- 32FC1 metres (depth_image_proc) -->
   <arg name="use_builtin_navigator" default="true"/>
+  <!-- the bumpers as a cloud (kobuki_bumper2pc); a topic nobody publishes is harmless -->
+  <arg name="bumper_topic" default="/mobile_base/sensors/bumper_pointcloud"/>
   <arg name="cmd_vel_topic" default="/cmd_vel"/>
   <arg name="building" default="building"/>
   <arg name="resume" default="false"/>
@@ -23,6 +25,7 @@
     <arg name="rgb_info_topic" value="$(arg rgb_info_topic)"/>
     <arg name="depth_topic" value="$(arg depth_topic)"/>
     <arg name="depth_info_topic" value="$(arg depth_info_topic)"/>
+    <arg name="bumper_topic" value="$(arg bumper_topic)"/>
     <arg name="use_builtin_navigator" value="$(arg use_builtin_navigator)"/>
     <arg name="resume" value="$(arg resume)"/>
   </include>

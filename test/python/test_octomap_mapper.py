@@ -112,3 +112,29 @@ def test_insert_points_and_write_binary(tmp_path):
     path = tmp_path / "map.bt"
     assert mapper.write_binary(str(path))
     assert path.stat().st_size > 100
+
+
+
+def test_a_contact_stays_occupied_whatever_the_camera_clears():
+    from placard_discovery.mapping.contacts import ContactLayer, contact_points
+    mapper = _core.OctoMapper()
+    T = camera_pose(0.1, 0.0, 0.5, 0.0)
+    layer = ContactLayer()
+    mapper.insert_depth(box_room_depth(T, 2.01, 1.51, 2.5), K, T)
+    g0 = mapper.grid()
+    assert layer.overlay(g0) is g0                    # nothing to mark: the same grid
+    T_map_base = np.eye(4)
+    T_map_base[:3, 3] = (0.73, 0.0, 0.0)
+    p = contact_points(T_map_base, np.array([[0.27, 0.0, 0.2]]))
+    assert p == pytest.approx(np.array([[1.0, 0.0, 0.2]]))
+    layer.add(p)
+    g = mapper.grid()
+    x, y = g.world_to_cell(1.0, 0.0)
+    assert layer.box(g, p) == _core.CellBox(x, y, x, y)
+    assert layer.box(g, np.array([[99.0, 0.0, 0.0]])).empty()
+    for _ in range(10):                               # the camera clears it again and again
+        mapper.insert_depth(box_room_depth(T, 2.01, 1.51, 2.5), K, T)
+    assert mapper.grid().to_array()[y, x] == 0
+    over = layer.overlay(mapper.grid())
+    assert over.to_array()[y, x] == 100 and len(layer) == 1
+    assert np.count_nonzero(over.to_array() != mapper.grid().to_array()) == 1

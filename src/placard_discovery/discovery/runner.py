@@ -47,6 +47,7 @@ from placard_discovery.discovery.wall_scanning import WallScanningDiscovery, Wal
 from placard_discovery.evaluation.coverage import WallCoverage
 from placard_discovery.evaluation.metrics import FATES, placard_fates, score_placards
 from placard_discovery.exploration.look_around import LookAround
+from placard_discovery.mapping.contacts import ContactLayer, contact_points
 
 STRATEGIES = {"ife": InterruptableFrontierExploration, "wd": WallScanningDiscovery,
               "fe": FrontierExploration}
@@ -168,6 +169,7 @@ class Trial:
         self.n_frames = 0
         self.n_map_updates = 0
         self.n_bumper_hits = 0
+        self.contacts = ContactLayer()                 # bumper contacts, obstacles for good
         self.timing = {"render": 0.0, "detect": 0.0, "map": 0.0, "plan_control": 0.0, "scan": 0.0}
 
     # ------------------------------------------------------------------ set-up
@@ -293,36 +295,37 @@ class Trial:
             return
         t0 = time.perf_counter()
         res = self.mapper.insert_depth(self.frame.depth, self.frame.K, self.frame.T_map_camera)
-        self._map_changed(res)
+        self._map_changed(res.changed, res.resized)
         self.timing["map"] += time.perf_counter() - t0
 
     def _bumper_tick(self) -> None:
-        """A pressed bumper marks the wall it touched in the map, as the mapper node does
-        with kobuki_bumper2pc's cloud: a wall beside or below the camera's view is then an
-        obstacle to the planner and the explorer as well."""
+        """A pressed bumper marks the wall it touched in the map for good, as the mapper
+        node does with kobuki_bumper2pc's cloud: a wall beside or below the camera's view
+        (or thinner than its ray spacing) is then an obstacle to the planner and the
+        explorer as well."""
         pts = self.sim.bumper_points()
         if len(pts) == 0:
             return
-        T = self.sim.T_map_base()
-        p_map = (T[:3, :3] @ pts.T).T + T[:3, 3]
-        origin = T[:3, 3] + np.array([0.0, 0.0, pts[0, 2]])
-        self._map_changed(self.mapper.insert_points(p_map, origin))
+        p_map = contact_points(self.sim.T_map_base(), pts)
+        self.contacts.add(p_map)
         self.n_bumper_hits += 1
+        if self.grid is not None:
+            self._map_changed(self.contacts.box(self.grid, p_map), False)
 
-    def _map_changed(self, res) -> None:
-        """Bring the projection, the costmap and the explorer's map up to date after an
-        insertion."""
-        if self.grid is None or res.resized or not res.changed.empty():
-            grid = self.mapper.grid()
-            if self.costmap_grid is None or res.resized:
+    def _map_changed(self, changed, resized: bool) -> None:
+        """Bring the projection (with the contacts over it), the costmap and the
+        explorer's map up to date after the cells in ``changed`` changed."""
+        if self.grid is None or resized or not changed.empty():
+            grid = self.contacts.overlay(self.mapper.grid())
+            if self.costmap_grid is None or resized:
                 self.costmap_grid = _core.inflate(grid, self.inflation)
             else:
-                _core.inflate_region(grid, res.changed, self.costmap_grid, self.inflation)
+                _core.inflate_region(grid, changed, self.costmap_grid, self.inflation)
             cells = grid.to_array()
-            if self.grid is None or res.resized:
+            if self.grid is None or resized:
                 self.explorer.set_map(cells, grid.resolution, grid.origin_x, grid.origin_y)
             else:
-                b = res.changed
+                b = changed
                 self.explorer.apply_patch(b.x0, b.y0, cells[b.y0:b.y1 + 1, b.x0:b.x1 + 1])
             self.grid = grid
             # the navigator re-reads the costmap when it is a new object

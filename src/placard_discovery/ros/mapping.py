@@ -1,5 +1,5 @@
 """ROS side of the mapper: grids to nav_msgs/OccupancyGrid and map_msgs/OccupancyGridUpdate,
-transforms to 4x4 matrices."""
+transforms to 4x4 matrices, bumper point clouds."""
 
 from __future__ import annotations
 
@@ -7,6 +7,8 @@ import numpy as np
 from geometry_msgs.msg import Pose
 from map_msgs.msg import OccupancyGridUpdate
 from nav_msgs.msg import MapMetaData, OccupancyGrid
+from sensor_msgs import point_cloud2
+from sensor_msgs.msg import PointCloud2
 from std_msgs.msg import Header
 
 
@@ -25,6 +27,18 @@ def matrix_from_transform(t) -> np.ndarray:
                  [2 * (x * z - y * w), 2 * (y * z + x * w), 1 - 2 * (x * x + y * y)]]
     T[:3, 3] = p
     return T
+
+
+def cloud_msg(points: np.ndarray, frame_id: str, stamp) -> PointCloud2:
+    """An (N, 3) array [m] as a sensor_msgs/PointCloud2 (x, y, z float32)."""
+    return point_cloud2.create_cloud_xyz32(Header(stamp=stamp, frame_id=frame_id),
+                                           np.asarray(points, float).reshape(-1, 3).tolist())
+
+
+def cloud_points(msg: PointCloud2) -> np.ndarray:
+    """(N, 3) float64 of a PointCloud2's finite x, y, z."""
+    pts = np.array(list(point_cloud2.read_points(msg, ("x", "y", "z"), skip_nans=True)), float)
+    return pts.reshape(-1, 3)
 
 
 def grid_msg(grid, frame_id: str, stamp) -> OccupancyGrid:

@@ -1,0 +1,74 @@
+"""Bumper contacts as obstacles of the projected map, for good.
+
+A depth camera misses what is beside or below its view and what is thinner than the
+mapper's ray spacing: a 5 cm post is cleared again by the rays that pass its voxel. A
+bumper contact is certain, and a building's walls do not move, so each contact point
+(kobuki_bumper2pc's cloud, in the map frame) keeps its cell occupied in the 2-D projection
+whatever the camera's rays say later; the OctoMap itself holds only what the camera saw.
+Both drivers overlay the same :class:`ContactLayer` on the mapper's grid.
+"""
+
+from __future__ import annotations
+
+from typing import Tuple
+
+import numpy as np
+
+from placard_discovery import _core
+
+OCCUPIED = 100
+
+
+class ContactLayer:
+    """Contact points [m] (map frame) kept occupied over any grid of the map frame."""
+
+    def __init__(self):
+        self._xy = np.zeros((0, 2))
+
+    def __len__(self) -> int:
+        return len(self._xy)
+
+    @property
+    def points(self) -> np.ndarray:
+        """(N, 2) contact points [m]."""
+        return self._xy.copy()
+
+    def add(self, p_map: np.ndarray) -> None:
+        """Add contact points ((N, 2) or (N, 3) map points [m]; z is dropped)."""
+        p = np.asarray(p_map, float).reshape(len(p_map), -1)[:, :2]
+        p = p[np.isfinite(p).all(axis=1)]
+        self._xy = np.vstack([self._xy, p])
+
+    def _cells(self, grid, xy: np.ndarray) -> Tuple[np.ndarray, np.ndarray]:
+        cx = np.floor((xy[:, 0] - grid.origin_x) / grid.resolution).astype(np.int64)
+        cy = np.floor((xy[:, 1] - grid.origin_y) / grid.resolution).astype(np.int64)
+        inside = (cx >= 0) & (cy >= 0) & (cx < grid.width) & (cy < grid.height)
+        return cx[inside], cy[inside]
+
+    def box(self, grid, p_map: np.ndarray) -> "_core.CellBox":
+        """The cell box of some map points on ``grid`` (empty when none lies on it)."""
+        cx, cy = self._cells(grid, np.asarray(p_map, float).reshape(len(p_map), -1)[:, :2])
+        if cx.size == 0:
+            return _core.CellBox()
+        return _core.CellBox(int(cx.min()), int(cy.min()), int(cx.max()), int(cy.max()))
+
+    def overlay(self, grid) -> "_core.Grid2D":
+        """``grid`` with every contact cell on it occupied (the same object when there is
+        nothing to mark)."""
+        if len(self._xy) == 0 or grid.width == 0:
+            return grid
+        cx, cy = self._cells(grid, self._xy)
+        if cx.size == 0:
+            return grid
+        cells = grid.to_array()
+        if np.all(cells[cy, cx] == OCCUPIED):
+            return grid
+        cells[cy, cx] = OCCUPIED
+        return _core.Grid2D(cells, grid.resolution, grid.origin_x, grid.origin_y)
+
+
+def contact_points(T_map_base: np.ndarray, points_base: np.ndarray) -> np.ndarray:
+    """Bumper points (N, 3) in base_link to the map frame with a 4x4 T_map_base."""
+    pts = np.asarray(points_base, float).reshape(-1, 3)
+    return (T_map_base[:3, :3] @ pts.T).T + T_map_base[:3, 3]
+
