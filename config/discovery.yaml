@@ -10,6 +10,8 @@ inflation_radius: 0.9            # default: 0.9 [m]
 cost_scaling_factor: 5.0         # default: 5.0 [1/m]
 free_threshold: 60               # default: 60 — cells of lower cost are free for a viewpoint
 register_off_pattern: false      # default: false — also register readings off the room-number pattern
+service_timeout: 10.0            # default: 10.0 [s] — the explorer's ~interrupt / ~resume calls give up after this
+scan_timeout: 60.0               # default: 60.0 [s] — the scanner's ~scan call gives up after this
 # IFE (Algorithm 2)
 min_dist: 0.8                    # default: 0.8 [m] — nearest viewing distance tried
 max_dist: 1.6                    # default: 1.6 [m] — farthest viewing distance tried

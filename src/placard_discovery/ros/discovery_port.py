@@ -13,12 +13,21 @@ uses) reaches the rest of the graph only through this class:
   poses from tf2.
 
 rospy runs callbacks in several threads; every call into the strategy holds one lock.
+A drive's result is not delivered from actionlib's callback (which holds the goal's mutex
+that ``cancel_goal()`` under that lock needs) but queued and handed over by
+:meth:`deliver`, called from the node's tick. A drive pre-empted by anyone but this port
+(an explorer goal, an operator's rviz goal) is a failed drive for the strategy. Calls to
+the explorer's services give up after ``service_timeout``, the scanner's after
+``scan_timeout``.
+The explorer's interrupt carries this node's name as its owner: a respawned discovery
+node resumes an exploration its predecessor left interrupted (:meth:`adopt_interrupt`).
 """
 
 from __future__ import annotations
 
 import collections
 import math
+import queue
 import re
 import threading
 from typing import List, Optional
@@ -72,12 +81,15 @@ class RosDiscoveryPort:
         self._raw = None                              # /map cells with /map_updates applied
         self._raw_info = None                         # (resolution, origin x, origin y)
         self._explorer_state = None
+        self._explorer_msg = None
         self._registered: List[np.ndarray] = []
         self._depth = collections.deque(maxlen=30)    # (stamp, depth array, frame_id)
         self._info = None                             # latest depth camera_info
         self._latest_detections = (rospy.Time(0), [])
         self._drive_active = False
         self._drive_seq = 0
+        self._drive_results = queue.Queue()           # (seq, status, text) from actionlib
+        self._owner = rospy.get_name()                # the interrupt's owner tag
 
         ns = params["explorer_ns"]
         self.interrupt_srv = rospy.ServiceProxy(ns + "/interrupt", InterruptExploration)
@@ -102,6 +114,7 @@ class RosDiscoveryPort:
     # ------------------------------------------------------------------ subscriptions
     def _on_status(self, msg):
         self._explorer_state = msg.state
+        self._explorer_msg = msg
 
     def _on_placards(self, msg):
         self._registered = [np.array([p.pose.pose.position.x, p.pose.pose.position.y,
@@ -171,7 +184,7 @@ class RosDiscoveryPort:
         if info is None or not self._depth:
             rospy.logwarn_throttle(10.0, "discovery: no depth image or camera_info yet")
             return None
-        best = min(self._depth, key=lambda d: abs((d[0] - stamp).to_sec()))
+        best = min(tuple(self._depth), key=lambda d: abs((d[0] - stamp).to_sec()))
         if abs((best[0] - stamp).to_sec()) > 0.15:
             return None
         try:
@@ -222,19 +235,53 @@ class RosDiscoveryPort:
         h, w = view.cells.shape
         return 0 <= row < h and 0 <= col < w and 0 <= int(view.cells[row, col]) < self.p["free_threshold"]
 
-    def _call(self, srv, reason: str) -> bool:
-        try:
-            srv.wait_for_service(timeout=5.0)
-            return bool(srv(reason=reason).ok)
-        except (rospy.ServiceException, rospy.ROSException) as e:
-            rospy.logwarn("discovery: %s failed: %s", srv.resolved_name, e)
-            return False
+    def _call(self, srv, timeout: Optional[float] = None, **request):
+        """srv(**request), or None when it fails or does not answer within ``timeout``
+        (default ``service_timeout``) [s]."""
+        timeout = float(self.p.get("service_timeout", 10.0) if timeout is None else timeout)
+        out: list = []
+
+        def call():
+            try:
+                srv.wait_for_service(timeout=timeout)
+                out.append(srv(**request))
+            except (rospy.ServiceException, rospy.ROSException) as e:
+                out.append(e)
+        worker = threading.Thread(target=call, daemon=True)
+        worker.start()
+        worker.join(timeout)
+        if not out:
+            rospy.logwarn("discovery: %s did not answer in %.0f s", srv.resolved_name, timeout)
+            return None
+        if isinstance(out[0], Exception):
+            rospy.logwarn("discovery: %s failed: %s", srv.resolved_name, out[0])
+            return None
+        return out[0]
+
+    def _call_ok(self, srv, reason: str) -> bool:
+        r = self._call(srv, reason=reason)
+        return r is not None and bool(r.ok)
 
     def interrupt_exploration(self, reason: str) -> bool:
-        return self._call(self.interrupt_srv, reason)
+        return self._call_ok(self.interrupt_srv, f"{self._owner}: {reason}")
 
     def resume_exploration(self) -> bool:
-        return self._call(self.resume_srv, "")
+        return self._call_ok(self.resume_srv, self._owner)
+
+    def adopt_interrupt(self, timeout_s: float = 3.0) -> bool:
+        """At start-up: when the explorer is interrupted by this node's name (a predecessor
+        that died mid-scan), resume it. Waits up to ``timeout_s`` for the explorer's
+        (latched) status. True when it was resumed."""
+        deadline = rospy.Time.now() + rospy.Duration(timeout_s)
+        while self._explorer_msg is None and rospy.Time.now() < deadline and not rospy.is_shutdown():
+            rospy.sleep(0.1)
+        msg = self._explorer_msg
+        if msg is None or msg.state != ExplorationStatus.INTERRUPTED or \
+                not msg.reason.startswith(self._owner + ":"):
+            return False
+        rospy.logwarn("discovery: the explorer was left interrupted by this node (%s): resuming",
+                      msg.reason)
+        return self.resume_exploration()
 
     def exploration_done(self) -> bool:
         return self._explorer_state == ExplorationStatus.DONE and not self._drive_active
@@ -250,20 +297,28 @@ class RosDiscoveryPort:
         seq = self._drive_seq
         self._drive_active = True
         if not self.move_base.wait_for_server(rospy.Duration(5.0)):
-            self._drive_active = False
-            threading.Timer(0.0, self._drive_done_cb, args=(seq, GoalStatus.ABORTED, None)).start()
+            self._drive_results.put((seq, GoalStatus.ABORTED, "no move_base action server"))
             return
-        self.move_base.send_goal(goal, done_cb=lambda status, result: self._drive_done_cb(seq, status, result))
+        self.move_base.send_goal(goal, done_cb=lambda status, result: self._drive_results.put(
+            (seq, status, self.move_base.get_goal_status_text())))
 
-    def _drive_done_cb(self, seq, status, result) -> None:
-        if seq != self._drive_seq:
-            return  # a goal replaced by a newer one
-        self._drive_active = False
-        if status == GoalStatus.PREEMPTED or self.strategy is None:
-            return
-        with self.lock:
-            self.strategy.on_drive_result(status == GoalStatus.SUCCEEDED,
-                                          getattr(self.move_base, "get_goal_status_text", lambda: "")())
+    def deliver(self) -> None:
+        """Hand the strategy the result of its drive, if one came (call with the lock held,
+        from the node's tick). Results of drives this port replaced or cancelled are
+        dropped; a drive pre-empted by someone else failed."""
+        while True:
+            try:
+                seq, status, text = self._drive_results.get_nowait()
+            except queue.Empty:
+                return
+            if seq != self._drive_seq:
+                continue   # replaced by a newer goal, or cancelled by this port
+            self._drive_active = False
+            if self.strategy is None:
+                continue
+            if status == GoalStatus.PREEMPTED:
+                text = "pre-empted by another move_base client" + (f" ({text})" if text else "")
+            self.strategy.on_drive_result(status == GoalStatus.SUCCEEDED, text or "")
 
     def cancel_drive(self) -> None:
         self._drive_seq += 1
@@ -273,14 +328,10 @@ class RosDiscoveryPort:
     def scan(self, box=None) -> List[Observation]:
         self.active_pub.publish(Bool(data=True))
         try:
-            self.scan_srv.wait_for_service(timeout=5.0)
-            r = self.scan_srv()
-        except (rospy.ServiceException, rospy.ROSException) as e:
-            rospy.logwarn("discovery: scan failed: %s", e)
-            return []
+            r = self._call(self.scan_srv, timeout=float(self.p.get("scan_timeout", 60.0)))
         finally:
             self.active_pub.publish(Bool(data=False))
-        if not r.success:
+        if r is None or not r.success:
             return []
         # as the runner: only readings that match the room-number pattern are placards
         return [observation_from_msg(o) for o in r.observations
