@@ -34,3 +34,12 @@ def test_usage_error_exit_status(monkeypatch, capsys):
     parser.set_defaults(func=boom)
     assert cli.main([]) == 2
     assert "field 'walls'" in capsys.readouterr().err
+
+
+def test_run_resume_on_a_bad_semantic_map_names_the_file(tmp_path):
+    (tmp_path / "semantic_map.yaml").write_text(
+        "format_version: 1\nplacards: !!python/object/apply:os.system ['true']\n")
+    r = run("run", "--world", "office_small", "--out", str(tmp_path), "--resume",
+            "--time-limit", "1", "--no-progress")
+    assert r.returncode == 2, r.stderr
+    assert "semantic_map.yaml: not a semantic map" in r.stderr and "Traceback" not in r.stderr

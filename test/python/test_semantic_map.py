@@ -65,6 +65,26 @@ def test_bad_file_names_the_field(tmp_path):
     path.write_text("format_version: 7\n")
     with pytest.raises(SemanticMapError, match="format_version"):
         SemanticMap.load(str(path))
+    # a YAML tag safe_load must not construct, and text that is not YAML: the file and why
+    path.write_text("format_version: 1\nplacards: !!python/object/apply:os.system ['true']\n")
+    with pytest.raises(SemanticMapError, match=r"bad\.yaml: not a semantic map: .*line 2"):
+        SemanticMap.load(str(path))
+    path.write_text("placards: [unclosed\n")
+    with pytest.raises(SemanticMapError, match="not a semantic map"):
+        SemanticMap.load(str(path))
+
+
+def test_a_fresh_map_keeps_the_previous_file(tmp_path):
+    path = tmp_path / "semantic_map.yaml"
+    SemanticMap(path=str(path)).add(obs("2.104", 0.7, 3.0, 4.0))
+    fresh = SemanticMap.open(str(path), keep_previous=True)
+    assert len(fresh) == 0 and not path.exists()
+    kept = [f for f in os.listdir(tmp_path) if f.startswith("semantic_map.yaml.previous-")]
+    assert len(kept) == 1
+    assert [p.text for p in SemanticMap.load(str(tmp_path / kept[0])).placards] == ["2.104"]
+    fresh.add(obs("2.106", 0.6, 6.0, 4.0))
+    SemanticMap.open(str(path), keep_previous=True)          # a second fresh start: two kept
+    assert len([f for f in os.listdir(tmp_path) if ".previous-" in f]) == 2
 
 
 def test_quaternion_puts_z_on_the_normal_and_y_up():

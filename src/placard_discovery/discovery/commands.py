@@ -40,6 +40,7 @@ def register_group(p) -> None:
 
 def _run(args) -> int:
     from placard_discovery.discovery.runner import RunConfig, Trial
+    from placard_discovery.discovery.semantic_map import SemanticMapError
     from placard_discovery.world.io import WorldError
 
     cfg = RunConfig(world=args.world, strategy=args.strategy, seed=args.seed, out_dir=args.out,
@@ -53,7 +54,7 @@ def _run(args) -> int:
         cfg.wd.wd_scan = args.wd_scan
     try:
         trial = Trial(cfg)
-    except WorldError as e:
+    except (WorldError, SemanticMapError) as e:
         raise UsageError(str(e)) from None
     m = trial.run()
     keys = ("world", "strategy", "seed", "runtime_s", "n_gt", "tp", "fp", "fn", "tpr", "read_err",

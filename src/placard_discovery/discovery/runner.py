@@ -27,7 +27,6 @@ from __future__ import annotations
 
 import copy
 import csv
-import json
 import math
 import os
 import time
@@ -47,6 +46,7 @@ from placard_discovery.discovery.wall_scanning import WallScanningDiscovery, Wal
 from placard_discovery.evaluation.coverage import WallCoverage
 from placard_discovery.evaluation.metrics import FATES, placard_fates, score_placards
 from placard_discovery.exploration.look_around import LookAround
+from placard_discovery.files import write_json_atomic
 from placard_discovery.mapping.contacts import ContactLayer, contact_points
 
 STRATEGIES = {"ife": InterruptableFrontierExploration, "wd": WallScanningDiscovery,
@@ -565,11 +565,9 @@ class Trial:
         m["timing_s"] = {k: round(v, 1) for k, v in self.timing.items()}
         out = self.cfg.out_dir
         if out:
-            with open(os.path.join(out, "metrics.json"), "w") as f:
-                json.dump(m, f, indent=2)
-                f.write("\n")
             with open(os.path.join(out, "run.log"), "w") as f:
                 f.write("\n".join(self.log_lines) + "\n")
+            write_json_atomic(os.path.join(out, "metrics.json"), m)   # last: the trial is complete
             from placard_discovery.evaluation.report import write_run_report
             write_run_report(out, self.world, m, scores,
                              registered=[(p.position, p.text) for p in self.semantic_map.placards],

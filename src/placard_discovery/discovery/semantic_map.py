@@ -32,13 +32,15 @@ from __future__ import annotations
 
 import math
 import os
-import tempfile
+import time
 from collections import defaultdict
 from dataclasses import dataclass, field
 from typing import Dict, List, Optional, Sequence
 
 import numpy as np
 import yaml
+
+from placard_discovery.files import write_atomic
 
 FORMAT_VERSION = 1
 PLACARD_WIDTH_M = 0.151
@@ -267,9 +269,18 @@ class SemanticMap:
 
     @classmethod
     def load(cls, path: str, **kwargs) -> "SemanticMap":
-        """Read a map written by ``save``. Raises SemanticMapError naming a bad field."""
-        with open(path, "r", encoding="utf-8") as f:
-            doc = yaml.safe_load(f)
+        """Read a map written by ``save``. Raises SemanticMapError naming the file and a
+        bad field (or what YAML could not read)."""
+        try:
+            with open(path, "r", encoding="utf-8") as f:
+                doc = yaml.safe_load(f)
+        except yaml.YAMLError as e:
+            where = getattr(e, "problem_mark", None)
+            at = f" (line {where.line + 1})" if where is not None else ""
+            problem = getattr(e, "problem", None) or str(e).splitlines()[0]
+            raise SemanticMapError(f"{path}: not a semantic map: {problem}{at}") from None
+        except (OSError, UnicodeDecodeError) as e:
+            raise SemanticMapError(f"{path}: cannot be read: {e}") from None
         smap = cls(path=path, **kwargs)
         if not isinstance(doc, dict):
             raise SemanticMapError(f"{path}: top level must be a mapping")
@@ -300,27 +311,31 @@ class SemanticMap:
         return smap
 
     @classmethod
-    def open(cls, path: Optional[str], resume: bool = False, **kwargs) -> "SemanticMap":
+    def open(cls, path: Optional[str], resume: bool = False, keep_previous: bool = False,
+             **kwargs) -> "SemanticMap":
         """A map persisted at ``path``: reloaded from it when ``resume`` and it exists,
-        otherwise empty (an existing file is overwritten at the first change)."""
+        otherwise empty. An existing file a fresh map would overwrite is first moved aside
+        when ``keep_previous`` (:func:`move_aside`); else it is overwritten at the first
+        change."""
         if resume and path and os.path.exists(path):
             return cls.load(path, **kwargs)
+        if keep_previous and path and os.path.exists(path):
+            move_aside(path, "previous")
         return cls(path=path, **kwargs)
 
 
+def move_aside(path: str, why: str) -> str:
+    """Rename ``path`` to ``<path>.<why>-<its mtime, UTC>`` (a counter added when taken);
+    returns the new name."""
+    stamp = time.strftime("%Y%m%dT%H%M%SZ", time.gmtime(os.path.getmtime(path)))
+    target, n = f"{path}.{why}-{stamp}", 1
+    while os.path.exists(target):
+        n += 1
+        target = f"{path}.{why}-{stamp}-{n}"
+    os.replace(path, target)
+    return target
+
+
 def write_yaml_atomic(path: str, doc: dict) -> None:
-    """Write ``doc`` as YAML to ``path`` so that readers see either the old file or the
-    new one, never a partial write: temporary file in the same folder, fsync, rename."""
-    folder = os.path.dirname(os.path.abspath(path))
-    os.makedirs(folder, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(prefix=".tmp-", suffix=".yaml", dir=folder)
-    try:
-        with os.fdopen(fd, "w", encoding="utf-8") as f:
-            yaml.safe_dump(doc, f, sort_keys=False, default_flow_style=None)
-            f.flush()
-            os.fsync(f.fileno())
-        os.replace(tmp, path)
-    except BaseException:
-        if os.path.exists(tmp):
-            os.unlink(tmp)
-        raise
+    """Write ``doc`` as YAML to ``path`` atomically (:func:`placard_discovery.files.write_atomic`)."""
+    write_atomic(path, yaml.safe_dump(doc, sort_keys=False, default_flow_style=None))
