@@ -1,4 +1,4 @@
-"""EWFD vs WFD (issue 5): the same frontier set after every update of random update
+"""EWFD vs WFD: the same frontier set after every update of random update
 sequences and of a recorded exploration of a GDC world; the FrontierDetector wrapper."""
 
 import numpy as np

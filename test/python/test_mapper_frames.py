@@ -1,5 +1,5 @@
 """The mapper node's frame checks (placard_discovery.mapping.octomap_mapper) and message
-conversions (placard_discovery.ros.mapping): every bad input named by issue 4 is refused
+conversions (placard_discovery.ros.mapping): every bad input the node must skip is refused
 with a clear error, and a refused frame leaves the map untouched."""
 
 import numpy as np

@@ -29,7 +29,7 @@ import yaml
 
 from placard_discovery.cli import UsageError
 
-# Issue 20's targets, per world over IFE's seeds (FE: the same floor seen within 0.02).
+# The test worlds' targets, per world over IFE's seeds (FE: the same floor seen within 0.02).
 TARGETS = {"explored_fraction": (">=", 0.95), "tpr": (">=", 0.97), "fp": ("<=", 0.1),
            "read_err": ("<=", 0.03), "loc_err_m": ("<=", 0.05), "collisions_total": ("==", 0)}
 FE_FLOOR_TOLERANCE = 0.02

@@ -1,5 +1,5 @@
 """Recorded explorations: the map-update sequences that frontier detectors are tested and
-benchmarked on (issue 5: EWFD == WFD after every update; EWFD's speed-up).
+benchmarked on (EWFD == WFD after every update; EWFD's speed-up).
 
 A 2-D range sensor (a Kinect-like camera's horizontal slice: 4.5 m range, 58 deg field of
 view, 0.05 m cells) is ray cast in a ground-truth grid in which unknown cells count as
