@@ -9,6 +9,7 @@ inscribed_radius: 0.30           # default: 0.30 [m] — costmap for viewpoint c
 inflation_radius: 0.9            # default: 0.9 [m]
 cost_scaling_factor: 5.0         # default: 5.0 [1/m]
 free_threshold: 60               # default: 60 — cells of lower cost are free for a viewpoint
+text_pattern: '^\d\.\d{3}[A-Z]?$'   # default: the room-number pattern (regular expression) — readings registered
 register_off_pattern: false      # default: false — also register readings off the room-number pattern
 service_timeout: 10.0            # default: 10.0 [s] — the explorer's ~interrupt / ~resume calls give up after this
 scan_timeout: 60.0               # default: 60.0 [s] — the scanner's ~scan call gives up after this

@@ -26,3 +26,7 @@ replan_on_cleared_goal: false    # default: false — re-plan when the goal's fr
 cleared_radius: 0.5              # default: 0.5 [m] — "explored": no frontier cell this close to the goal
 autostart: true                  # default: true — false: start interrupted, wait for ~resume
 visualize: true                  # default: true — publish ~frontiers markers
+look_around: true                # default: true — turn in place at the start and after a reached goal whose frontier persists
+look_around_rate: 0.8            # default: 0.8 [rad/s] — turn rate of the look-around
+look_around_settle: 1.0          # default: 1.0 [s] — added to one full turn's time
+cmd_rate: 10.0                   # default: 10.0 [Hz] — cmd_vel rate during a look-around
