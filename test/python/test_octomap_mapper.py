@@ -121,20 +121,26 @@ def test_a_contact_stays_occupied_whatever_the_camera_clears():
     T = camera_pose(0.1, 0.0, 0.5, 0.0)
     layer = ContactLayer()
     mapper.insert_depth(box_room_depth(T, 2.01, 1.51, 2.5), K, T)
-    g0 = mapper.grid()
-    assert layer.overlay(g0) is g0                    # nothing to mark: the same grid
-    T_map_base = np.eye(4)
-    T_map_base[:3, 3] = (0.73, 0.0, 0.0)
-    p = contact_points(T_map_base, np.array([[0.27, 0.0, 0.2]]))
-    assert p == pytest.approx(np.array([[1.0, 0.0, 0.2]]))
-    layer.add(p)
     g = mapper.grid()
+    assert layer.overlay(g) is g                      # nothing to mark: the same grid
     x, y = g.world_to_cell(1.0, 0.0)
-    assert layer.box(g, p) == _core.CellBox(x, y, x, y)
+    centre = (g.origin_x + (x + 0.5) * g.resolution, g.origin_y + (y + 0.5) * g.resolution)
+    T_map_base = np.eye(4)
+    T_map_base[:3, 3] = (centre[0] - 0.27, centre[1], 0.0)
+    p = contact_points(T_map_base, np.array([[0.27, 0.0, 0.2]]))
+    assert p == pytest.approx(np.array([[centre[0], centre[1], 0.2]]))
+    layer.add(p)
+    assert layer.box(g, p) == _core.CellBox(x - 1, y - 1, x + 1, y + 1)   # 8 cm: the 3 x 3 around
     assert layer.box(g, np.array([[99.0, 0.0, 0.0]])).empty()
     for _ in range(10):                               # the camera clears it again and again
         mapper.insert_depth(box_room_depth(T, 2.01, 1.51, 2.5), K, T)
     assert mapper.grid().to_array()[y, x] == 0
     over = layer.overlay(mapper.grid())
+    changed = over.to_array() != mapper.grid().to_array()
     assert over.to_array()[y, x] == 100 and len(layer) == 1
-    assert np.count_nonzero(over.to_array() != mapper.grid().to_array()) == 1
+    assert changed[y - 1:y + 2, x - 1:x + 2].all() and np.count_nonzero(changed) == 9
+    layer.add(p + 0.005)                              # the same contact again: not a new point
+    assert len(layer) == 1
+    point = ContactLayer(mark_radius_m=0.0)           # only the point's own cell
+    point.add(p)
+    assert np.count_nonzero(point.overlay(mapper.grid()).to_array() != mapper.grid().to_array()) == 1

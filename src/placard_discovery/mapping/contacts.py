@@ -5,7 +5,11 @@ mapper's ray spacing: a 5 cm post is cleared again by the rays that pass its vox
 bumper contact is certain, and a building's walls do not move, so each contact point
 (kobuki_bumper2pc's cloud, in the map frame) keeps its cell occupied in the 2-D projection
 whatever the camera's rays say later; the OctoMap itself holds only what the camera saw.
-Both drivers overlay the same :class:`ContactLayer` on the mapper's grid.
+A bumper says which third of the robot's front touched, not the exact point, so each
+contact marks the cells within ``mark_radius_m`` of its point: at 5 cm cells a contact
+reported one cell beside a 5 cm post still covers it (on floor_d1 the robot kept pushing
+into a post whose marked cell was the one next to it). Both drivers overlay the same
+:class:`ContactLayer` on the mapper's grid.
 """
 
 from __future__ import annotations
@@ -20,9 +24,13 @@ OCCUPIED = 100
 
 
 class ContactLayer:
-    """Contact points [m] (map frame) kept occupied over any grid of the map frame."""
+    """Contact points [m] (map frame) kept occupied, with the cells within
+    ``mark_radius_m`` of each, over any grid of the map frame."""
 
-    def __init__(self):
+    def __init__(self, mark_radius_m: float = 0.08):
+        if not mark_radius_m >= 0.0:
+            raise ValueError("mark_radius_m must be >= 0")
+        self.mark_radius_m = float(mark_radius_m)
         self._xy = np.zeros((0, 2))
 
     def __len__(self) -> int:
@@ -34,14 +42,29 @@ class ContactLayer:
         return self._xy.copy()
 
     def add(self, p_map: np.ndarray) -> None:
-        """Add contact points ((N, 2) or (N, 3) map points [m]; z is dropped)."""
+        """Add contact points ((N, 2) or (N, 3) map points [m]; z is dropped; a point
+        within 1 cm of one already held is not added again)."""
         p = np.asarray(p_map, float).reshape(len(p_map), -1)[:, :2]
-        p = p[np.isfinite(p).all(axis=1)]
-        self._xy = np.vstack([self._xy, p])
+        for q in p[np.isfinite(p).all(axis=1)]:
+            if len(self._xy) == 0 or ((self._xy - q) ** 2).sum(axis=1).min() > 1e-4:
+                self._xy = np.vstack([self._xy, q])
 
     def _cells(self, grid, xy: np.ndarray) -> Tuple[np.ndarray, np.ndarray]:
-        cx = np.floor((xy[:, 0] - grid.origin_x) / grid.resolution).astype(np.int64)
-        cy = np.floor((xy[:, 1] - grid.origin_y) / grid.resolution).astype(np.int64)
+        """Cells (x, y) on ``grid`` whose centres lie within mark_radius_m of a point (and
+        each point's own cell)."""
+        res = grid.resolution
+        n = int(np.ceil(self.mark_radius_m / res))
+        dx, dy = np.meshgrid(np.arange(-n, n + 1), np.arange(-n, n + 1))
+        dx, dy = dx.ravel(), dy.ravel()
+        cx0 = np.floor((xy[:, 0] - grid.origin_x) / res).astype(np.int64)
+        cy0 = np.floor((xy[:, 1] - grid.origin_y) / res).astype(np.int64)
+        cx = (cx0[:, None] + dx[None, :])
+        cy = (cy0[:, None] + dy[None, :])
+        centre_x = grid.origin_x + (cx + 0.5) * res
+        centre_y = grid.origin_y + (cy + 0.5) * res
+        near = (centre_x - xy[:, :1]) ** 2 + (centre_y - xy[:, 1:2]) ** 2 <= self.mark_radius_m ** 2
+        near |= (dx == 0)[None, :] & (dy == 0)[None, :]
+        cx, cy = cx[near], cy[near]
         inside = (cx >= 0) & (cy >= 0) & (cx < grid.width) & (cy < grid.height)
         return cx[inside], cy[inside]
 
