@@ -4,6 +4,7 @@ frame_id: map                    # default: map — the fixed frame of the map a
 insert_rate: 0.0                 # default: 0.0 [Hz] — insert at most this often (by stamp); 0: every frame
 map_period: 2.0                  # default: 2.0 [s] — full /map at least this often (and on growth); else /map_updates
 tf_timeout: 0.2                  # default: 0.2 [s] — wait this long for the camera pose at the frame's stamp
+bumper_mark_radius: 0.08         # default: 0.08 [m] — a bumper contact marks the cells this close to its point
 resolution: 0.05                 # default: 0.05 [m] — voxel and grid cell size (paper: 0.05 m grid)
 sensor_model/max_range: 4.5      # default: 4.5 [m] — rays are cut here (Kinect range)
 sensor_model/min_range: 0.0      # default: 0.0 [m] — returns closer than this are dropped
