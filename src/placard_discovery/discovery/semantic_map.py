@@ -41,6 +41,7 @@ import numpy as np
 import yaml
 
 from placard_discovery.files import write_atomic
+from placard_discovery.geometry import quaternion_from_matrix
 
 FORMAT_VERSION = 1
 PLACARD_WIDTH_M = 0.151
@@ -176,24 +177,6 @@ def quaternion_from_normal(normal: Sequence[float]) -> np.ndarray:
     y /= np.linalg.norm(y)
     x = np.cross(y, z)
     return quaternion_from_matrix(np.column_stack([x, y, z]))
-
-
-def quaternion_from_matrix(R: np.ndarray) -> np.ndarray:
-    """Quaternion (x, y, z, w) of a rotation matrix (Shepperd's method)."""
-    t = np.trace(R)
-    if t > 0:
-        s = 2.0 * math.sqrt(t + 1.0)
-        q = [(R[2, 1] - R[1, 2]) / s, (R[0, 2] - R[2, 0]) / s, (R[1, 0] - R[0, 1]) / s, 0.25 * s]
-    else:
-        i = int(np.argmax(np.diag(R)))
-        j, k = (i + 1) % 3, (i + 2) % 3
-        s = 2.0 * math.sqrt(1.0 + R[i, i] - R[j, j] - R[k, k])
-        q = [0.0, 0.0, 0.0, (R[k, j] - R[j, k]) / s]
-        q[i] = 0.25 * s
-        q[j] = (R[j, i] + R[i, j]) / s
-        q[k] = (R[k, i] + R[i, k]) / s
-    q = np.array(q)
-    return q / np.linalg.norm(q)
 
 
 class SemanticMap:

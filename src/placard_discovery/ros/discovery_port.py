@@ -49,19 +49,9 @@ from placard_discovery.discovery.semantic_map import Observation
 from placard_discovery.mapping.octomap_mapper import DepthFrameError, depth_to_metres, intrinsics
 from placard_discovery.msg import ExplorationStatus, PlacardArray, PlacardDetectionArray
 from placard_discovery.ros.conversions import observation_from_msg, observation_to_msg
+from placard_discovery.ros.mapping import matrix_from_transform
+from placard_discovery.ros.navigation_msgs import quaternion_from_yaw
 from placard_discovery.srv import InterruptExploration, ScanPlacard
-
-
-def transform_to_matrix(t) -> np.ndarray:
-    """4x4 matrix of a geometry_msgs/Transform."""
-    q, p = t.rotation, t.translation
-    x, y, z, w = q.x, q.y, q.z, q.w
-    T = np.eye(4)
-    T[:3, :3] = [[1 - 2 * (y * y + z * z), 2 * (x * y - z * w), 2 * (x * z + y * w)],
-                 [2 * (x * y + z * w), 1 - 2 * (x * x + z * z), 2 * (y * z - x * w)],
-                 [2 * (x * z - y * w), 2 * (y * z + x * w), 1 - 2 * (x * x + y * y)]]
-    T[:3, 3] = [p.x, p.y, p.z]
-    return T
 
 
 class RosDiscoveryPort:
@@ -202,7 +192,7 @@ class RosDiscoveryPort:
             rospy.logwarn_throttle(10.0, "discovery: depth frame ignored: %s", e)
             return None
         return Frame(stamp=best[0].to_sec(), rgb=None,  # the strategies use depth only
-                     depth=depth, K=K, T_map_camera=transform_to_matrix(tf.transform))
+                     depth=depth, K=K, T_map_camera=matrix_from_transform(tf.transform))
 
     # ------------------------------------------------------------------ DiscoveryPort
     def now(self) -> float:
@@ -211,7 +201,7 @@ class RosDiscoveryPort:
     def robot_pose(self):
         tf = self.tf_buffer.lookup_transform(self.p["global_frame"], self.p["robot_base_frame"],
                                              rospy.Time(0), rospy.Duration(1.0))
-        T = transform_to_matrix(tf.transform)
+        T = matrix_from_transform(tf.transform)
         return float(T[0, 3]), float(T[1, 3]), math.atan2(T[1, 0], T[0, 0])
 
     def costmap(self):
@@ -291,8 +281,7 @@ class RosDiscoveryPort:
         goal.target_pose.header.frame_id = self.p["global_frame"]
         goal.target_pose.header.stamp = rospy.Time.now()
         goal.target_pose.pose.position.x, goal.target_pose.pose.position.y = x, y
-        goal.target_pose.pose.orientation.z = math.sin(yaw / 2)
-        goal.target_pose.pose.orientation.w = math.cos(yaw / 2)
+        goal.target_pose.pose.orientation = quaternion_from_yaw(yaw)
         self._drive_seq += 1
         seq = self._drive_seq
         self._drive_active = True

@@ -5,12 +5,13 @@ from __future__ import annotations
 import math
 
 import numpy as np
-from geometry_msgs.msg import Point, PoseStamped, Quaternion, Vector3
+from geometry_msgs.msg import Point, PoseStamped, Vector3
 from std_msgs.msg import ColorRGBA, Header
 from visualization_msgs.msg import Marker, MarkerArray
 
 from placard_discovery.exploration.explorer import Explorer, FrontierGoal
 from placard_discovery.msg import ExplorationStatus
+from placard_discovery.ros.navigation_msgs import quaternion_from_yaw
 
 
 def grid_cells(msg) -> np.ndarray:
@@ -38,16 +39,11 @@ def _int8_array(data) -> np.ndarray:
     return np.asarray(data, dtype=np.int8)
 
 
-def yaw_of(q) -> float:
-    """Yaw [rad] of a geometry_msgs/Quaternion."""
-    return math.atan2(2.0 * (q.w * q.z + q.x * q.y), 1.0 - 2.0 * (q.y * q.y + q.z * q.z))
-
-
 def goal_pose(goal: FrontierGoal, frame_id: str, stamp) -> PoseStamped:
     """PoseStamped of an exploration goal, facing from the robot towards it."""
     msg = PoseStamped(header=Header(frame_id=frame_id, stamp=stamp))
     msg.pose.position.x, msg.pose.position.y = goal.x, goal.y
-    msg.pose.orientation = Quaternion(0.0, 0.0, math.sin(goal.yaw / 2), math.cos(goal.yaw / 2))
+    msg.pose.orientation = quaternion_from_yaw(goal.yaw)
     return msg
 
 

@@ -11,22 +11,14 @@ from sensor_msgs import point_cloud2
 from sensor_msgs.msg import PointCloud2
 from std_msgs.msg import Header
 
+from placard_discovery.geometry import pose_matrix
+
 
 def matrix_from_transform(t) -> np.ndarray:
     """4x4 matrix of a geometry_msgs/Transform. Raises ValueError when it is not finite or
     its quaternion has no length."""
-    q = np.array([t.rotation.x, t.rotation.y, t.rotation.z, t.rotation.w], dtype=float)
-    p = np.array([t.translation.x, t.translation.y, t.translation.z], dtype=float)
-    n = np.linalg.norm(q)
-    if not (np.isfinite(q).all() and np.isfinite(p).all() and n > 1e-9):
-        raise ValueError("transform is not finite or its quaternion is zero")
-    x, y, z, w = q / n
-    T = np.eye(4)
-    T[:3, :3] = [[1 - 2 * (y * y + z * z), 2 * (x * y - z * w), 2 * (x * z + y * w)],
-                 [2 * (x * y + z * w), 1 - 2 * (x * x + z * z), 2 * (y * z - x * w)],
-                 [2 * (x * z - y * w), 2 * (y * z + x * w), 1 - 2 * (x * x + y * y)]]
-    T[:3, 3] = p
-    return T
+    r, p = t.rotation, t.translation
+    return pose_matrix((p.x, p.y, p.z), (r.x, r.y, r.z, r.w))
 
 
 def cloud_msg(points: np.ndarray, frame_id: str, stamp) -> PointCloud2:

@@ -11,16 +11,17 @@ from geometry_msgs.msg import PoseStamped, Quaternion
 from nav_msgs.msg import OccupancyGrid, Path
 from std_msgs.msg import Header
 
-from placard_discovery import _core
+from placard_discovery import _core, geometry
 
 
 def yaw_from_quaternion(q) -> float:
-    """Rotation about z [rad] of a quaternion (x, y, z, w fields)."""
-    return math.atan2(2.0 * (q.w * q.z + q.x * q.y), 1.0 - 2.0 * (q.y * q.y + q.z * q.z))
+    """Rotation about z [rad] of a geometry_msgs/Quaternion."""
+    return geometry.yaw_from_quaternion((q.x, q.y, q.z, q.w))
 
 
 def quaternion_from_yaw(yaw: float) -> Quaternion:
-    return Quaternion(x=0.0, y=0.0, z=math.sin(0.5 * yaw), w=math.cos(0.5 * yaw))
+    """geometry_msgs/Quaternion of a rotation by ``yaw`` [rad] about z."""
+    return Quaternion(*(float(v) for v in geometry.quaternion_from_yaw(yaw)))
 
 
 def grid_from_msg(msg: OccupancyGrid) -> "_core.Grid2D":

@@ -2,16 +2,9 @@
 
 from __future__ import annotations
 
-import math
-
 import numpy as np
 
-
-def quaternion_from_matrix(R: np.ndarray):
-    """(x, y, z, w) of a 3x3 rotation matrix."""
-    from placard_discovery.sim.mjcf import _quat_from_R
-    w, x, y, z = _quat_from_R(np.asarray(R, float))
-    return float(x), float(y), float(z), float(w)
+from placard_discovery.geometry import quaternion_from_matrix, quaternion_from_yaw
 
 
 def transform_msg(T: np.ndarray, parent: str, child: str, stamp):
@@ -23,7 +16,7 @@ def transform_msg(T: np.ndarray, parent: str, child: str, stamp):
     t.child_frame_id = child
     t.transform.translation.x, t.transform.translation.y, t.transform.translation.z = \
         (float(v) for v in T[:3, 3])
-    q = quaternion_from_matrix(T[:3, :3])
+    q = (float(v) for v in quaternion_from_matrix(T[:3, :3]))
     (t.transform.rotation.x, t.transform.rotation.y, t.transform.rotation.z,
      t.transform.rotation.w) = q
     return t
@@ -59,7 +52,8 @@ def odometry_msg(pose, v: float, omega: float, stamp, frame_id="odom", child_fra
     m.child_frame_id = child_frame_id
     x, y, yaw = pose
     m.pose.pose.position.x, m.pose.pose.position.y = float(x), float(y)
-    m.pose.pose.orientation.z, m.pose.pose.orientation.w = math.sin(yaw / 2), math.cos(yaw / 2)
+    (m.pose.pose.orientation.x, m.pose.pose.orientation.y, m.pose.pose.orientation.z,
+     m.pose.pose.orientation.w) = (float(v) for v in quaternion_from_yaw(yaw))
     m.twist.twist.linear.x = float(v)
     m.twist.twist.angular.z = float(omega)
     # ground-truth odometry: tiny covariances

@@ -19,6 +19,7 @@ from typing import Dict, List, Tuple
 
 import numpy as np
 
+from placard_discovery.geometry import quaternion_from_matrix
 from placard_discovery.sim.appearance import Appearance
 from placard_discovery.sim import textures
 from placard_discovery.world import placement
@@ -102,22 +103,9 @@ def _rgba(c, a=1.0) -> str:
 
 
 def _quat_from_R(R: np.ndarray) -> np.ndarray:
-    """Unit quaternion (w, x, y, z) of a rotation matrix."""
-    tr = np.trace(R)
-    if tr > 0:
-        s = 2.0 * np.sqrt(tr + 1.0)
-        q = [0.25 * s, (R[2, 1] - R[1, 2]) / s, (R[0, 2] - R[2, 0]) / s, (R[1, 0] - R[0, 1]) / s]
-    else:
-        i = int(np.argmax(np.diag(R)))
-        j, k = (i + 1) % 3, (i + 2) % 3
-        s = 2.0 * np.sqrt(1.0 + R[i, i] - R[j, j] - R[k, k])
-        q = [0.0] * 4
-        q[0] = (R[k, j] - R[j, k]) / s
-        q[1 + i] = 0.25 * s
-        q[1 + j] = (R[j, i] + R[i, j]) / s
-        q[1 + k] = (R[k, i] + R[i, k]) / s
-    q = np.array(q)
-    return q / np.linalg.norm(q)
+    """Unit quaternion in MuJoCo's order (w, x, y, z) of a rotation matrix."""
+    x, y, z, w = quaternion_from_matrix(R)
+    return np.array([w, x, y, z])
 
 
 def build_mjcf(world: World, app: Appearance, width: int, height: int, fovy_deg: float,

@@ -30,6 +30,7 @@ from typing import Dict, List, Optional, Tuple
 import cv2
 import numpy as np
 
+from placard_discovery.geometry import yaw_matrix
 from placard_discovery.world.model import Sign, World
 
 os.environ.setdefault("MUJOCO_GL", "egl")
@@ -91,11 +92,6 @@ class Frame:
     @property
     def height(self) -> int:
         return self.rgb.shape[0]
-
-
-def yaw_to_R(yaw: float) -> np.ndarray:
-    c, s = math.cos(yaw), math.sin(yaw)
-    return np.array([[c, -s, 0.0], [s, c, 0.0], [0.0, 0.0, 1.0]])
 
 
 # camera_link (x forward, y left, z up) -> camera_rgb_optical_frame (z forward, x right, y down)
@@ -239,7 +235,7 @@ class Simulator:
     def T_map_base(self, pose=None) -> np.ndarray:
         x, y, yaw = self._pose if pose is None else pose
         T = np.eye(4)
-        T[:3, :3] = yaw_to_R(yaw)
+        T[:3, :3] = yaw_matrix(yaw)
         T[:3, 3] = (x, y, 0.0)
         return T
 
