@@ -119,6 +119,9 @@ class Trial:
             raise ValueError(f"strategy must be one of {sorted(STRATEGIES)}, got {config.strategy!r}")
         self.cfg = config
         self.world = load_world(config.world)
+        out = config.out_dir        # a bad semantic map file fails before the slow set-up
+        self.semantic_map = SemanticMap.open(os.path.join(out, "semantic_map.yaml") if out else None,
+                                             resume=config.resume)
         self.sim = Simulator(self.world, seed=config.seed, start=self._start_pose())
         self.mapper = _core.OctoMapper(_core.OctoMapperParams())
         self.inflation = _core.InflationParams(
@@ -142,9 +145,6 @@ class Trial:
             from placard_discovery.perception.segmenter import Segmenter
             self.scanner = Scanner(segmenter=Segmenter(config.segmenter_weights,
                                                        threads=config.torch_threads))
-        out = config.out_dir
-        self.semantic_map = SemanticMap.open(os.path.join(out, "semantic_map.yaml") if out else None,
-                                             resume=config.resume)
         params = {"ife": config.ife, "wd": config.wd}.get(config.strategy)
         self.strategy = STRATEGIES[config.strategy](self, params)
         self.coverage = WallCoverage(self.world.grid, self.world.resolution, self.world.origin,
