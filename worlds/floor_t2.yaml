@@ -181,187 +181,187 @@ doors:
 placards:
 - id: placard_0
   text: 4.301C
-  centre: [12.3305, 9.7098, 1.5]
+  centre: [12.3374, 9.7104, 1.5]
   normal: [0.9971, 0.0761, 0.0]
   size: [0.151, 0.051]
   door: d4_301c
 - id: placard_1
   text: '4.303'
-  centre: [11.5286, 20.0799, 1.5]
+  centre: [11.5405, 20.0808, 1.5]
   normal: [0.9971, 0.0761, 0.0]
   size: [0.151, 0.051]
   door: d4_303
 - id: placard_2
   text: '4.303'
-  centre: [11.232, 23.767, 1.5]
+  centre: [11.1373, 25.1649, 1.5]
   normal: [0.9971, 0.0761, 0.0]
   size: [0.151, 0.051]
   door: d4_303_b
 - id: placard_3
   text: '4.305'
-  centre: [8.4781, 59.9624, 1.5]
+  centre: [8.4901, 59.9633, 1.5]
   normal: [0.9971, 0.0761, 0.0]
   size: [0.151, 0.051]
   door: d4_305
 - id: placard_4
   text: '4.305'
-  centre: [8.1823, 63.9013, 1.5]
+  centre: [8.1893, 63.9019, 1.5]
   normal: [0.9971, 0.0761, 0.0]
   size: [0.151, 0.051]
   door: d4_305_b
 - id: placard_5
   text: '4.302'
-  centre: [15.1774, 9.1751, 1.5]
+  centre: [15.1705, 9.1745, 1.5]
   normal: [-0.9971, -0.0761, 0.0]
   size: [0.151, 0.051]
   door: d4_302
 - id: placard_6
   text: '4.304'
-  centre: [14.2285, 21.3391, 1.5]
+  centre: [14.2215, 21.3386, 1.5]
   normal: [-0.9971, -0.0761, 0.0]
   size: [0.151, 0.051]
   door: d4_304
 - id: placard_7
   text: 4.306A
-  centre: [14.0761, 23.5329, 1.5]
+  centre: [14.0691, 23.5323, 1.5]
   normal: [-0.9971, -0.0761, 0.0]
   size: [0.151, 0.051]
   door: d4_306a
 - id: placard_8
   text: '4.308'
-  centre: [12.7306, 40.4305, 1.5]
+  centre: [12.7186, 40.4296, 1.5]
   normal: [-0.9971, -0.0761, 0.0]
   size: [0.151, 0.051]
   door: d4_308
 - id: placard_9
   text: '4.310'
-  centre: [11.9798, 50.8536, 1.5]
+  centre: [11.9728, 50.853, 1.5]
   normal: [-0.9971, -0.0761, 0.0]
   size: [0.151, 0.051]
   door: d4_310
 - id: placard_10
   text: '4.312'
-  centre: [14.7006, 4.439, 1.5]
+  centre: [14.7001, 4.446, 1.5]
   normal: [-0.0761, 0.9971, 0.0]
   size: [0.151, 0.051]
   door: d4_312
 - id: placard_11
   text: '4.314'
-  centre: [8.7462, 65.9873, 1.5]
+  centre: [8.7471, 65.9753, 1.5]
   normal: [0.0761, -0.9971, 0.0]
   size: [0.151, 0.051]
   door: d4_314
 - id: placard_12
   text: '4.801'
-  centre: [49.3286, 9.1753, 1.5]
+  centre: [49.2395, 11.0249, 1.5]
   normal: [0.9971, 0.0761, 0.0]
   size: [0.151, 0.051]
   door: d4_801
 - id: placard_13
   text: '4.803'
-  centre: [48.3812, 21.188, 1.5]
+  centre: [48.3881, 21.1885, 1.5]
   normal: [0.9971, 0.0761, 0.0]
   size: [0.151, 0.051]
   door: d4_803
 - id: placard_14
   text: '4.803'
-  centre: [47.929, 27.3725, 1.5]
+  centre: [47.936, 27.3731, 1.5]
   normal: [0.9971, 0.0761, 0.0]
   size: [0.151, 0.051]
   door: d4_803_b
 - id: placard_15
   text: 4.805B
-  centre: [47.2309, 36.6453, 1.5]
+  centre: [47.2379, 36.6458, 1.5]
   normal: [0.9971, 0.0761, 0.0]
   size: [0.151, 0.051]
   door: d4_805b
 - id: placard_16
   text: 4.805B
-  centre: [46.9319, 40.233, 1.5]
+  centre: [46.9389, 40.2335, 1.5]
   normal: [0.9971, 0.0761, 0.0]
   size: [0.151, 0.051]
   door: d4_805b_b
 - id: placard_17
   text: 4.807C
-  centre: [45.4788, 59.3287, 1.5]
+  centre: [45.4907, 59.3297, 1.5]
   normal: [0.9971, 0.0761, 0.0]
   size: [0.151, 0.051]
   door: d4_807c
 - id: placard_18
   text: '4.809'
-  centre: [45.2796, 61.871, 1.5]
+  centre: [45.2866, 61.8715, 1.5]
   normal: [0.9971, 0.0761, 0.0]
   size: [0.151, 0.051]
   door: d4_809
 - id: placard_19
   text: 4.811B
-  centre: [45.0812, 64.8635, 1.5]
+  centre: [45.0882, 64.8641, 1.5]
   normal: [0.9971, 0.0761, 0.0]
   size: [0.151, 0.051]
   door: d4_811b
 - id: placard_20
   text: '4.802'
-  centre: [51.1808, 9.5183, 1.5]
+  centre: [51.1688, 9.5174, 1.5]
   normal: [-0.9971, -0.0761, 0.0]
   size: [0.151, 0.051]
   door: d4_802
 - id: placard_21
   text: '4.804'
-  centre: [50.4792, 18.6404, 1.5]
+  centre: [50.4723, 18.6398, 1.5]
   normal: [-0.9971, -0.0761, 0.0]
   size: [0.151, 0.051]
   door: d4_804
 - id: placard_22
   text: '4.804'
-  centre: [49.927, 26.0699, 1.5]
+  centre: [49.92, 26.0693, 1.5]
   normal: [-0.9971, -0.0761, 0.0]
   size: [0.151, 0.051]
   door: d4_804_b
 - id: placard_23
   text: '4.806'
-  centre: [49.5295, 31.4061, 1.5]
+  centre: [49.5225, 31.4056, 1.5]
   normal: [-0.9971, -0.0761, 0.0]
   size: [0.151, 0.051]
   door: d4_806
 - id: placard_24
   text: '4.808'
-  centre: [49.1299, 36.6399, 1.5]
+  centre: [49.1229, 36.6393, 1.5]
   normal: [-0.9971, -0.0761, 0.0]
   size: [0.151, 0.051]
   door: d4_808
 - id: placard_25
   text: '4.810'
-  centre: [48.5272, 44.4667, 1.5]
+  centre: [48.5202, 44.4662, 1.5]
   normal: [-0.9971, -0.0761, 0.0]
   size: [0.151, 0.051]
   door: d4_810
 - id: placard_26
   text: '4.812'
-  centre: [47.2762, 60.7186, 1.5]
+  centre: [47.2692, 60.7181, 1.5]
   normal: [-0.9971, -0.0761, 0.0]
   size: [0.151, 0.051]
   door: d4_812
 - id: placard_27
   text: '4.814'
-  centre: [46.9795, 64.4067, 1.5]
+  centre: [46.9775, 64.4066, 1.5]
   normal: [-0.9971, -0.0761, 0.0]
   size: [0.151, 0.051]
   door: d4_814
 - id: placard_28
   text: '4.816'
-  centre: [49.7115, 7.5888, 1.5]
+  centre: [51.0584, 7.6937, 1.5]
   normal: [-0.0761, 0.9971, 0.0]
   size: [0.151, 0.051]
   door: d4_816
 - id: placard_29
   text: '4.818'
-  centre: [46.4279, 68.3332, 1.5]
+  centre: [46.4281, 68.3312, 1.5]
   normal: [0.0761, -0.9971, 0.0]
   size: [0.151, 0.051]
   door: d4_818
 - id: placard_30
   text: 4.602A
-  centre: [30.9739, 33.6358, 1.5]
+  centre: [30.9744, 33.6288, 1.5]
   normal: [0.0761, -0.9971, 0.0]
   size: [0.151, 0.051]
   door: d4_602a
@@ -369,13 +369,13 @@ distractors:
 - id: distractor_0
   kind: number_sign
   text: STAIRS
-  centre: [50.6783, 16.0986, 1.9]
+  centre: [50.6664, 16.0977, 1.9]
   normal: [-0.9971, -0.0761, 0.0]
   size: [0.25, 0.1]
 - id: distractor_1
   kind: number_sign
   text: STAIRS
-  centre: [48.8822, 14.758, 1.9]
+  centre: [48.8942, 14.7589, 1.9]
   normal: [0.9971, 0.0761, 0.0]
   size: [0.25, 0.1]
 - id: distractor_2

@@ -216,235 +216,235 @@ doors:
 placards:
 - id: placard_0
   text: '1.801'
-  centre: [12.6437, 8.9155, 1.5]
+  centre: [12.6556, 8.9171, 1.5]
   normal: [0.9912, 0.1324, 0.0]
   size: [0.151, 0.051]
   door: d1_801
 - id: placard_1
   text: 1.803A
-  centre: [12.0912, 13.1285, 1.5]
+  centre: [12.1031, 13.1301, 1.5]
   normal: [0.9912, 0.1324, 0.0]
   size: [0.151, 0.051]
   door: d1_803a
 - id: placard_2
   text: '1.805'
-  centre: [9.5401, 32.4609, 1.5]
+  centre: [9.552, 32.4625, 1.5]
   normal: [0.9912, 0.1324, 0.0]
   size: [0.151, 0.051]
   door: d1_805
 - id: placard_3
   text: '1.807'
-  centre: [8.8404, 37.3614, 1.5]
+  centre: [8.8523, 37.363, 1.5]
   normal: [0.9912, 0.1324, 0.0]
   size: [0.151, 0.051]
   door: d1_807
 - id: placard_4
   text: '1.809'
-  centre: [8.3406, 41.3312, 1.5]
+  centre: [8.3525, 41.3328, 1.5]
   normal: [0.9912, 0.1324, 0.0]
   size: [0.151, 0.051]
   door: d1_809
 - id: placard_5
   text: '1.809'
-  centre: [7.4406, 47.92, 1.5]
+  centre: [7.4525, 47.9216, 1.5]
   normal: [0.9912, 0.1324, 0.0]
   size: [0.151, 0.051]
   door: d1_809_b
 - id: placard_6
   text: '1.811'
-  centre: [6.2926, 56.5934, 1.5]
+  centre: [6.3045, 56.595, 1.5]
   normal: [0.9912, 0.1324, 0.0]
   size: [0.151, 0.051]
   door: d1_811
 - id: placard_7
   text: '1.802'
-  centre: [13.7894, 19.9644, 1.5]
+  centre: [13.9795, 18.3746, 1.5]
   normal: [-0.9912, -0.1324, 0.0]
   size: [0.151, 0.051]
   door: d1_802
 - id: placard_8
   text: '1.804'
-  centre: [11.1889, 39.2892, 1.5]
+  centre: [11.177, 39.2876, 1.5]
   normal: [-0.9912, -0.1324, 0.0]
   size: [0.151, 0.051]
   door: d1_804
 - id: placard_9
   text: '1.804'
-  centre: [10.2904, 46.1315, 1.5]
+  centre: [10.2785, 46.1299, 1.5]
   normal: [-0.9912, -0.1324, 0.0]
   size: [0.151, 0.051]
   door: d1_804_b
 - id: placard_10
   text: '1.806'
-  centre: [9.7413, 50.244, 1.5]
+  centre: [9.726, 50.3428, 1.5]
   normal: [-0.9912, -0.1324, 0.0]
   size: [0.151, 0.051]
   door: d1_806
 - id: placard_11
   text: '1.806'
-  centre: [9.0397, 55.4983, 1.5]
+  centre: [9.2281, 53.9587, 1.5]
   normal: [-0.9912, -0.1324, 0.0]
   size: [0.151, 0.051]
   door: d1_806_b
 - id: placard_12
   text: '1.808'
-  centre: [14.9652, 6.4289, 1.5]
+  centre: [14.9636, 6.4408, 1.5]
   normal: [-0.1324, 0.9912, 0.0]
   size: [0.151, 0.051]
   door: d1_808
 - id: placard_13
   text: '1.810'
-  centre: [7.6484, 61.2256, 1.5]
+  centre: [7.65, 61.2137, 1.5]
   normal: [0.1324, -0.9912, 0.0]
   size: [0.151, 0.051]
   door: d1_810
 - id: placard_14
   text: '1.901'
-  centre: [46.2927, 16.7883, 1.5]
+  centre: [46.3046, 16.7899, 1.5]
   normal: [0.9912, 0.1324, 0.0]
   size: [0.151, 0.051]
   door: d1_901
 - id: placard_15
   text: '1.903'
-  centre: [45.9935, 18.7651, 1.5]
+  centre: [46.002, 18.8671, 1.5]
   normal: [0.9912, 0.1324, 0.0]
   size: [0.151, 0.051]
   door: d1_903
 - id: placard_16
   text: '1.905'
-  centre: [45.2424, 24.3145, 1.5]
+  centre: [45.2543, 24.3161, 1.5]
   normal: [0.9912, 0.1324, 0.0]
   size: [0.151, 0.051]
   door: d1_905
 - id: placard_17
   text: '1.907'
-  centre: [42.4415, 45.1773, 1.5]
+  centre: [42.4534, 45.1789, 1.5]
   normal: [0.9912, 0.1324, 0.0]
   size: [0.151, 0.051]
   door: d1_907
 - id: placard_18
   text: '1.907'
-  centre: [41.6439, 51.226, 1.5]
+  centre: [41.6558, 51.2276, 1.5]
   normal: [0.9912, 0.1324, 0.0]
   size: [0.151, 0.051]
   door: d1_907_b
 - id: placard_19
   text: '1.909'
-  centre: [41.2403, 54.2492, 1.5]
+  centre: [41.2522, 54.2507, 1.5]
   normal: [0.9912, 0.1324, 0.0]
   size: [0.151, 0.051]
   door: d1_909
 - id: placard_20
   text: 1.911A
-  centre: [40.2922, 61.9918, 1.5]
+  centre: [40.2991, 61.9927, 1.5]
   normal: [0.9912, 0.1324, 0.0]
   size: [0.151, 0.051]
   door: d1_911a
 - id: placard_21
   text: '1.902'
-  centre: [48.8415, 16.5738, 1.5]
+  centre: [48.8296, 16.5722, 1.5]
   normal: [-0.9912, -0.1324, 0.0]
   size: [0.151, 0.051]
   door: d1_902
 - id: placard_22
   text: 1.904C
-  centre: [45.2383, 43.4836, 1.5]
+  centre: [45.2264, 43.482, 1.5]
   normal: [-0.9912, -0.1324, 0.0]
   size: [0.151, 0.051]
   door: d1_904c
 - id: placard_23
   text: 1.904C
-  centre: [44.6411, 47.8429, 1.5]
+  centre: [44.6292, 47.8413, 1.5]
   normal: [-0.9912, -0.1324, 0.0]
   size: [0.151, 0.051]
   door: d1_904c_b
 - id: placard_24
   text: '1.906'
-  centre: [44.0421, 52.5551, 1.5]
+  centre: [44.0302, 52.5535, 1.5]
   normal: [-0.9912, -0.1324, 0.0]
   size: [0.151, 0.051]
   door: d1_906
 - id: placard_25
   text: '1.906'
-  centre: [43.44, 56.7624, 1.5]
+  centre: [43.4281, 56.7608, 1.5]
   normal: [-0.9912, -0.1324, 0.0]
   size: [0.151, 0.051]
   door: d1_906_b
 - id: placard_26
   text: '1.908'
-  centre: [43.0379, 60.038, 1.5]
+  centre: [43.026, 60.0364, 1.5]
   normal: [-0.9912, -0.1324, 0.0]
   size: [0.151, 0.051]
   door: d1_908
 - id: placard_27
   text: '1.908'
-  centre: [42.689, 62.6135, 1.5]
+  centre: [42.6771, 62.6119, 1.5]
   normal: [-0.9912, -0.1324, 0.0]
   size: [0.151, 0.051]
   door: d1_908_b
 - id: placard_28
   text: '1.910'
-  centre: [47.2794, 10.7286, 1.5]
+  centre: [47.2778, 10.7405, 1.5]
   normal: [-0.1324, 0.9912, 0.0]
   size: [0.151, 0.051]
   door: d1_910
 - id: placard_29
   text: 1.912C
-  centre: [41.6453, 65.7752, 1.5]
+  centre: [41.6469, 65.7633, 1.5]
   normal: [0.1324, -0.9912, 0.0]
   size: [0.151, 0.051]
   door: d1_912c
 - id: placard_30
   text: '1.201'
-  centre: [18.493, 60.4763, 1.5]
+  centre: [18.4914, 60.4882, 1.5]
   normal: [-0.1324, 0.9912, 0.0]
   size: [0.151, 0.051]
   door: d1_201
 - id: placard_31
   text: '1.203'
-  centre: [34.304, 62.5774, 1.5]
+  centre: [34.3024, 62.5893, 1.5]
   normal: [-0.1324, 0.9912, 0.0]
   size: [0.151, 0.051]
   door: d1_203
 - id: placard_32
   text: 1.202A
-  centre: [19.4857, 62.4783, 1.5]
+  centre: [19.4873, 62.4664, 1.5]
   normal: [0.1324, -0.9912, 0.0]
   size: [0.151, 0.051]
   door: d1_202a
 - id: placard_33
   text: '1.204'
-  centre: [33.1184, 64.2784, 1.5]
+  centre: [33.12, 64.2666, 1.5]
   normal: [0.1324, -0.9912, 0.0]
   size: [0.151, 0.051]
   door: d1_204
 - id: placard_34
   text: '1.206'
-  centre: [33.3632, 64.3263, 1.5]
+  centre: [33.3648, 64.3144, 1.5]
   normal: [0.1324, -0.9912, 0.0]
   size: [0.151, 0.051]
   door: d1_206
 - id: placard_35
   text: 1.401C
-  centre: [21.362, 7.6261, 1.5]
+  centre: [21.3604, 7.638, 1.5]
   normal: [-0.1324, 0.9912, 0.0]
   size: [0.151, 0.051]
   door: d1_401c
 - id: placard_36
   text: '1.403'
-  centre: [25.1775, 8.1406, 1.5]
+  centre: [25.1772, 8.1426, 1.5]
   normal: [-0.1324, 0.9912, 0.0]
   size: [0.151, 0.051]
   door: d1_403
 - id: placard_37
   text: 1.405C
-  centre: [44.1158, 10.629, 1.5]
+  centre: [44.1142, 10.6409, 1.5]
   normal: [-0.1324, 0.9912, 0.0]
   size: [0.151, 0.051]
   door: d1_405c
 - id: placard_38
   text: 1.402C
-  centre: [30.1288, 10.7267, 1.5]
+  centre: [30.1304, 10.7148, 1.5]
   normal: [0.1324, -0.9912, 0.0]
   size: [0.151, 0.051]
   door: d1_402c
@@ -452,7 +452,7 @@ distractors:
 - id: distractor_0
   kind: number_sign
   text: STAIRS
-  centre: [38.3107, 11.7889, 1.9]
+  centre: [38.3116, 11.782, 1.9]
   normal: [0.1324, -0.9912, 0.0]
   size: [0.25, 0.1]
 - id: distractor_1
@@ -534,11 +534,11 @@ distractors:
   normal: [-1.0, 0.0, 0.0]
   size: [0.2, 0.1]
 - id: distractor_14
-  kind: fire_extinguisher_sign
-  text: FIRE EXTINGUISHER
-  centre: [31.6161, 1.1283, 1.8]
-  normal: [0.0, 1.0, 0.0]
-  size: [0.2, 0.3]
+  kind: exit_sign
+  text: EXIT
+  centre: [13.7921, 21.1023, 2.1]
+  normal: [1.0, 0.0, 0.0]
+  size: [0.3, 0.15]
 - id: distractor_15
   kind: number_sign
   text: B-12

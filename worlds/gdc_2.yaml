@@ -103,7 +103,7 @@ doors:
 placards:
 - id: placard_0
   text: '2.702'
-  centre: [8.5755, 17.449, 1.5]
+  centre: [8.5755, 17.447, 1.5]
   normal: [0.0, -1.0, 0.0]
   size: [0.151, 0.051]
   door: d2_702_north
@@ -159,7 +159,7 @@ distractors:
 - id: distractor_1
   kind: number_sign
   text: ELEVATOR
-  centre: [-5.725, -3.551, 1.9]
+  centre: [-5.725, -3.553, 1.9]
   normal: [0.0, -1.0, 0.0]
   size: [0.25, 0.1]
 - id: distractor_2

@@ -251,7 +251,7 @@ placards:
   door: d3_516b
 - id: placard_13
   text: '3.426'
-  centre: [25.4745, 14.651, 1.5]
+  centre: [25.4745, 14.653, 1.5]
   normal: [0.0, 1.0, 0.0]
   size: [0.151, 0.051]
   door: d3_426
@@ -269,7 +269,7 @@ placards:
   door: d3_436b
 - id: placard_16
   text: '3.412'
-  centre: [4.3745, 14.651, 1.5]
+  centre: [4.3745, 14.653, 1.5]
   normal: [0.0, 1.0, 0.0]
   size: [0.151, 0.051]
   door: d3_412

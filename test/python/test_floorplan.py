@@ -90,6 +90,22 @@ def test_committed_worlds_all_have_a_role():
     assert roles["gdc_3ne"] == roles["office_small"] == "development"
 
 
+@pytest.mark.parametrize("name", sorted(p.stem for p in WORLDS.glob("*.yaml")))
+def test_no_wall_in_front_of_any_placard(name):
+    """A placard's face is clear of the walls: no wall cell 1 mm in front of it anywhere
+    across its width (on floors rotated against the grid, the steps of a wall's staircase
+    of cells used to poke through placards and cut their text). Distractors are not held
+    to it: gdc_4 has one paper sign overhanging a corner by a few millimetres."""
+    from placard_discovery.world.placement import _occ
+    w = load_world(name)
+    for p in w.placards:
+        n = np.asarray(p.normal[:2], float)
+        t = np.array([-n[1], n[0]])
+        c = np.asarray(p.centre[:2], float)
+        for s in np.linspace(-p.width / 2, p.width / 2, 61):
+            assert not _occ(w.grid, w.origin, w.resolution, *(c + t * s + n * 0.001)), (name, p.id, p.text)
+
+
 def test_training_generator_refuses_a_test_world():
     from placard_discovery.perception.detector_data import iter_dataset, training_worlds
     w = generate_floor("mine", seed=4, scale=0.35, role="test")

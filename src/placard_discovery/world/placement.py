@@ -87,39 +87,63 @@ def fits_on_wall(grid: np.ndarray, origin, res: float, surface: np.ndarray, norm
 
 
 def mount(grid, origin, res, p_free, normal2, width_m: float, centre_z: float,
-          max_dist_m: float = 1.0) -> Optional[Tuple[np.ndarray, np.ndarray]]:
-    """(centre (3,), normal (3,)) of a sign on the wall behind ``p_free``, or None."""
+          max_dist_m: float = 1.0, proud_m: float = 0.003) -> Optional[Tuple[np.ndarray, np.ndarray]]:
+    """(centre (3,), normal (3,)) of a sign on the wall behind ``p_free``, or None. On an
+    axis-aligned wall it sits 1 mm proud of the cell edge (no z-fighting); on a wall
+    rotated against the grid (a staircase of cells) ``proud_m`` in front of the frontmost
+    step across its width, as :func:`mount_relaxed` places it."""
     s = find_wall_surface(grid, origin, res, p_free, normal2, max_dist_m)
     if s is None or not fits_on_wall(grid, origin, res, s, normal2, width_m):
         return None
     n = np.asarray(normal2, float) / np.linalg.norm(normal2)
-    # 1 mm proud of the wall so that the sign never z-fights with it
+    if np.abs(n).max() < 0.999:
+        dists = _surface_distances(grid, origin, res, p_free, n, width_m, max_dist_m)
+        d_wall = float(np.dot(np.asarray(p_free, float) - s, n))
+        if dists is None or not np.isfinite(dists).all() or dists.min() < d_wall - 0.06:
+            return None  # a speck or a corner in front of the sign
+        c = np.asarray(p_free, float) - n * (float(dists.min()) - proud_m)
+        return np.array([c[0], c[1], centre_z]), np.array([n[0], n[1], 0.0])
     return (np.array([s[0] + n[0] * 0.001, s[1] + n[1] * 0.001, centre_z]),
             np.array([n[0], n[1], 0.0]))
 
 
-def mount_relaxed(grid, origin, res, p_free, normal2, width_m: float, centre_z: float,
-                  max_dist_m: float = 1.0, min_hits: int = 7
-                  ) -> Optional[Tuple[np.ndarray, np.ndarray]]:
-    """Like :func:`mount` for ragged (SLAM) walls: march from 9 points across the sign's
-    width; with at least ``min_hits`` hits, the sign sits on the frontmost surface found."""
-    n = np.asarray(normal2, float) / np.linalg.norm(normal2)
+def _surface_distances(grid, origin, res, p_free, n, width_m: float, max_dist_m: float
+                       ) -> Optional[np.ndarray]:
+    """Distances [m] along -n from points 5 mm apart across the sign's width (centred at
+    ``p_free``) to the wall (inf where none within ``max_dist_m``); None when one of those
+    points is itself in a wall (something juts out in front of the sign)."""
     t = np.array([-n[1], n[0]])
     p = np.asarray(p_free, float)
     dists = []
-    for s in np.linspace(-width_m / 2, width_m / 2, 9):
+    for s in np.linspace(-width_m / 2, width_m / 2, max(9, int(np.ceil(width_m / 0.005)) + 1)):
         q = p + t * s
         if _occ(grid, origin, res, *q):
-            return None  # something juts out in front of the sign's width
+            return None
         srf = find_wall_surface(grid, origin, res, q, n, max_dist_m)
         dists.append(np.inf if srf is None else float(np.dot(q - srf, n)))
-    d = min(dists)
-    near = [x - d <= 0.06 for x in dists]  # wall within 6 cm behind the sign
-    if not (near[0] and near[-1]) or sum(near) < min_hits:
+    return np.array(dists)
+
+
+def mount_relaxed(grid, origin, res, p_free, normal2, width_m: float, centre_z: float,
+                  max_dist_m: float = 1.0, min_hits: int = 7, proud_m: float = 0.003
+                  ) -> Optional[Tuple[np.ndarray, np.ndarray]]:
+    """Like :func:`mount` for ragged (SLAM) walls: march from points 5 mm apart across the
+    sign's width; when the wall lies within 6 cm behind at both ends and at ``min_hits`` of
+    9 evenly spread ones, the sign sits ``proud_m`` in front of the frontmost surface found
+    (a plate's thickness). On a wall rotated against the grid the face is a staircase of
+    cells; a sign on its mean line with the steps' corners poking through (as with 1 mm
+    and 9 marching points) shows a line across its text."""
+    n = np.asarray(normal2, float) / np.linalg.norm(normal2)
+    dists = _surface_distances(grid, origin, res, p_free, n, width_m, max_dist_m)
+    if dists is None:
+        return None  # something juts out in front of the sign's width
+    d = float(dists.min())
+    near = dists - d <= 0.06  # wall within 6 cm behind the sign
+    spread = near[np.round(np.linspace(0, len(near) - 1, 9)).astype(int)]
+    if not (near[0] and near[-1]) or int(spread.sum()) < min_hits:
         return None  # would overhang the end of a wall
-    c = p - n * d
-    return (np.array([c[0] + n[0] * 0.001, c[1] + n[1] * 0.001, centre_z]),
-            np.array([n[0], n[1], 0.0]))
+    c = np.asarray(p_free, float) - n * (d - proud_m)
+    return (np.array([c[0], c[1], centre_z]), np.array([n[0], n[1], 0.0]))
 
 
 def wall_spots(grid: np.ndarray, res: float) -> List[Tuple[int, int, Tuple[int, int]]]:
