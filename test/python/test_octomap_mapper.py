@@ -141,6 +141,12 @@ def test_a_contact_stays_occupied_whatever_the_camera_clears():
     assert changed[y - 1:y + 2, x - 1:x + 2].all() and np.count_nonzero(changed) == 9
     layer.add(p + 0.005)                              # the same contact again: not a new point
     assert len(layer) == 1
+    # the robot's footprint when it touched stays free: a mark there would put the robot
+    # inside an obstacle of its own map
+    beside = ContactLayer()
+    beside.add(p, robot_xy=T_map_base[:2, 3])
+    marked = beside.overlay(mapper.grid()).to_array() != mapper.grid().to_array()
+    assert marked[y, x] and marked[y, x + 1] and not marked[y, x - 1]   # x - 1 is 0.22 m from it
     point = ContactLayer(mark_radius_m=0.0)           # only the point's own cell
     point.add(p)
     assert np.count_nonzero(point.overlay(mapper.grid()).to_array() != mapper.grid().to_array()) == 1

@@ -307,7 +307,7 @@ class Trial:
         if len(pts) == 0:
             return
         p_map = contact_points(self.sim.T_map_base(), pts)
-        self.contacts.add(p_map)
+        self.contacts.add(p_map, robot_xy=self.sim.pose[:2])
         self.n_bumper_hits += 1
         if self.grid is not None:
             self._map_changed(self.contacts.box(self.grid, p_map), False)

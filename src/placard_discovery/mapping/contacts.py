@@ -8,13 +8,16 @@ whatever the camera's rays say later; the OctoMap itself holds only what the cam
 A bumper says which third of the robot's front touched, not the exact point, so each
 contact marks the cells within ``mark_radius_m`` of its point: at 5 cm cells a contact
 reported one cell beside a 5 cm post still covers it (on floor_d1 the robot kept pushing
-into a post whose marked cell was the one next to it). Both drivers overlay the same
+into a post whose marked cell was the one next to it). The cells under the robot's
+footprint when it touched are left out, as costmap_2d clears the footprint: the robot
+stands there, and a mark under it would put the robot inside an obstacle of its own map,
+where the controller allows no motion along the wall. Both drivers overlay the same
 :class:`ContactLayer` on the mapper's grid.
 """
 
 from __future__ import annotations
 
-from typing import Tuple
+from typing import Optional, Tuple
 
 import numpy as np
 
@@ -32,6 +35,7 @@ class ContactLayer:
             raise ValueError("mark_radius_m must be >= 0")
         self.mark_radius_m = float(mark_radius_m)
         self._xy = np.zeros((0, 2))
+        self._robot = np.zeros((0, 3))     # per point: the robot's (x, y, radius) at contact
 
     def __len__(self) -> int:
         return len(self._xy)
@@ -41,17 +45,27 @@ class ContactLayer:
         """(N, 2) contact points [m]."""
         return self._xy.copy()
 
-    def add(self, p_map: np.ndarray) -> None:
+    def add(self, p_map: np.ndarray, robot_xy=None) -> None:
         """Add contact points ((N, 2) or (N, 3) map points [m]; z is dropped; a point
-        within 1 cm of one already held is not added again)."""
+        within 1 cm of one already held is not added again). ``robot_xy``: where the robot
+        stood when it touched [m]; its footprint (the disc through the point less 2 cm, as
+        bumper points lie 2 cm outside the robot's edge) is left unmarked."""
         p = np.asarray(p_map, float).reshape(len(p_map), -1)[:, :2]
         for q in p[np.isfinite(p).all(axis=1)]:
             if len(self._xy) == 0 or ((self._xy - q) ** 2).sum(axis=1).min() > 1e-4:
+                if robot_xy is None:
+                    rb = (np.nan, np.nan, 0.0)
+                else:
+                    rx, ry = float(robot_xy[0]), float(robot_xy[1])
+                    rb = (rx, ry, max(0.0, float(np.hypot(q[0] - rx, q[1] - ry)) - 0.02))
                 self._xy = np.vstack([self._xy, q])
+                self._robot = np.vstack([self._robot, rb])
 
-    def _cells(self, grid, xy: np.ndarray) -> Tuple[np.ndarray, np.ndarray]:
+    def _cells(self, grid, xy: np.ndarray, robot: Optional[np.ndarray] = None
+               ) -> Tuple[np.ndarray, np.ndarray]:
         """Cells (x, y) on ``grid`` whose centres lie within mark_radius_m of a point (and
-        each point's own cell)."""
+        each point's own cell), without those under ``robot`` ((N, 3): x, y, radius per
+        point; NaN: none)."""
         res = grid.resolution
         n = int(np.ceil(self.mark_radius_m / res))
         dx, dy = np.meshgrid(np.arange(-n, n + 1), np.arange(-n, n + 1))
@@ -64,6 +78,9 @@ class ContactLayer:
         centre_y = grid.origin_y + (cy + 0.5) * res
         near = (centre_x - xy[:, :1]) ** 2 + (centre_y - xy[:, 1:2]) ** 2 <= self.mark_radius_m ** 2
         near |= (dx == 0)[None, :] & (dy == 0)[None, :]
+        if robot is not None:   # not under the footprint the robot had when it touched
+            under = (centre_x - robot[:, :1]) ** 2 + (centre_y - robot[:, 1:2]) ** 2 < robot[:, 2:3] ** 2
+            near &= ~under
         cx, cy = cx[near], cy[near]
         inside = (cx >= 0) & (cy >= 0) & (cx < grid.width) & (cy < grid.height)
         return cx[inside], cy[inside]
@@ -80,7 +97,7 @@ class ContactLayer:
         nothing to mark)."""
         if len(self._xy) == 0 or grid.width == 0:
             return grid
-        cx, cy = self._cells(grid, self._xy)
+        cx, cy = self._cells(grid, self._xy, self._robot)
         if cx.size == 0:
             return grid
         cells = grid.to_array()
