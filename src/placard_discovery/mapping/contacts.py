@@ -24,6 +24,9 @@ import numpy as np
 from placard_discovery import _core
 
 OCCUPIED = 100
+# bumper points lie this far outside the robot's edge (the simulator's, and
+# kobuki_bumper2pc's pointcloud_radius a little beyond the base) [m]
+BUMPER_EDGE_OFFSET_M = 0.02
 
 
 class ContactLayer:
@@ -40,16 +43,11 @@ class ContactLayer:
     def __len__(self) -> int:
         return len(self._xy)
 
-    @property
-    def points(self) -> np.ndarray:
-        """(N, 2) contact points [m]."""
-        return self._xy.copy()
-
     def add(self, p_map: np.ndarray, robot_xy=None) -> None:
         """Add contact points ((N, 2) or (N, 3) map points [m]; z is dropped; a point
         within 1 cm of one already held is not added again). ``robot_xy``: where the robot
-        stood when it touched [m]; its footprint (the disc through the point less 2 cm, as
-        bumper points lie 2 cm outside the robot's edge) is left unmarked."""
+        stood when it touched [m]; its footprint (the disc through the point less
+        BUMPER_EDGE_OFFSET_M) is left unmarked."""
         p = np.asarray(p_map, float).reshape(len(p_map), -1)[:, :2]
         for q in p[np.isfinite(p).all(axis=1)]:
             if len(self._xy) == 0 or ((self._xy - q) ** 2).sum(axis=1).min() > 1e-4:
@@ -57,7 +55,8 @@ class ContactLayer:
                     rb = (np.nan, np.nan, 0.0)
                 else:
                     rx, ry = float(robot_xy[0]), float(robot_xy[1])
-                    rb = (rx, ry, max(0.0, float(np.hypot(q[0] - rx, q[1] - ry)) - 0.02))
+                    edge = float(np.hypot(q[0] - rx, q[1] - ry)) - BUMPER_EDGE_OFFSET_M
+                    rb = (rx, ry, max(0.0, edge))
                 self._xy = np.vstack([self._xy, q])
                 self._robot = np.vstack([self._robot, rb])
 

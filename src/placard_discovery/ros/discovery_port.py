@@ -70,8 +70,7 @@ class RosDiscoveryPort:
         self._costmap_cells = None
         self._raw = None                              # /map cells with /map_updates applied
         self._raw_info = None                         # (resolution, origin x, origin y)
-        self._explorer_state = None
-        self._explorer_msg = None
+        self._explorer_msg = None                     # the explorer's latest status
         self._registered: List[np.ndarray] = []
         self._depth = collections.deque(maxlen=30)    # (stamp, depth array, frame_id)
         self._info = None                             # latest depth camera_info
@@ -103,7 +102,6 @@ class RosDiscoveryPort:
 
     # ------------------------------------------------------------------ subscriptions
     def _on_status(self, msg):
-        self._explorer_state = msg.state
         self._explorer_msg = msg
 
     def _on_placards(self, msg):
@@ -274,7 +272,8 @@ class RosDiscoveryPort:
         return self.resume_exploration()
 
     def exploration_done(self) -> bool:
-        return self._explorer_state == ExplorationStatus.DONE and not self._drive_active
+        msg = self._explorer_msg
+        return msg is not None and msg.state == ExplorationStatus.DONE and not self._drive_active
 
     def drive_to(self, x: float, y: float, yaw: float) -> None:
         goal = MoveBaseGoal()

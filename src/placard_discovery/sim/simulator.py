@@ -31,6 +31,7 @@ import cv2
 import numpy as np
 
 from placard_discovery.geometry import yaw_matrix
+from placard_discovery.mapping.contacts import BUMPER_EDGE_OFFSET_M
 from placard_discovery.world.model import Sign, World
 
 os.environ.setdefault("MUJOCO_GL", "egl")
@@ -316,20 +317,20 @@ class Simulator:
         wx = world.origin[0] + (cols + c0 + 0.5) * res
         wy = world.origin[1] + (rows + r0 + 0.5) * res
         i = int(np.argmin((wx - x) ** 2 + (wy - y) ** 2))
-        bearing = math.atan2(math.sin(math.atan2(wy[i] - y, wx[i] - x) - yaw),
-                             math.cos(math.atan2(wy[i] - y, wx[i] - x) - yaw))
+        b = math.atan2(wy[i] - y, wx[i] - x) - yaw
+        bearing = math.atan2(math.sin(b), math.cos(b))
         if abs(bearing) > math.pi / 2:
             return None
         return "left" if bearing > math.pi / 6 else "right" if bearing < -math.pi / 6 else "centre"
 
     def bumper_points(self, height_m: float = 0.2) -> np.ndarray:
         """Where the last contact pressed a bumper, as kobuki_bumper2pc reports it: (N, 3)
-        points in base_link at the bumper's edge (radius + 2 cm, ``height_m`` up), one per
-        pressed zone; empty when none. Reading clears it."""
+        points in base_link at the bumper's edge (radius + BUMPER_EDGE_OFFSET_M, ``height_m``
+        up), one per pressed zone; empty when none. Reading clears it."""
         zone, self.bumper = self.bumper, None
         if zone is None:
             return np.zeros((0, 3))
-        a, r = BUMPER_ZONES[zone], self.robot.radius_m + 0.02
+        a, r = BUMPER_ZONES[zone], self.robot.radius_m + BUMPER_EDGE_OFFSET_M
         return np.array([[r * math.cos(a), r * math.sin(a), height_m]])
 
     def _escaping(self, x, y, x2, y2) -> bool:
