@@ -261,6 +261,14 @@ def best_start(world: World, near: Optional[Sequence[float]] = None,
     return (float(x), float(y), 0.0)
 
 
+def trial_start(world: World, seed: int, random: Optional[bool] = None) -> Tuple[float, float, float]:
+    """A trial's start pose: the world's own start for seed 0 and a :func:`random_start`
+    for the others (``random`` True / False forces either)."""
+    if not (random if random is not None else seed != 0):
+        return tuple(world.start)
+    return random_start(world, seed)
+
+
 def random_start(world: World, seed: int, min_clearance_m: float = 0.6) -> Tuple[float, float, float]:
     """A random start pose for a trial's seed: a cell at least ``min_clearance_m`` from
     walls, connected to the world's start through cells with 0.3 m clearance, and a random

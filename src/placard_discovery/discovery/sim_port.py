@@ -1,0 +1,190 @@
+"""The strategies' :class:`~placard_discovery.discovery.port.DiscoveryPort` in the
+in-process runner: the twin of :mod:`placard_discovery.ros.discovery_port`.
+
+Where the ROS port calls the explorer's services, the ``move_base`` action and the
+scanner's service, this one calls the same core objects directly: the exploration driver
+(:mod:`placard_discovery.exploration.driver`, which also knows who holds the base), the
+navigator, the scanner and the semantic map. A strategy's drive result is kept for the
+next tick (:meth:`SimDiscoveryPort.deliver`), as the ROS port hands actionlib's results to
+its loop.
+"""
+
+from __future__ import annotations
+
+import time
+from typing import Callable, Dict, List, Optional
+
+import numpy as np
+
+from placard_discovery.discovery.port import Detection, Frame
+from placard_discovery.discovery.semantic_map import Observation, SemanticMap
+from placard_discovery.exploration.driver import ExplorationDriver
+
+
+def frame_detector(kind: str, sim, weights=None, threads: int = 1, threshold=None, verifier="default"):
+    """frame -> passive detections: the trained detector ("yolo") or the simulator's
+    ground-truth boxes ("oracle")."""
+    if kind == "oracle":
+        from placard_discovery.sim.ground_truth_detector import GroundTruthDetector
+        return GroundTruthDetector(sim).detect_frame
+    if kind != "yolo":
+        raise ValueError(f"detector must be 'yolo' or 'oracle', got {kind!r}")
+    from placard_discovery.perception.detector import Detector
+    net = Detector.load(weights, threads=threads, score_threshold=threshold, verifier=verifier)
+    return lambda frame: [Detection(tuple(float(v) for v in d.box), float(d.score))
+                          for d in net.detect(frame.rgb)]
+
+
+class CostmapView:
+    """The costmap as the strategies see it (cells, resolution, origin)."""
+
+    def __init__(self, grid):
+        self.grid = grid
+        self.cells = grid.to_array()
+        self.resolution = grid.resolution
+        self.origin = (grid.origin_x, grid.origin_y)
+
+
+class NavigatorBase:
+    """The navigator as the exploration driver's base (move_base in the ROS graph);
+    ``costmap()``: the costmap it plans on now."""
+
+    def __init__(self, navigator, sim, costmap: Callable[[], object]):
+        self.navigator, self.sim, self.costmap = navigator, sim, costmap
+
+    def send_goal(self, goal) -> Optional[str]:
+        status = self.navigator.set_goal((goal.x, goal.y, goal.yaw), self.sim.pose, self.costmap(), self.sim.time)
+        return self.navigator.reason if status.name == "ABORTED" else None
+
+    def cancel_goal(self) -> None:
+        self.navigator.cancel()
+
+
+class SimDiscoveryPort:
+    """``render()``: a frame taken now (the latest one is :attr:`frame`); ``on_view(frame,
+    active)``: each view, for the evaluation's coverage; ``detect(frame)``: the passive
+    detector; ``timing``: seconds spent, by part (``scan`` added here)."""
+
+    def __init__(self, sim, navigator, driver: ExplorationDriver, semantic_map: SemanticMap,
+                 render: Callable[[], object], detect: Callable[[object], List[Detection]],
+                 on_view: Callable[[object, bool], None] = lambda _frame, _active: None,
+                 scanner=None, free_threshold: int = 60, scan_time_s: float = 2.0,
+                 register_off_pattern: bool = False, log: Callable[[str], None] = print,
+                 timing: Optional[Dict[str, float]] = None):
+        self.sim = sim
+        self.navigator = navigator
+        self.driver = driver
+        self.semantic_map = semantic_map
+        self.render = render
+        self.on_view = on_view
+        self._detect = detect
+        self.scanner = scanner
+        self.free_threshold = free_threshold
+        self.scan_time_s = scan_time_s
+        self.register_off_pattern = register_off_pattern
+        self.log = log
+        self.timing = timing if timing is not None else {}
+        self.strategy = None
+        self.frame = None                # the latest simulator frame
+        self.costmap_grid = None         # the navigator's costmap (_core.Grid2D)
+        self.hold_until_s = -1.0         # the robot stands still until then (scans) [s]
+        self.registrations: List[float] = []   # simulated time of each new placard
+        self._view: Optional[CostmapView] = None
+        self._result = None              # a strategy drive's result, for the next tick
+
+    def attach(self, strategy) -> None:
+        self.strategy = strategy
+
+    def set_costmap(self, grid) -> None:
+        self.costmap_grid = grid
+        self._view = None
+
+    def drive_ended(self, status: str, reason: str) -> None:
+        """The navigator ended the strategy's drive (``status``: its terminal name)."""
+        self.driver.release()
+        if status != "PREEMPTED":
+            self._result = (status == "SUCCEEDED", reason)
+
+    def deliver(self) -> None:
+        """Hand a drive result kept since the last tick to the strategy."""
+        if self._result is not None:
+            (ok, why), self._result = self._result, None
+            self.strategy.on_drive_result(ok, why)
+
+    # ------------------------------------------------------------------ DiscoveryPort
+    def now(self) -> float:
+        return self.sim.time
+
+    def robot_pose(self):
+        return self.sim.pose
+
+    def costmap(self):
+        if self._view is None:
+            self._view = CostmapView(self.costmap_grid)
+        return self._view
+
+    def is_free(self, x: float, y: float) -> bool:
+        if self.costmap_grid is None:
+            return False
+        c = self.costmap_grid.world_to_cell(x, y)
+        if c is None:
+            return False
+        v = int(self.costmap().cells[c[1], c[0]])
+        return 0 <= v < self.free_threshold
+
+    def interrupt_exploration(self, reason: str) -> bool:
+        return self.driver.interrupt(reason)
+
+    def resume_exploration(self) -> bool:
+        return self.driver.resume(self.sim.time)
+
+    def exploration_done(self) -> bool:
+        return self.driver.done
+
+    def drive_to(self, x: float, y: float, yaw: float) -> None:
+        self.driver.take()
+        status = self.navigator.set_goal((x, y, yaw), self.sim.pose, self.costmap_grid, self.sim.time)
+        if status.name == "ABORTED":
+            self.driver.release()
+            self._result = (False, self.navigator.reason)
+
+    def cancel_drive(self) -> None:
+        if self.driver.owner.name == "STRATEGY":
+            self.navigator.cancel()
+            self.driver.release()
+
+    def _fresh_frame(self):
+        """A frame taken now, standing still (an active view)."""
+        if self.frame is None or self.frame.stamp < self.sim.time:
+            self.frame = self.render()
+        self.on_view(self.frame, True)
+        return self.frame
+
+    def detect(self) -> List[Detection]:
+        return self._detect(self._fresh_frame())
+
+    def scan(self, box=None) -> List[Observation]:
+        frame = self._fresh_frame()
+        t0 = time.perf_counter()
+        found = self.scanner.scan(frame.rgb, frame.depth, frame.K, frame.T_map_camera, box=box)
+        self.timing["scan"] = self.timing.get("scan", 0.0) + time.perf_counter() - t0
+        self.hold_until_s = self.sim.time + self.scan_time_s
+        return [o.to_observation(stamp=frame.stamp) for o in found
+                if o.matches_pattern or self.register_off_pattern]
+
+    def latest_frame(self) -> Optional[Frame]:
+        f = self.frame
+        return None if f is None else Frame(stamp=f.stamp, rgb=f.rgb, depth=f.depth, K=f.K,
+                                            T_map_camera=f.T_map_camera)
+
+    def register(self, observations: List[Observation]) -> None:
+        for o in observations:
+            before = len(self.semantic_map)
+            placard = self.semantic_map.add(o)
+            if len(self.semantic_map) > before:
+                self.registrations.append(self.sim.time)
+                self.log(f"registered {placard.id} '{placard.text}' at "
+                         f"({placard.position[0]:.2f}, {placard.position[1]:.2f})")
+
+    def registered_positions(self) -> List[np.ndarray]:
+        return [p.position for p in self.semantic_map.placards]

@@ -1,0 +1,190 @@
+"""The exploration driver: what the explorer node does with the explorer, once.
+
+The explorer (:mod:`~placard_discovery.exploration.explorer`) decides where to go; someone
+has to send its goals to the robot's base, give it their results, turn the robot in place
+for a look-around (:mod:`~placard_discovery.exploration.look_around`), and know who holds
+the base at any moment. :class:`ExplorationDriver` is that someone, for both drivers of
+the system: the explorer node (base = the ``move_base`` action) and the in-process runner
+(base = the navigator object). Neither has goal logic of its own.
+
+Who holds the base is a small state machine (:class:`Owner`):
+
+- ``NONE``: nobody; the next :meth:`ExplorationDriver.step` sends the explorer's next goal
+  (or the owed start turn) unless exploration is interrupted or done;
+- ``EXPLORER``: a frontier goal is with the base; its result comes in
+  :meth:`~ExplorationDriver.on_goal_result`;
+- ``LOOK``: a look-around turn; :meth:`~ExplorationDriver.turn_rate` gives the rate to
+  command until it ends;
+- ``STRATEGY``: another client drives the base (a discovery strategy's viewpoint drive in
+  the runner, :meth:`~ExplorationDriver.take`) until :meth:`~ExplorationDriver.release`.
+
+An interrupt cancels a frontier goal or a turn (the goal gets no result, as in
+explore_lite when it is stopped). No ROS here.
+"""
+
+from __future__ import annotations
+
+import enum
+from typing import Callable, Optional, Protocol, Tuple
+
+from placard_discovery.exploration.explorer import Explorer, ExplorerState, FrontierGoal
+from placard_discovery.exploration.look_around import LookAround
+
+
+class Owner(enum.Enum):
+    NONE = "none"
+    EXPLORER = "explorer"
+    LOOK = "look"
+    STRATEGY = "strategy"
+
+
+class GoalBase(Protocol):
+    """The robot's base as the driver uses it (move_base, or the navigator in-process)."""
+
+    def send_goal(self, goal: FrontierGoal) -> Optional[str]:
+        """Start driving to the goal; None when accepted, or why it was refused at once
+        (then no result follows)."""
+
+    def cancel_goal(self) -> None:
+        """Abandon the goal sent last (no result is expected for it)."""
+
+
+class ExplorationDriver:
+    """Sends the explorer's goals to ``base``, turns for ``look`` (None: no look-around),
+    and keeps :attr:`owner`. ``goal_timeout_s`` > 0: a goal not reached in that long fails;
+    ``replan_on_cleared_goal``: a goal whose frontier was explored on the way (nothing
+    within ``cleared_radius_m``) counts as reached and the next one is sent."""
+
+    def __init__(self, explorer: Explorer, base: GoalBase, look: Optional[LookAround] = None,
+                 goal_timeout_s: float = 0.0, replan_on_cleared_goal: bool = False,
+                 cleared_radius_m: float = 0.5, log: Optional[Callable[[str], None]] = None):
+        if goal_timeout_s < 0.0 or cleared_radius_m < 0.0:
+            raise ValueError("goal_timeout_s and cleared_radius_m must be >= 0")
+        self.explorer = explorer
+        self.base = base
+        self.look = look
+        self.goal_timeout_s = goal_timeout_s
+        self.replan_on_cleared_goal = replan_on_cleared_goal
+        self.cleared_radius_m = cleared_radius_m
+        self.log = log or (lambda _message: None)
+        self.owner = Owner.NONE
+        self._goal_sent_s = 0.0
+
+    # ------------------------------------------------------------------ queries
+    @property
+    def interrupted(self) -> bool:
+        return self.explorer.state == ExplorerState.INTERRUPTED
+
+    @property
+    def done(self) -> bool:
+        """Exploration is done and nobody holds the base."""
+        return self.explorer.done and self.owner == Owner.NONE
+
+    # ------------------------------------------------------------------ the loop
+    def step(self, now_s: float, robot_xy: Optional[Tuple[float, float]]) -> None:
+        """Called at the explorer's rate with the robot's position (None: unknown): checks
+        the goal in flight, starts an owed start turn, sends the next goal when the base
+        is free."""
+        if robot_xy is not None:
+            self.set_robot(robot_xy)
+        if self.owner == Owner.EXPLORER:
+            if self.goal_timeout_s > 0.0 and now_s - self._goal_sent_s > self.goal_timeout_s:
+                self.base.cancel_goal()
+                self.owner = Owner.NONE
+                self.explorer.on_goal_result(False, f"not reached in {self.goal_timeout_s:.0f} s")
+            elif self.replan_on_cleared_goal and self.explorer.goal_cleared(self.cleared_radius_m):
+                self.log("the goal's frontier was explored on the way: re-planning")
+                self.base.cancel_goal()
+                self.owner = Owner.NONE
+                self.explorer.on_goal_result(True)
+        if self.owner != Owner.NONE or robot_xy is None or self.interrupted:
+            return
+        if self._start_look(now_s):
+            return
+        goal = self.explorer.next_goal()
+        if goal is None:
+            return
+        refused = self.base.send_goal(goal)
+        if refused is not None:
+            self.explorer.on_goal_result(False, refused)
+            return
+        self.owner = Owner.EXPLORER
+        self._goal_sent_s = now_s
+
+    def on_goal_result(self, success: bool, now_s: float, why: str = "") -> None:
+        """The base finished the explorer's goal (``why``: the reason of a failure). A
+        reached goal whose frontier persists earns a look-around; otherwise the explorer
+        gets the result."""
+        if self.owner != Owner.EXPLORER:
+            return
+        self.owner = Owner.NONE
+        if self.look is None:
+            self.explorer.on_goal_result(success, why)
+        elif self.look.on_goal_result(success, now_s, why):
+            self.owner = Owner.LOOK
+            self.log("goal reached, its frontier persists: looking around")
+
+    def turn_rate(self, now_s: float) -> Optional[float]:
+        """While a look-around turns: the rate to command [rad/s]; None otherwise (and on
+        the tick the turn ends, when the base is free again)."""
+        if self.owner != Owner.LOOK:
+            return None
+        w = self.look.step(now_s)
+        if w is None:
+            self.owner = Owner.NONE
+            self.log("look-around done")
+        return w
+
+    def set_robot(self, robot_xy: Tuple[float, float]) -> None:
+        """The robot's latest position [m] (map frame), for results between steps."""
+        self.explorer.set_robot(float(robot_xy[0]), float(robot_xy[1]))
+
+    # ------------------------------------------------------------------ who holds the base
+    def interrupt(self, reason: str = "") -> bool:
+        """Pause exploration: a frontier goal or a turn in progress is abandoned. False
+        when exploration is done."""
+        if not self.explorer.interrupt(reason):
+            return False
+        self.cancel()
+        return True
+
+    def resume(self, now_s: float) -> bool:
+        """Go on exploring after an interrupt (the start turn first, if it is owed). False
+        when not interrupted."""
+        if not self.explorer.resume():
+            return False
+        if self.owner == Owner.NONE:
+            self._start_look(now_s)
+        return True
+
+    def take(self) -> None:
+        """Another client takes the base (its own goal): ours is abandoned."""
+        self.cancel()
+        self.owner = Owner.STRATEGY
+
+    def release(self) -> None:
+        """The other client is done with the base."""
+        if self.owner == Owner.STRATEGY:
+            self.owner = Owner.NONE
+
+    def start(self, now_s: float) -> None:
+        """Exploration starts: the start turn, when one is owed."""
+        if self.owner == Owner.NONE and not self.interrupted:
+            self._start_look(now_s)
+
+    def _start_look(self, now_s: float) -> bool:
+        if self.look is not None and self.look.resume(now_s):
+            self.owner = Owner.LOOK
+            self.log("looking around before exploring")
+            return True
+        return False
+
+    def cancel(self) -> None:
+        """Abandon our goal or turn, if we hold the base (no result follows)."""
+        if self.owner == Owner.EXPLORER:
+            self.base.cancel_goal()
+        elif self.owner == Owner.LOOK:
+            self.look.cancel()
+        if self.owner in (Owner.EXPLORER, Owner.LOOK):
+            self.owner = Owner.NONE
+

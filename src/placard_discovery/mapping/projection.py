@@ -1,0 +1,46 @@
+"""The map both drivers publish: the OctoMap's 2-D projection with the bumper contacts
+over it (:mod:`placard_discovery.mapping.contacts`).
+
+:class:`ProjectedMap` is what the mapper node and the in-process runner hold: depth frames
+go into the OctoMap (``_core.OctoMapper``), bumper clouds into the contact layer, and each
+returns the cell box of the projection that changed, for an incremental ``map_updates``
+or costmap re-inflation.
+"""
+
+from __future__ import annotations
+
+from typing import Optional, Tuple
+
+import numpy as np
+
+from placard_discovery import _core
+from placard_discovery.mapping.contacts import ContactLayer, contact_points
+
+
+class ProjectedMap:
+    def __init__(self, params: Optional["_core.OctoMapperParams"] = None, mark_radius_m: float = 0.08):
+        self.params = params or _core.OctoMapperParams()
+        self.mark_radius_m = mark_radius_m
+        self.reset()
+
+    def reset(self) -> None:
+        self.octomap = _core.OctoMapper(self.params)
+        self.contacts = ContactLayer(self.mark_radius_m)
+
+    def insert_depth(self, depth: np.ndarray, K: np.ndarray, T_map_camera: np.ndarray):
+        """One depth frame into the OctoMap; the mapper's result (``changed`` box,
+        ``resized``, point counts). Raises ValueError for a frame it cannot take."""
+        return self.octomap.insert_depth(depth, K, T_map_camera)
+
+    def add_contacts(self, T_map_base: np.ndarray, points_base: np.ndarray
+                     ) -> Tuple[np.ndarray, Optional["_core.CellBox"]]:
+        """Bumper points (N, 3) in base_link, with the base's pose then: their map points
+        and the changed box of the projection (None before the first frame)."""
+        p_map = contact_points(T_map_base, points_base)
+        self.contacts.add(p_map, robot_xy=T_map_base[:2, 3])
+        grid = self.octomap.grid()
+        return p_map, (self.contacts.box(grid, p_map) if grid.width > 0 else None)
+
+    def grid(self) -> "_core.Grid2D":
+        """The projection with every contact cell occupied."""
+        return self.contacts.overlay(self.octomap.grid())
