@@ -19,6 +19,7 @@ retry_changed_cells: 25          # default: 25 [cells] — retry a blacklisted g
 retry_radius: 1.0                # default: 1.0 [m] — the neighbourhood of retry_changed_cells
 retry_distance: 3.0              # default: 3.0 [m] — ... or once the robot is this far from where it failed; 0: never
 max_failures: 4                  # default: 4 — failures after which a goal stays blacklisted
+forgive_invalidated: true        # default: true — a goal failing after the map changed under it is not blacklisted
 stuck_failures: 3                # default: 3 — failures in a row without moving: the robot is stuck, blacklistings taken back; 0: never
 stuck_radius: 0.3                # default: 0.3 [m] — "without moving": within this of where it stood
 goal_timeout: 0.0                # default: 0.0 [s] — cancel and blacklist a goal after this; 0: never

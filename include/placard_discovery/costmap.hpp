@@ -29,9 +29,11 @@ constexpr int8_t kMaxInflatedCost = 98; ///< the falloff starts at this cost
 
 /// Parameters of the inflation, costmap_2d's names.
 struct InflationParams {
-  double inscribed_radius = 0.25;     ///< robot radius [m]: closer than this is a collision
-  double inflation_radius = 0.55;     ///< costs fall to 0 beyond this distance [m]
-  double cost_scaling_factor = 10.0;  ///< exponential falloff rate [1/m]
+  // The robot's defaults, in one place for every part (the nodes, the runner and the
+  // explorer's goal clearance read them from here): radius 0.25 m + 0.05 m padding.
+  double inscribed_radius = 0.30;     ///< closer than this to an obstacle is a collision [m]
+  double inflation_radius = 0.9;      ///< costs fall to 0 beyond this distance [m]
+  double cost_scaling_factor = 5.0;   ///< exponential falloff rate [1/m]
   int lethal_threshold = 100;         ///< input cells >= this are obstacles (1..100)
   bool inflate_unknown = false;       ///< let any positive cost overwrite unknown cells
   bool unknown_is_obstacle = false;   ///< treat unknown cells as lethal obstacles

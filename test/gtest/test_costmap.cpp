@@ -47,12 +47,29 @@ Grid2D randomGrid(int w, int h, double p_occ, double p_unknown, unsigned seed) {
   return g;
 }
 
+/// The small radii these tests were written for (inscribed 0.25 m, inflation 0.55 m,
+/// scaling 10), not the robot's defaults.
+InflationParams smallRobot() {
+  InflationParams p;
+  p.inscribed_radius = 0.25;
+  p.inflation_radius = 0.55;
+  p.cost_scaling_factor = 10.0;
+  return p;
+}
+
 }  // namespace
+
+TEST(Costmap, DefaultsAreTheRobots) {
+  const InflationParams p;
+  EXPECT_DOUBLE_EQ(p.inscribed_radius, 0.30);
+  EXPECT_DOUBLE_EQ(p.inflation_radius, 0.9);
+  EXPECT_DOUBLE_EQ(p.cost_scaling_factor, 5.0);
+}
 
 TEST(Costmap, SingleObstacleFalloff) {
   Grid2D g(41, 41, 0.05, 0.0, 0.0, kFree);
   g.at(20, 20) = kOccupied;
-  InflationParams p;  // inscribed 0.25 m, inflation 0.55 m, scaling 10
+  const InflationParams p = smallRobot();
   const Grid2D c = inflate(g, p);
   EXPECT_EQ(c.at(20, 20), kLethalCost);
   EXPECT_EQ(c.at(21, 20), kInscribedCost);
@@ -71,7 +88,7 @@ TEST(Costmap, SingleObstacleFalloff) {
 
 TEST(Costmap, MatchesBruteForceEuclidean) {
   for (unsigned seed = 1; seed <= 4; ++seed) {
-    InflationParams p;
+    InflationParams p = smallRobot();
     p.inflate_unknown = seed % 2 == 0;
     p.unknown_is_obstacle = seed == 3;
     const Grid2D g = randomGrid(37, 29, 0.02, 0.2, seed);
@@ -84,7 +101,7 @@ TEST(Costmap, MatchesBruteForceEuclidean) {
 TEST(Costmap, UnknownHandling) {
   Grid2D g(30, 5, 0.05, 0.0, 0.0, kUnknown);
   g.at(0, 2) = kOccupied;
-  InflationParams p;
+  InflationParams p = smallRobot();
   Grid2D c = inflate(g, p);
   EXPECT_EQ(c.at(3, 2), kInscribedCost);  // inscribed overwrites unknown
   EXPECT_EQ(c.at(7, 2), kUnknown);        // the falloff does not
@@ -109,7 +126,7 @@ TEST(Costmap, LethalThresholdAndExistingCosts) {
   Grid2D g(20, 1, 0.05, 0.0, 0.0, kFree);
   g.at(0, 0) = 70;   // an obstacle at threshold 65, not at the default 100
   g.at(19, 0) = 30;  // a cost below threshold is kept (max with the inflation)
-  InflationParams p;
+  InflationParams p = smallRobot();
   EXPECT_EQ(inflate(g, p).at(0, 0), 70);
   EXPECT_EQ(inflate(g, p).at(1, 0), 0);
   p.lethal_threshold = 65;
@@ -121,7 +138,7 @@ TEST(Costmap, LethalThresholdAndExistingCosts) {
 
 TEST(Costmap, RegionUpdateEqualsFull) {
   std::mt19937 rng(11);
-  InflationParams p;
+  InflationParams p = smallRobot();
   Grid2D g = randomGrid(120, 80, 0.01, 0.3, 5);
   Grid2D cost = inflate(g, p);
   for (int it = 0; it < 30; ++it) {

@@ -13,7 +13,8 @@ def _grid(cells, resolution=0.05):
 def test_wall_costs_fall_off_with_distance():
     cells = np.zeros((21, 40), dtype=np.int8)
     cells[:, 0] = 100  # a wall along the left edge
-    costmap = _core.inflate(_grid(cells)).to_array()
+    small = _core.InflationParams(inscribed_radius=0.25, inflation_radius=0.55, cost_scaling_factor=10.0)
+    costmap = _core.inflate(_grid(cells), small).to_array()
     row = costmap[10]
     assert row[0] == _core.LETHAL_COST
     assert (row[1:6] == _core.INSCRIBED_COST).all()      # within 0.25 m

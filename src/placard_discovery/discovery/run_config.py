@@ -5,6 +5,7 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 from typing import TYPE_CHECKING, Optional
 
+from placard_discovery import _core
 from placard_discovery.discovery.frontier_exploration import FrontierExploration
 from placard_discovery.discovery.interruptable_exploration import (IFEParams,
                                                                     InterruptableFrontierExploration)
@@ -13,6 +14,7 @@ from placard_discovery.discovery.wall_scanning import WallScanningDiscovery, Wal
 if TYPE_CHECKING:
     from placard_discovery.exploration.explorer import ExplorerParams
 
+_ROBOT = _core.InflationParams()   # the robot's costmap radii
 STRATEGIES = {"ife": InterruptableFrontierExploration, "wd": WallScanningDiscovery,
               "fe": FrontierExploration}
 
@@ -32,9 +34,9 @@ class RunConfig:
     random_start: Optional[bool] = None   # None: the world's start for seed 0, random otherwise
     # costmap (costmap_2d inflation layer names)
     look_around_rad_s: float = 0.8    # in-place turn rate of a look-around [rad/s]
-    inscribed_radius_m: float = 0.30  # robot radius 0.25 + padding
-    inflation_radius_m: float = 0.9
-    cost_scaling_factor: float = 5.0
+    inscribed_radius_m: float = _ROBOT.inscribed_radius   # the C++ defaults: one place
+    inflation_radius_m: float = _ROBOT.inflation_radius
+    cost_scaling_factor: float = _ROBOT.cost_scaling_factor
     free_threshold: int = 60          # cells below this cost are free for viewpoints and WD
     # Register only readings whose text matches the room-number pattern: a quad that
     # reads "EXIT" or "JWT" is a sign, not a placard. A placard read wrongly once is
