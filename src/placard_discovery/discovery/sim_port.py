@@ -18,7 +18,7 @@ import numpy as np
 
 from placard_discovery.discovery.port import Detection, Frame
 from placard_discovery.discovery.semantic_map import Observation, SemanticMap
-from placard_discovery.exploration.driver import ExplorationDriver
+from placard_discovery.exploration.driver import ExplorationDriver, Owner
 
 
 def frame_detector(kind: str, sim, weights=None, threads: int = 1, threshold=None, verifier="default"):
@@ -149,7 +149,7 @@ class SimDiscoveryPort:
             self._result = (False, self.navigator.reason)
 
     def cancel_drive(self) -> None:
-        if self.driver.owner.name == "STRATEGY":
+        if self.driver.owner == Owner.STRATEGY:
             self.navigator.cancel()
             self.driver.release()
 
