@@ -133,13 +133,13 @@ def run(args) -> dict:
         raise UsageError(f"bench explore_nav: --variants from {sorted(VARIANTS)}, --starts >= 1")
     starts, reach = [tuple(start)], None
     from placard_discovery.world.io import WorldError, load_world
-    from placard_discovery.world.placement import random_start, robot_reachable
+    from placard_discovery.world.placement import robot_reachable, trial_start
     try:
         world = load_world(args.world)
     except WorldError:   # a map_server map: one start, no reachable floor figure
         world = None
     if world is not None:
-        starts = [tuple(world.start) if k == 0 else random_start(world, k) for k in range(args.starts)]
+        starts = [trial_start(world, k) for k in range(args.starts)]
         reach = [robot_reachable(world, start=s) for s in starts]
     out = {"world": args.world, "clearance_m": args.clearance, "starts": [list(map(float, s)) for s in starts]}
     for gp in [g.strip() for g in args.goal_points.split(",") if g.strip()]:

@@ -82,7 +82,7 @@ class Trial:
         base = NavigatorBase(self.navigator, self.sim, lambda: self.port.costmap_grid)
         self.driver = ExplorationDriver(self.explorer, base, look)
         self.timing = {"render": 0.0, "detect": 0.0, "map": 0.0, "plan_control": 0.0, "scan": 0.0}
-        self.port = SimDiscoveryPort(self.sim, self.navigator, self.driver, self.semantic_map,
+        self.port = SimDiscoveryPort(self.sim, base, self.driver, self.semantic_map,
                                      render=self._render, detect=self.detect, on_view=self.record.view,
                                      scanner=self.scanner, free_threshold=config.free_threshold,
                                      scan_time_s=config.scan_time_s,

@@ -52,9 +52,13 @@ class NavigatorBase:
     def __init__(self, navigator, sim, costmap: Callable[[], object]):
         self.navigator, self.sim, self.costmap = navigator, sim, costmap
 
-    def send_goal(self, goal) -> Optional[str]:
-        status = self.navigator.set_goal((goal.x, goal.y, goal.yaw), self.sim.pose, self.costmap(), self.sim.time)
+    def drive(self, x: float, y: float, yaw: float) -> Optional[str]:
+        """Start a drive to (x, y, yaw); None when it started, else why it was refused."""
+        status = self.navigator.set_goal((x, y, yaw), self.sim.pose, self.costmap(), self.sim.time)
         return self.navigator.reason if status.name == "ABORTED" else None
+
+    def send_goal(self, goal) -> Optional[str]:
+        return self.drive(goal.x, goal.y, goal.yaw)
 
     def cancel_goal(self) -> None:
         self.navigator.cancel()
@@ -65,14 +69,14 @@ class SimDiscoveryPort:
     active)``: each view, for the evaluation's coverage; ``detect(frame)``: the passive
     detector; ``timing``: seconds spent, by part (``scan`` added here)."""
 
-    def __init__(self, sim, navigator, driver: ExplorationDriver, semantic_map: SemanticMap,
+    def __init__(self, sim, base: NavigatorBase, driver: ExplorationDriver, semantic_map: SemanticMap,
                  render: Callable[[], object], detect: Callable[[object], List[Detection]],
                  on_view: Callable[[object, bool], None] = lambda _frame, _active: None,
                  scanner=None, free_threshold: int = 60, scan_time_s: float = 2.0,
                  register_off_pattern: bool = False, log: Callable[[str], None] = print,
                  timing: Optional[Dict[str, float]] = None):
         self.sim = sim
-        self.navigator = navigator
+        self.base = base                 # the navigator, shared with the exploration driver
         self.driver = driver
         self.semantic_map = semantic_map
         self.render = render
@@ -143,14 +147,14 @@ class SimDiscoveryPort:
 
     def drive_to(self, x: float, y: float, yaw: float) -> None:
         self.driver.take()
-        status = self.navigator.set_goal((x, y, yaw), self.sim.pose, self.costmap_grid, self.sim.time)
-        if status.name == "ABORTED":
+        refused = self.base.drive(x, y, yaw)
+        if refused is not None:
             self.driver.release()
-            self._result = (False, self.navigator.reason)
+            self._result = (False, refused)
 
     def cancel_drive(self) -> None:
         if self.driver.owner == Owner.STRATEGY:
-            self.navigator.cancel()
+            self.base.cancel_goal()
             self.driver.release()
 
     def _fresh_frame(self):

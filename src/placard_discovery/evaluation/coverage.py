@@ -132,6 +132,12 @@ class WallCoverage:
         if floor_idx is not None:
             self.floor_seen.ravel()[floor_idx] = True
 
+    def observe_camera(self, T_map_camera: np.ndarray, active: bool = False) -> None:
+        """Record one camera frame from the 4x4 pose of its optical frame in map (the
+        optical z axis is the viewing direction)."""
+        T = T_map_camera
+        self.observe(T[0, 3], T[1, 3], math.atan2(T[1, 2], T[0, 2]), active=active)
+
     def explored(self, reachable: np.ndarray) -> dict:
         """``explored_fraction`` (seen reachable floor / reachable floor, 4 decimals) and
         ``reachable_m2`` for a :func:`reachable_floor` mask."""

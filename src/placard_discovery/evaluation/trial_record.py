@@ -48,8 +48,7 @@ class TrialRecord:
 
     def view(self, frame, active: bool) -> None:
         """A camera view (``active``: during an active scan) for the wall coverage."""
-        T = frame.T_map_camera
-        self.coverage.observe(T[0, 3], T[1, 3], math.atan2(T[1, 2], T[0, 2]), active=active)
+        self.coverage.observe_camera(frame.T_map_camera, active=active)
 
     def detections(self, frame, detections) -> None:
         """Mark the true placards whose centre lies in a detection's box (within 6 m, in

@@ -108,9 +108,10 @@ class ExplorerParams:
     free_max: int = 0                 # cells 0..free_max are free space for the detector
     traversable_max: Optional[int] = None  # cells 0..this are passable for goal_rule="path" (None: free_max)
     blacklist_uncleared: bool = True  # blacklist a reached goal whose blob is at once the best again
-    goal_clearance_m: float = _core.InflationParams().inscribed_radius  # > 0: goal points ("closest", "free_centroid") keep this far
-                                      # from obstacle cells; blobs with no such cell are skipped
-                                      # (default: the robot's inscribed radius) [m]
+    goal_clearance_m: float = _core.InflationParams().inscribed_radius
+                                      # > 0: goal points ("closest", "free_centroid") keep this
+                                      # far from obstacle cells; blobs with no such cell are
+                                      # skipped (default: the robot's inscribed radius) [m]
     goal_search_radius_m: float = 1.0 # a blob with no clear cell of its own: its goal is the
                                       # nearest clear cell this close to it [m]; 0: none
     blob_link_cells: int = 2          # frontier cells this close (Chebyshev, cells) are one blob;
