@@ -70,7 +70,9 @@ def test_placard_fates_say_where_each_missed_placard_was_lost():
     attempts = [{"position": [10.2, 0.1], "count": 1, "searches": 0, "scanned": True},
                 {"position": [15.3, 0.0], "count": 2, "searches": 1, "scanned": False},
                 {"position": [19.6, 0.2], "count": 0, "searches": 3, "scanned": False},
-                {"position": [40.0, 0.0], "count": 1, "searches": 0, "scanned": True}]
+                {"position": [40.0, 0.0], "count": 1, "searches": 0, "scanned": True},
+                {"position": [25.1, 0.0], "count": 0, "searches": 0, "scanned": False,
+                 "far_only": True}]   # seen from afar only: not an attempt
     detected = [False] * 5 + [True, False, False]
     seen = [True] * 7 + [False]
     fates = placard_fates(scores, [p for p, _ in gt], attempts, detected, seen)

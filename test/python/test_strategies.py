@@ -159,6 +159,26 @@ def test_ife_failed_drive_resumes_and_far_detections_wait():
     assert not any(c[0] == "scan" for c in port.calls)
 
 
+def test_ife_a_placard_seen_only_from_afar_is_visited_when_exploration_is_done():
+    port = ScriptedPort()
+    ife = InterruptableFrontierExploration(port, IFEParams(max_range_m=2.0))
+    ife.on_detections(frame_facing_wall(), [Detection(PLACARD_BOX, 0.9)])   # 3 m away: no interrupt
+    assert port.calls == [] and ife.stats()["far_sightings"] == 1 and ife.stats()["placard_attempts"] == 0
+    assert ife.attempt_records()[0]["far_only"]
+    port.done = True                           # never seen nearer; exploration ends
+    ife.tick()
+    assert ife.state == "approaching" and ife.n_sweep_visits == 1
+    kind, x, y, yaw = port.calls[0]
+    assert kind == "drive" and math.isclose(x, WALL_X - 0.8, abs_tol=0.05)
+    # seen nearer while exploring, the sighting becomes an ordinary attempt
+    port2 = ScriptedPort()
+    ife2 = InterruptableFrontierExploration(port2, IFEParams(max_range_m=2.0))
+    ife2.on_detections(frame_facing_wall(), [Detection(PLACARD_BOX, 0.9)])
+    ife2.on_detections(frame_facing_wall(1.5), [Detection(PLACARD_BOX, 0.9)])
+    assert port2.calls[0][0] == "interrupt" and len(ife2.attempts) == 1
+    assert ife2.stats() == {"placard_attempts": 1, "far_sightings": 0, "sweep_visits": 0}
+
+
 def test_ife_unreachable_viewpoint_is_not_an_attempt_but_a_failed_drive_is():
     port = ScriptedPort()
     ife = InterruptableFrontierExploration(port, IFEParams(max_attempts=2, viewpoint_retry_s=3.0))

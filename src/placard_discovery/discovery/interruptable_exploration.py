@@ -28,7 +28,9 @@ Beyond the paper, so that the robot does not loop on one placard:
 - when nothing along the normal is free, GetWaypoint also tries directions turned by
   ``oblique_deg`` from it (:func:`~.viewpoint.choose_viewpoint`);
 - detections farther than ``max_range_m`` (depth too noisy to fit a plane) wait until the
-  robot is closer;
+  robot is closer; a placard seen only from that far is remembered, and the sweep visits
+  it when exploration is done (on gdc_3ne, seed 0, with the explorer re-planning once a
+  goal's frontier was seen, 3.516B was seen only from that far and lost);
 - with ``confirm_frames`` > 1, a placard must be detected at the same place in that many
   frames within ``confirm_window_s`` before it interrupts (a detector run at a low
   threshold for recall then costs few false interrupts).
@@ -37,7 +39,7 @@ Beyond the paper, so that the robot does not loop on one placard:
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from typing import List, Optional, Tuple
 
 import numpy as np
@@ -75,6 +77,7 @@ class Attempt:
     retry_at: float = -math.inf      # no viewpoint search before this stamp [s]
     plane: Optional[PlaneFit] = None  # the latest plane fit of its detections
     scanned: bool = False            # a scan was made from one of its viewpoints
+    far_only: bool = False           # seen only beyond max_range_m so far: no interrupt yet
 
 
 class InterruptableFrontierExploration(Strategy):
@@ -95,12 +98,15 @@ class InterruptableFrontierExploration(Strategy):
 
     def stats(self) -> dict:
         """Placards attempted (each with its bounded tries) and sweep visits after exploration."""
-        return {"placard_attempts": len(self.attempts), "sweep_visits": self.n_sweep_visits}
+        far = sum(a.far_only and a.count == 0 for a in self.attempts)
+        return {"placard_attempts": len(self.attempts) - far, "far_sightings": far,
+                "sweep_visits": self.n_sweep_visits}
 
     def attempt_records(self) -> List[dict]:
         """Each attempt as a plain dict (for the evaluation's placard fates)."""
         return [{"position": [round(float(v), 3) for v in a.position[:2]], "count": a.count,
-                 "searches": a.searches, "scanned": a.scanned, "registered": a.registered}
+                 "searches": a.searches, "scanned": a.scanned, "registered": a.registered,
+                 "far_only": a.far_only}
                 for a in self.attempts]
 
     # -- events ---------------------------------------------------------------------------
@@ -126,11 +132,14 @@ class InterruptableFrontierExploration(Strategy):
                 continue
             if np.linalg.norm(plane.normal[:2]) < MIN_WALL_NORMAL_XY:
                 continue   # a fit across floor or door frame, not the placard's wall: no viewpoint
-            if np.linalg.norm(plane.centre - camera_xyz) > p.max_range_m:
-                continue
+            far = np.linalg.norm(plane.centre - camera_xyz) > p.max_range_m
             if self._near_any(plane.centre, registered):
                 continue
             attempt = self._attempt_near(plane.centre)
+            if far:
+                if attempt is None:   # remembered for the sweep, in case it is never seen nearer
+                    self.attempts.append(Attempt(position=plane.centre.copy(), plane=plane, far_only=True))
+                continue
             if attempt is not None and (attempt.registered or attempt.count >= p.max_attempts
                                         or frame.stamp < attempt.retry_at):
                 continue
@@ -140,6 +149,7 @@ class InterruptableFrontierExploration(Strategy):
                 attempt = Attempt(position=plane.centre.copy())
                 self.attempts.append(attempt)
             attempt.plane = plane
+            attempt.far_only = False
             viewpoint = choose_viewpoint(plane, self.port.is_free, p.min_dist_m, p.max_dist_m, p.oblique_deg)
             if viewpoint is None:
                 attempt.searches += 1

@@ -99,7 +99,8 @@ def placard_fates(scores: PlacardScores, ground_truth: Sequence[Sequence[float]]
 
     - ``found`` / ``misread``: registered within the match radius, text right / wrong;
     - an attempt of the strategy (dicts with ``position``, ``count``, ``searches``,
-      ``scanned``) within ``attempt_radius_m``: ``scanned_not_read`` (a scan from its
+      ``scanned``; one with ``far_only`` and no interrupt or scan is only a sighting from
+      afar, not an attempt) within ``attempt_radius_m``: ``scanned_not_read`` (a scan from its
       viewpoint registered nothing here), ``drive_failed`` (interrupts spent on drives that
       did not arrive), ``no_viewpoint`` (no free or reachable viewpoint was ever found);
     - else ``detected_not_attempted`` (the passive detector boxed it, but no attempt
@@ -110,6 +111,8 @@ def placard_fates(scores: PlacardScores, ground_truth: Sequence[Sequence[float]]
     fates = [""] * len(G)
     for m in scores.matches:
         fates[m.ground_truth] = "found" if m.text_ok else "misread"
+    attempts = [a for a in attempts
+                if not (a.get("far_only") and a.get("count", 0) == 0 and not a.get("scanned"))]
     A = np.asarray([np.asarray(a["position"], float)[:2] for a in attempts]).reshape(-1, 2)
     for i, g in enumerate(G):
         if fates[i]:
