@@ -6,6 +6,7 @@ frequency: 2.0                   # default: 2.0 [Hz] — loop: pose, results, ne
 min_blob_cells: 10               # default: 10 [cells] — smaller frontier blobs are pruned (paper)
 blacklist_radius: 0.5            # default: 0.5 [m] — a failed goal blocks goals this close
 goal_rule: nearest               # default: nearest — nearest centroid (paper) | path (path length)
+gain_weight: 0.0                 # default: 0.0 [m/m] — rank by distance - gain_weight * frontier length (explore_lite: 1/3)
 goal_point: free_centroid        # default: free_centroid — free_centroid | centroid (paper) | closest
 goal_clearance: 0.30             # default: 0.30 [m] — goal points this far from obstacles (navigator's inscribed radius)
 detector: ewfd                   # default: ewfd — ewfd | wfd (explore_lite's full search)
@@ -23,8 +24,8 @@ forgive_invalidated: true        # default: true — a goal failing after the ma
 stuck_failures: 3                # default: 3 — failures in a row without moving: the robot is stuck, blacklistings taken back; 0: never
 stuck_radius: 0.3                # default: 0.3 [m] — "without moving": within this of where it stood
 goal_timeout: 0.0                # default: 0.0 [s] — cancel and blacklist a goal after this; 0: never
-replan_on_cleared_goal: false    # default: false — re-plan when the goal's frontier is explored on the way
-cleared_radius: 0.5              # default: 0.5 [m] — "explored": no frontier cell this close to the goal
+replan_on_cleared_goal: true     # default: true — re-plan when the goal's frontier is explored on the way (paper: false)
+cleared_radius: 1.0              # default: 1.0 [m] — "explored": no frontier cell this close to the goal
 autostart: true                  # default: true — false: start interrupted, wait for ~resume
 visualize: true                  # default: true — publish ~frontiers markers
 look_around: true                # default: true — turn in place at the start and after a reached goal whose frontier persists

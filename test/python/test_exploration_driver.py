@@ -116,3 +116,21 @@ def test_done_only_when_the_explorer_is_done_and_the_base_is_free():
     assert not d.done
     with pytest.raises(ValueError):
         ExplorationDriver(e, base, goal_timeout_s=-1.0)
+
+
+def test_a_goal_whose_frontier_was_seen_on_the_way_gives_way_to_the_next():
+    for replan in (True, False):
+        d, e, base = make(look=False, replan_on_cleared_goal=replan)
+        d.step(0.0, (1.5, 1.0))
+        assert base.sent[0].x < 1.0            # the left end, nearer
+        d.step(1.0, (1.2, 1.0))                # the map did not change: nothing to look at
+        assert base.cancelled == 0
+        cells = corridor_map()
+        cells[1:19, 0] = 100                   # the left end turns out to be a wall
+        e.apply_patch(0, 0, cells[:, :1].copy())
+        d.step(2.0, (1.0, 1.0))
+        if replan:                             # given up (as reached) and the right end sent
+            assert base.cancelled == 1 and d.n_cleared == 1 and e.goals_failed == 0
+            assert len(base.sent) == 2 and base.sent[1].x > 5.0 and d.owner == Owner.EXPLORER
+        else:                                  # the paper's: driven to its end
+            assert base.cancelled == 0 and len(base.sent) == 1

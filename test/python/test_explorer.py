@@ -286,6 +286,33 @@ def test_a_blacklisted_goal_is_retried_from_another_side():
     assert e.next_goal().centroid == pytest.approx((0.15, 1.0)) and e.goals_retried == 1
 
 
+def test_gain_weight_prefers_a_long_frontier_a_little_farther():
+    cells = corridor_map()
+    cells[19, 30:59] = -1                     # the right end's frontier runs along the top too
+    for gain, left in ((0.0, True), (1.0 / 3.0, False)):
+        e = make(cells, (2.3, 1.0), gain_weight=gain)
+        g = e.next_goal()
+        assert (g.centroid[0] < 1.0) == left, (gain, g)
+    with pytest.raises(ValueError):
+        Explorer(gain_weight=-1.0)
+
+
+def test_a_released_goal_waits_for_its_turn():
+    # Released for another try, a goal stays free to be chosen until it fails again, even
+    # when a nearer goal comes first (it used to be blocked again at the next refresh: on
+    # floor_d1 a door's frontier was lost so, and exploration ended at 16 % of the floor).
+    e = make(corridor_map(), (1.5, 1.0), retry_changed_cells=0, retry_distance_m=3.0)
+    e.next_goal()
+    e.on_goal_result(False)                   # the left end: blacklisted
+    e.set_robot(5.0, 1.0)                     # 3.5 m away: released, but the right end is nearer
+    assert e.next_goal().centroid == pytest.approx((5.85, 1.0)) and e.goals_retried == 1
+    e.on_goal_result(False)                   # the right end fails as well
+    again = e.next_goal()
+    assert again is not None and again.centroid == pytest.approx((0.15, 1.0))
+    e.on_goal_result(False)                   # failing again blocks it again
+    assert e.next_goal() is None and e.done
+
+
 def test_failures_in_a_row_without_moving_are_the_robot_not_the_frontiers():
     cells = corridor_map()
     cells[19, 30:40] = -1                     # a third frontier: a gap in the top wall

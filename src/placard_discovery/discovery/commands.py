@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import json
 import sys
 
 from placard_discovery.cli import UsageError
@@ -34,6 +33,9 @@ def register_group(p) -> None:
     p.add_argument("--wd-scan", choices=("always", "detected"), default=None,
                    help="WD: at each reached wall waypoint, always the active scan (the paper's "
                         "Algorithm 1; default) or only where the passive detector fires there")
+    p.add_argument("--replan-on-cleared-goal", action="store_true",
+                   help="give up a frontier goal once its frontier was seen on the way, as "
+                        "explore_lite re-plans (default: every goal driven to its end, the paper's)")
     p.add_argument("--no-progress", action="store_true", help="no progress bar")
     p.set_defaults(func=_run)
 
@@ -47,7 +49,7 @@ def _run(args) -> int:
                     resume=args.resume, time_limit_s=args.time_limit, detector=args.detector,
                     detector_threshold=args.detector_threshold, detector_weights=args.detector_weights,
                     verifier_weights=args.verifier_weights,
-                    progress=not args.no_progress)
+                    replan_on_cleared_goal=args.replan_on_cleared_goal, progress=not args.no_progress)
     if args.confirm_frames is not None:
         cfg.ife.confirm_frames = args.confirm_frames
     if args.wd_scan is not None:

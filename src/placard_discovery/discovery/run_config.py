@@ -10,6 +10,7 @@ from placard_discovery.discovery.frontier_exploration import FrontierExploration
 from placard_discovery.discovery.interruptable_exploration import (IFEParams,
                                                                     InterruptableFrontierExploration)
 from placard_discovery.discovery.wall_scanning import WallScanningDiscovery, WallScanParams
+from placard_discovery.exploration.driver import REPLAN_ON_CLEARED_GOAL
 
 if TYPE_CHECKING:
     from placard_discovery.exploration.explorer import ExplorerParams
@@ -34,6 +35,7 @@ class RunConfig:
     random_start: Optional[bool] = None   # None: the world's start for seed 0, random otherwise
     # costmap (costmap_2d inflation layer names)
     look_around_rad_s: float = 0.8    # in-place turn rate of a look-around [rad/s]
+    replan_on_cleared_goal: bool = REPLAN_ON_CLEARED_GOAL   # False: every goal driven to its end (paper)
     inscribed_radius_m: float = _ROBOT.inscribed_radius   # the C++ defaults: one place
     inflation_radius_m: float = _ROBOT.inflation_radius
     cost_scaling_factor: float = _ROBOT.cost_scaling_factor

@@ -80,7 +80,8 @@ class Trial:
         # a camera sees ahead only: the start turn is owed, and done when exploration starts
         look = LookAround(self.explorer, rate_rad_s=config.look_around_rad_s, start_turn=True)
         base = NavigatorBase(self.navigator, self.sim, lambda: self.port.costmap_grid)
-        self.driver = ExplorationDriver(self.explorer, base, look)
+        self.driver = ExplorationDriver(self.explorer, base, look,
+                                        replan_on_cleared_goal=config.replan_on_cleared_goal)
         self.timing = {"render": 0.0, "detect": 0.0, "map": 0.0, "plan_control": 0.0, "scan": 0.0}
         self.port = SimDiscoveryPort(self.sim, base, self.driver, self.semantic_map,
                                      render=self._render, detect=self.detect, on_view=self.record.view,

@@ -49,15 +49,23 @@ class GoalBase(Protocol):
         """Abandon the goal sent last (no result is expected for it)."""
 
 
+# The driver's defaults, in one place (the explorer node reads its parameters with these).
+GOAL_TIMEOUT_S = 0.0           # [s] 0: a goal may take as long as the base needs
+REPLAN_ON_CLEARED_GOAL = False # True: give up a goal whose frontier was seen on the way
+CLEARED_RADIUS_M = 1.0         # [m] "seen": no frontier cell this close to the goal
+
+
 class ExplorationDriver:
     """Sends the explorer's goals to ``base``, turns for ``look`` (None: no look-around),
     and keeps :attr:`owner`. ``goal_timeout_s`` > 0: a goal not reached in that long fails;
     ``replan_on_cleared_goal``: a goal whose frontier was explored on the way (nothing
-    within ``cleared_radius_m``) counts as reached and the next one is sent."""
+    within ``cleared_radius_m``; checked when the explorer's map changed) counts as
+    reached and the next one is sent, as explore_lite re-plans (off by default: the paper
+    drives every goal to its end, and the camera sees the corridor walls better so)."""
 
     def __init__(self, explorer: Explorer, base: GoalBase, look: Optional[LookAround] = None,
-                 goal_timeout_s: float = 0.0, replan_on_cleared_goal: bool = False,
-                 cleared_radius_m: float = 0.5, log: Optional[Callable[[str], None]] = None):
+                 goal_timeout_s: float = GOAL_TIMEOUT_S, replan_on_cleared_goal: bool = REPLAN_ON_CLEARED_GOAL,
+                 cleared_radius_m: float = CLEARED_RADIUS_M, log: Optional[Callable[[str], None]] = None):
         if goal_timeout_s < 0.0 or cleared_radius_m < 0.0:
             raise ValueError("goal_timeout_s and cleared_radius_m must be >= 0")
         self.explorer = explorer
@@ -69,6 +77,8 @@ class ExplorationDriver:
         self.log = log or (lambda _message: None)
         self.owner = Owner.NONE
         self._goal_sent_s = 0.0
+        self._checked_version = -1     # the explorer's map version the cleared check saw
+        self.n_cleared = 0             # goals given up because their frontier was seen
 
     # ------------------------------------------------------------------ queries
     @property
@@ -92,10 +102,11 @@ class ExplorationDriver:
                 self.base.cancel_goal()
                 self.owner = Owner.NONE
                 self.explorer.on_goal_result(False, f"not reached in {self.goal_timeout_s:.0f} s")
-            elif self.replan_on_cleared_goal and self.explorer.goal_cleared(self.cleared_radius_m):
+            elif self.replan_on_cleared_goal and self._goal_cleared():
                 self.log("the goal's frontier was explored on the way: re-planning")
                 self.base.cancel_goal()
                 self.owner = Owner.NONE
+                self.n_cleared += 1
                 self.explorer.on_goal_result(True)
         if self.owner != Owner.NONE or robot_xy is None or self.interrupted:
             return
@@ -110,6 +121,14 @@ class ExplorationDriver:
             return
         self.owner = Owner.EXPLORER
         self._goal_sent_s = now_s
+
+    def _goal_cleared(self) -> bool:
+        """The goal's frontier is gone; looked at once per change of the explorer's map."""
+        version = self.explorer.detector.version
+        if version == self._checked_version:
+            return False
+        self._checked_version = version
+        return self.explorer.goal_cleared(self.cleared_radius_m)
 
     def on_goal_result(self, success: bool, now_s: float, why: str = "") -> None:
         """The base finished the explorer's goal (``why``: the reason of a failure). A

@@ -16,7 +16,8 @@ after, again the best choice within that radius (the sensor cannot clear it from
 ever: a drive fails on the robot's own partial map, and the map changes. A blacklisted goal
 is tried again once at least ``retry_changed_cells`` cells within ``retry_radius_m`` of it
 changed since its last failure, or once the robot stands ``retry_distance_m`` from every
-place it failed from (another side); after ``max_failures`` failures it stays blacklisted.
+place it failed from (another side), and stays free to be chosen until a goal there fails
+again (a nearer goal may come first); after ``max_failures`` failures it stays blacklisted.
 A failure says something about the frontier only when the robot could move: after
 ``stuck_failures`` goals in a row were blacklisted with the robot never leaving ``stuck_radius_m``
 of where it stood, their blacklistings are taken back and exploration ends with the reason
@@ -93,6 +94,7 @@ class BlacklistEntry:
     failures: int                            # times a goal here failed
     window: Optional[np.ndarray]             # the map around it at the last failure
     failed_from: List[Tuple[float, float]] = field(default_factory=list)  # robot positions [m]
+    released: bool = False                   # may be tried again: blocks nothing until it fails again
 
 
 @dataclass
@@ -129,6 +131,9 @@ class ExplorerParams:
                                       # it is stuck, not the frontiers (0: never)
     stuck_radius_m: float = 0.3       # "without moving": within this of where it stood (more
                                       # than the navigator's recovery backs off) [m]
+    gain_weight: float = 0.0          # rank by distance - gain_weight * frontier length (m of
+                                      # distance one m of frontier is worth; explore_lite's
+                                      # gain/potential scale is 1/3); 0: distance alone (paper)
 
     def validate(self) -> None:
         if self.min_blob_cells < 1:
@@ -148,6 +153,8 @@ class ExplorerParams:
         for name in ("goal_search_radius_m", "retry_radius_m", "retry_distance_m"):
             if not getattr(self, name) >= 0.0:
                 raise ValueError(f"{name} must be >= 0")
+        if not self.gain_weight >= 0.0:
+            raise ValueError("gain_weight must be >= 0")
         if self.stuck_failures < 0 or not self.stuck_radius_m >= 0.0:
             raise ValueError("stuck_failures and stuck_radius_m must be >= 0")
         if self.retry_changed_cells < 0 or self.max_failures < 1:
@@ -250,6 +257,7 @@ class Explorer:
             e = BlacklistEntry(x=x, y=y, failures=0, window=None)
             self.entries.append(e)
         e.failures += 1
+        e.released = False
         e.window = self._window(x, y)
         if self._robot is not None:
             e.failed_from.append(self._robot)
@@ -265,6 +273,8 @@ class Explorer:
         p = self.params
         if e.failures >= p.max_failures:
             return True
+        if e.released:
+            return False
         changed = self._changed_since(e) if p.retry_changed_cells > 0 else 0
         if p.retry_changed_cells > 0 and changed >= p.retry_changed_cells:
             why = f"{changed} cells near it changed"
@@ -275,8 +285,10 @@ class Explorer:
         else:
             return True
         self._event(f"blacklisted goal ({e.x:.2f}, {e.y:.2f}) may be tried again: {why}")
-        e.window = self._window(e.x, e.y)
-        e.failed_from = []           # a new side: the next failure sets where it is
+        # Released until a goal here fails again (whenever the explorer gets to it; a
+        # nearer goal may come first): the next failure sets the window and the side anew.
+        e.released = True
+        e.failed_from = []
         self.goals_retried += 1
         return False
 
@@ -445,7 +457,8 @@ class Explorer:
                 d = float(flat[b.cells].min())
                 if math.isfinite(d):
                     ranked.append((d, b))
-        ranked.sort(key=lambda t: t[0])
+        gw = self.params.gain_weight * self.detector.grid.resolution
+        ranked.sort(key=lambda t: t[0] - gw * t[1].size)
         return ranked
 
     # ------------------------------------------------------------------ the state machine
