@@ -25,6 +25,8 @@ recovery_backoff_vel: 0.1         # default: 0.1 [m/s]
 recovery_timeout_s: 6.0           # default: 6.0 [s]
 blocked_replan_period_s: 1.0      # default: 1.0 [s]
 unknown_is_obstacle: false        # default: false (unknown cells in the collision check)
+blind_range_m: 0.5                # default: 0.5 [m] unknown cells nearer than the camera's minimum range ...
+blind_half_fov_rad: 0.506         # default: 0.506 [rad] ... within this of its heading count in the check (0: off)
 controller:
   max_linear_vel: 0.5             # default: 0.5 [m/s]
   max_angular_vel: 1.0            # default: 1.0 [rad/s]

@@ -287,9 +287,43 @@ def test_unknown_cells_beside_the_path_stop_the_robot_but_not_its_own_footprint(
     assert not ctrl.compute((1.6, 2.15, 0.0), swept, 0.1, 0.5, 0.0).blocked
 
 
+def test_unknown_cells_in_the_cameras_blind_range_ahead_stop_the_robot():
+    # A wall the camera first meets nearer than its 0.5 m minimum range returns no depth:
+    # unknown cells just ahead. Unknown cells beside or behind the robot, or farther, do not count.
+    grid = room_grid()
+    grid[40:46, 44:48] = -1          # x 2.2..2.4, y 2.0..2.3: 0.3-0.5 m ahead, beside the path
+    costmap = costmap_of(grid)
+    ctrl = RegulatedPurePursuit()
+    path = np.array([[1.2, 2.0], [5.0, 2.0]])
+    local = LocalCostmap.from_grid(costmap)
+    ctrl.set_path(path, 0.0)
+    assert not ctrl.compute((1.9, 2.0, 0.0), local, 0.1, 0.3, 0.0).blocked   # no blind sector
+    local.blind = (1.9, 2.0, 0.0, math.radians(29.0), 0.5)
+    ctrl.set_path(path, 0.0)
+    assert ctrl.compute((1.9, 2.0, 0.0), local, 0.1, 0.3, 0.0).blocked
+    blind = [(x, y) for x, y in local.obstacles_near(1.9, 2.0, 1.0) if 2.2 <= x <= 2.4 and 2.0 <= y <= 2.3]
+    assert blind and all(math.hypot(x - 1.9, y - 2.0) <= 0.5 and math.atan2(y - 2.0, x - 1.9) <= math.radians(29.0)
+                         for x, y in blind)
+    assert len(blind) < 24                                       # not the whole patch: the sector's part
+    local.blind = (1.9, 2.0, math.pi, math.radians(29.0), 0.5)   # facing away: behind it
+    assert not any((2.2 <= x <= 2.4) and (2.0 <= y <= 2.3) for x, y in local.obstacles_near(1.9, 2.0, 1.0))
+    local.blind = (1.5, 2.0, 0.0, math.radians(29.0), 0.5)       # 0.7 m away: the camera sees it
+    assert not any((2.2 <= x <= 2.4) and (2.0 <= y <= 2.3) for x, y in local.obstacles_near(1.5, 2.0, 1.0))
+    # the navigator sets the sector from the robot's pose; 0 turns it off
+    assert NavigatorParams().blind_range_m == 0.5
+    off = Navigator(NavigatorParams(blind_range_m=0.0))
+    off.set_goal((3.0, 2.0, 0.0), (1.9, 2.0, 0.0), costmap, 0.0)
+    off.step(0.1, (1.9, 2.0, 0.0), costmap)
+    assert off._local.blind is None
+    on = Navigator()
+    on.set_goal((3.0, 2.0, 0.0), (1.9, 2.0, 0.0), costmap, 0.0)
+    on.step(0.1, (1.9, 2.0, 0.0), costmap)
+    assert on._local.blind is not None
+
+
 def test_the_navigator_remembers_its_footprint_as_the_grid_grows():
     from placard_discovery.navigation.navigator import carry_mask
-    nav = Navigator()
+    nav = Navigator(NavigatorParams(blind_range_m=0.0))   # the blind sector would block the way out
     grid = room_grid()
     grid[30:50, 10:30] = -1         # the robot starts in a patch the camera never saw
     costmap = costmap_of(grid)

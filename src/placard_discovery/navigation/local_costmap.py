@@ -25,6 +25,10 @@ class LocalCostmap:
     lethal_value: cells >= this are obstacles for the clearance (100: only obstacles, not
     the inscribed zone); unknown_is_obstacle: count unknown (-1) cells as obstacles too,
     except those ``known_free`` marks (the cells the robot's footprint has covered).
+    ``blind``: (x, y, yaw, half_fov_rad, range_m) of a depth camera whose near range is
+    blind, or None: the unknown cells inside that sector count as obstacles (a surface
+    nearer than a camera's minimum range returns no depth, so it stays unknown however
+    long the camera looks at it; free space there would have been seen from farther).
     """
 
     def __init__(self, cells: np.ndarray, resolution: float, origin_x: float, origin_y: float,
@@ -39,6 +43,7 @@ class LocalCostmap:
         # (H, W) bool or None: unknown cells known to be free all the same (the robot's own
         # footprint has been there), never obstacles
         self.known_free = known_free
+        self.blind: Optional[Tuple[float, float, float, float, float]] = None
 
     @classmethod
     def from_grid(cls, grid, **kwargs) -> "LocalCostmap":
@@ -75,6 +80,8 @@ class LocalCostmap:
                 if self.known_free is not None:
                     unknown &= ~self.known_free[rr0:rr1 + 1, cc0:cc1 + 1]
                 mask |= unknown
+            elif self.blind is not None:
+                mask |= self._blind_unknown(win, cc0, rr0)
             rows, cols = np.nonzero(mask)
             pts.append(np.column_stack([self.origin_x + (cols + cc0 + 0.5) * res,
                                         self.origin_y + (rows + rr0 + 0.5) * res]))
@@ -91,6 +98,25 @@ class LocalCostmap:
                 border.append((x, self.origin_y + (h + 0.5) * res))
             pts.append(np.asarray(border, dtype=float))
         return np.concatenate(pts) if pts else np.zeros((0, 2))
+
+    def _blind_unknown(self, win: np.ndarray, c0: int, r0: int) -> np.ndarray:
+        """Unknown cells of the window (top-left cell c0, r0) inside the blind sector."""
+        bx, by, byaw, half_fov, rng = self.blind
+        unknown = win < 0
+        if self.known_free is not None:
+            unknown &= ~self.known_free[r0:r0 + win.shape[0], c0:c0 + win.shape[1]]
+        if not unknown.any():
+            return unknown
+        res = self.resolution
+        rows, cols = np.nonzero(unknown)
+        dx = self.origin_x + (cols + c0 + 0.5) * res - bx
+        dy = self.origin_y + (rows + r0 + 0.5) * res - by
+        off = np.arctan2(dy, dx) - byaw
+        bearing = np.abs(np.arctan2(np.sin(off), np.cos(off)))
+        inside = (dx * dx + dy * dy <= rng * rng) & (bearing <= half_fov)
+        out = np.zeros_like(unknown)
+        out[rows[inside], cols[inside]] = True
+        return out
 
     @staticmethod
     def clearance(points_xy: np.ndarray, obstacles: np.ndarray) -> np.ndarray:

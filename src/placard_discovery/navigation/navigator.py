@@ -67,6 +67,13 @@ class NavigatorParams:
     # in the robot's map), but on gdc_3ne seed 1 it left the robot stuck at its start (the
     # camera never sees the floor right beside it) and cost 2 placards (docs/navigation.md).
     unknown_is_obstacle: bool = False
+    # Unknown cells the camera looks at from nearer than its minimum range count in the
+    # controller's check (LocalCostmap.blind): a wall the robot first comes that close to
+    # returns no depth and stays unknown (gdc_3ne IFE at e1f87e5: one contact per seed,
+    # each with unknown wall cells). The camera's minimum range (0.5 m) and half its
+    # horizontal field of view (29 deg), from base_link; 0: off.
+    blind_range_m: float = 0.5
+    blind_half_fov_rad: float = 0.506   # [rad] (29 deg)
 
 
 class Navigator:
@@ -155,6 +162,8 @@ class Navigator:
         if self._recovery is not None:
             return self._command(*self._recover(t, pose, dt, v_now, w_now))
 
+        if p.blind_range_m > 0.0 and not p.unknown_is_obstacle:
+            self._local.blind = (pose[0], pose[1], pose[2], p.blind_half_fov_rad, p.blind_range_m)
         out = self.controller.compute(pose, self._local, dt, v_now, w_now)
         if out.done:
             self.status = NavStatus.SUCCEEDED
