@@ -11,11 +11,11 @@ centroid may lie in unknown space or against a wall), not a simulation of the ca
 ``--variants`` compares explorer rules on the same starts (``--starts N``: seed 0 from the
 world's start, seeds 1.. from random starts, as ``run`` draws them): ``default`` (the
 explorer's and the driver's defaults: blacklisted goals retried when the map near them
-changes, done when no frontier is reachable) against ``forever``, explore_lite's rule (a failed goal blacklisted for good, 8-connected
-blobs, no reachability check), ``replan_on_cleared`` (a goal whose frontier was seen on
-the way given up for the next, as explore_lite re-plans) and ``gain`` (blobs ranked by
-distance minus a third of their length, explore_lite's scales). ``explored_fraction`` is the
-reachable floor (0.27 m clearance, connected to the start) the sensor saw, as in ``run``'s
+changes, done when no frontier is reachable) against ``forever``, explore_lite's rule (a
+failed goal blacklisted for good, 8-connected blobs, no reachability check),
+``replan_on_cleared`` (a goal whose frontier was seen on the way given up for the next, as
+explore_lite re-plans) and ``gain`` (blobs ranked by distance minus a third of their
+length, explore_lite's scales). ``explored_fraction`` is the reachable floor (0.27 m clearance, connected to the start) the sensor saw, as in ``run``'s
 metrics; ``explored_at`` the same at fixed times.
 """
 
@@ -88,6 +88,10 @@ def explore(gt, res, origin, start, goal_point, clearance, max_sim_s, variant="d
     nav = Navigator()
     driver = ExplorationDriver(ex, NavigatorBase(nav, robot, lambda: costmap[1]),
                                LookAround(ex, start_turn=True), **driver_kw)
+    def seen() -> float:
+        """The reachable floor the sensor has seen so far."""
+        return round(float((reachable & (known == 0)).sum() / reachable.sum()), 4)
+
     refused = collections.Counter()
     time_s = collections.Counter()     # what the robot did: drive, turn (in place), look, stopped
     explored_at = {}
@@ -123,8 +127,9 @@ def explore(gt, res, origin, start, goal_point, clearance, max_sim_s, variant="d
     while t < max_sim_s:
         if tick % map_every == 0:
             observe()
-        if reachable is not None and len(explored_at) < len(EXPLORED_AT_S) and t >= EXPLORED_AT_S[len(explored_at)]:
-            explored_at[EXPLORED_AT_S[len(explored_at)]] = round(float((reachable & (known == 0)).sum() / reachable.sum()), 4)
+        due = EXPLORED_AT_S[len(explored_at)] if len(explored_at) < len(EXPLORED_AT_S) else None
+        if reachable is not None and reachable.any() and due is not None and t >= due:
+            explored_at[due] = seen()
         driver.step(t, robot.pose[:2])
         if driver.done:
             break
@@ -153,7 +158,7 @@ def explore(gt, res, origin, start, goal_point, clearance, max_sim_s, variant="d
            "time_s": {k: round(v, 1) for k, v in sorted(time_s.items())},
            "refused": dict(refused.most_common()), "exploration": ex.stats()}
     if reachable is not None and reachable.any():
-        out["explored_fraction"] = round(float((reachable & (known == 0)).sum() / reachable.sum()), 4)
+        out["explored_fraction"] = seen()
         out["explored_at"] = {str(k): f for k, f in explored_at.items()}
     return out
 
