@@ -250,7 +250,7 @@ def test_a_frontier_behind_a_gap_narrower_than_the_robot_is_unreachable():
 def test_a_blacklisted_goal_is_retried_when_the_map_near_it_changes():
     cells = corridor_map()
     e = make(cells, (1.5, 1.0))
-    g = e.next_goal()
+    e.next_goal()
     e.on_goal_result(False, "no path")        # the left end: blacklisted
     assert e.next_goal().centroid == pytest.approx((5.85, 1.0))
     e.on_goal_result(False, "no path")        # the right end too: done

@@ -10,8 +10,7 @@ import numpy as np
 
 from placard_discovery.discovery.frontier_exploration import FrontierExploration
 from placard_discovery.discovery.interruptable_exploration import IFEParams, InterruptableFrontierExploration
-from placard_discovery.discovery.port import Detection, Frame
-from placard_discovery.discovery.semantic_map import Observation
+from placard_discovery.records import Detection, Frame, Observation
 from placard_discovery.discovery.wall_scanning import WallScanningDiscovery, WallScanParams
 
 K = np.array([[525.0, 0, 319.5], [0, 525.0, 239.5], [0, 0, 1]])
@@ -47,7 +46,7 @@ class ScriptedPort:
     def exploration_done(self): return self.done
     def drive_to(self, x, y, yaw): self.calls.append(("drive", round(x, 2), round(y, 2), round(yaw, 2)))
     def cancel_drive(self): self.calls.append(("cancel",))
-    def detect(self): return [Detection(PLACARD_BOX, 0.9)]
+    def detect(self): return [Detection.from_box(PLACARD_BOX, 0.9)]
     def latest_frame(self): return frame_facing_wall()
     def log(self, m): pass
     def registered_positions(self): return [o.position for o in self.registered]
@@ -72,17 +71,17 @@ class ScriptedPort:
 def test_ife_interrupts_drives_scans_registers_and_resumes():
     port = ScriptedPort()
     ife = InterruptableFrontierExploration(port, IFEParams(min_dist_m=0.8, max_dist_m=1.6))
-    ife.on_detections(frame_facing_wall(), [Detection(PLACARD_BOX, 0.9)])
+    ife.on_detections(frame_facing_wall(), [Detection.from_box(PLACARD_BOX, 0.9)])
     assert port.calls[0][0] == "interrupt" and ife.state == "approaching"
     kind, x, y, yaw = port.calls[1]
     assert kind == "drive" and math.isclose(x, WALL_X - 0.8, abs_tol=0.03) and abs(yaw) < 0.05
-    ife.on_detections(frame_facing_wall(), [Detection(PLACARD_BOX, 0.9)])   # ignored while busy
+    ife.on_detections(frame_facing_wall(), [Detection.from_box(PLACARD_BOX, 0.9)])   # ignored while busy
     assert len(port.calls) == 2
     ife.on_drive_result(True)
     assert [c[0] for c in port.calls[2:]] == ["scan", "register", "resume"]
     assert ife.state == "exploring" and ife.n_interrupts == 1
     # the registered placard never interrupts again
-    ife.on_detections(frame_facing_wall(0.5, 0.1), [Detection(PLACARD_BOX, 0.9)])
+    ife.on_detections(frame_facing_wall(0.5, 0.1), [Detection.from_box(PLACARD_BOX, 0.9)])
     assert len(port.calls) == 5
     port.done = True
     ife.tick()
@@ -93,7 +92,7 @@ def test_ife_bounded_attempts_when_the_scan_reads_nothing():
     port = ScriptedPort(scan_text="")
     ife = InterruptableFrontierExploration(port, IFEParams(max_attempts=2))
     for _ in range(4):
-        ife.on_detections(frame_facing_wall(), [Detection(PLACARD_BOX, 0.9)])
+        ife.on_detections(frame_facing_wall(), [Detection.from_box(PLACARD_BOX, 0.9)])
         ife.on_drive_result(True)
     assert ife.n_interrupts == 2
     assert sum(c[0] == "scan" for c in port.calls) == 2
@@ -105,13 +104,13 @@ def test_ife_no_free_viewpoint_is_not_an_attempt_and_is_retried_later():
     port.is_free = lambda x, y: mapped["yet"] and x < WALL_X - 0.3   # nothing free yet
     ife = InterruptableFrontierExploration(port, IFEParams(max_attempts=2, viewpoint_retry_s=3.0))
     for k in range(5):                 # five frames in 1 s: one search, then the wait
-        ife.on_detections(frame_facing_wall(stamp=0.2 * k), [Detection(PLACARD_BOX, 0.9)])
+        ife.on_detections(frame_facing_wall(stamp=0.2 * k), [Detection.from_box(PLACARD_BOX, 0.9)])
     assert port.calls == [] and ife.state == "exploring"
     assert len(ife.attempts) == 1 and ife.attempts[0].searches == 1 and ife.attempts[0].count == 0
     mapped["yet"] = True               # the space in front of the placard is mapped now
-    ife.on_detections(frame_facing_wall(stamp=2.0), [Detection(PLACARD_BOX, 0.9)])
+    ife.on_detections(frame_facing_wall(stamp=2.0), [Detection.from_box(PLACARD_BOX, 0.9)])
     assert port.calls == []            # still inside the retry wait
-    ife.on_detections(frame_facing_wall(stamp=3.2), [Detection(PLACARD_BOX, 0.9)])
+    ife.on_detections(frame_facing_wall(stamp=3.2), [Detection.from_box(PLACARD_BOX, 0.9)])
     assert port.calls[0][0] == "interrupt" and ife.state == "approaching"
     assert ife.attempts[0].count == 1 and ife.n_interrupts == 1
 
@@ -121,7 +120,7 @@ def test_ife_visits_placards_seen_without_a_viewpoint_when_exploration_is_done()
     mapped = {"yet": False}
     port.is_free = lambda x, y: mapped["yet"] and x < WALL_X - 0.3
     ife = InterruptableFrontierExploration(port, IFEParams())
-    ife.on_detections(frame_facing_wall(), [Detection(PLACARD_BOX, 0.9)])   # no viewpoint yet
+    ife.on_detections(frame_facing_wall(), [Detection.from_box(PLACARD_BOX, 0.9)])   # no viewpoint yet
     assert port.calls == [] and ife.attempts[0].searches == 1
     port.done, mapped["yet"] = True, True      # the robot went elsewhere; exploration ends
     ife.tick()
@@ -137,11 +136,11 @@ def test_ife_visits_placards_seen_without_a_viewpoint_when_exploration_is_done()
 def test_ife_sweep_gives_up_a_placard_with_no_viewpoint_on_the_final_map_and_skips_unreadable():
     port = ScriptedPort(scan_text="")
     ife = InterruptableFrontierExploration(port, IFEParams())
-    ife.on_detections(frame_facing_wall(), [Detection(PLACARD_BOX, 0.9)])
+    ife.on_detections(frame_facing_wall(), [Detection.from_box(PLACARD_BOX, 0.9)])
     ife.on_drive_result(True)                  # scanned, read nothing: not visited again
     port.calls.clear()
     port.is_free = lambda x, y: False
-    ife.on_detections(frame_facing_wall(0.0, 2.0), [Detection(PLACARD_BOX, 0.9)])   # another, no viewpoint
+    ife.on_detections(frame_facing_wall(0.0, 2.0), [Detection.from_box(PLACARD_BOX, 0.9)])   # another, no viewpoint
     port.done = True
     ife.tick()
     assert ife.finished and port.calls == [] and ife.n_sweep_visits == 0
@@ -151,9 +150,9 @@ def test_ife_sweep_gives_up_a_placard_with_no_viewpoint_on_the_final_map_and_ski
 def test_ife_failed_drive_resumes_and_far_detections_wait():
     port = ScriptedPort()
     ife = InterruptableFrontierExploration(port, IFEParams(max_range_m=2.0))
-    ife.on_detections(frame_facing_wall(), [Detection(PLACARD_BOX, 0.9)])   # 3 m away: waits
+    ife.on_detections(frame_facing_wall(), [Detection.from_box(PLACARD_BOX, 0.9)])   # 3 m away: waits
     assert port.calls == []
-    ife.on_detections(frame_facing_wall(1.5), [Detection(PLACARD_BOX, 0.9)])
+    ife.on_detections(frame_facing_wall(1.5), [Detection.from_box(PLACARD_BOX, 0.9)])
     ife.on_drive_result(False, "no path")
     assert port.calls[-1] == ("resume",) and ife.state == "exploring"
     assert not any(c[0] == "scan" for c in port.calls)
@@ -162,7 +161,7 @@ def test_ife_failed_drive_resumes_and_far_detections_wait():
 def test_ife_a_placard_seen_only_from_afar_is_visited_when_exploration_is_done():
     port = ScriptedPort()
     ife = InterruptableFrontierExploration(port, IFEParams(max_range_m=2.0))
-    ife.on_detections(frame_facing_wall(), [Detection(PLACARD_BOX, 0.9)])   # 3 m away: no interrupt
+    ife.on_detections(frame_facing_wall(), [Detection.from_box(PLACARD_BOX, 0.9)])   # 3 m away: no interrupt
     assert port.calls == [] and ife.stats()["far_sightings"] == 1 and ife.stats()["placard_attempts"] == 0
     assert ife.attempt_records()[0]["far_only"]
     port.done = True                           # never seen nearer; exploration ends
@@ -173,8 +172,8 @@ def test_ife_a_placard_seen_only_from_afar_is_visited_when_exploration_is_done()
     # seen nearer while exploring, the sighting becomes an ordinary attempt
     port2 = ScriptedPort()
     ife2 = InterruptableFrontierExploration(port2, IFEParams(max_range_m=2.0))
-    ife2.on_detections(frame_facing_wall(), [Detection(PLACARD_BOX, 0.9)])
-    ife2.on_detections(frame_facing_wall(1.5), [Detection(PLACARD_BOX, 0.9)])
+    ife2.on_detections(frame_facing_wall(), [Detection.from_box(PLACARD_BOX, 0.9)])
+    ife2.on_detections(frame_facing_wall(1.5), [Detection.from_box(PLACARD_BOX, 0.9)])
     assert port2.calls[0][0] == "interrupt" and len(ife2.attempts) == 1
     assert ife2.stats() == {"placard_attempts": 1, "far_sightings": 0, "sweep_visits": 0}
 
@@ -184,17 +183,17 @@ def test_ife_unreachable_viewpoint_is_not_an_attempt_but_a_failed_drive_is():
     ife = InterruptableFrontierExploration(port, IFEParams(max_attempts=2, viewpoint_retry_s=3.0))
     for k in range(3):   # the planner finds no path three times: the robot never moves
         port.t = 3.5 * k
-        ife.on_detections(frame_facing_wall(1.0, stamp=port.t), [Detection(PLACARD_BOX, 0.9)])
+        ife.on_detections(frame_facing_wall(1.0, stamp=port.t), [Detection.from_box(PLACARD_BOX, 0.9)])
         assert ife.state == "approaching"
         ife.on_drive_result(False, "no path: the goal is not reachable from the start")
         assert ife.attempts[0].count == 0 and ife.attempts[0].searches == k + 1
-        ife.on_detections(frame_facing_wall(1.0, stamp=port.t + 0.2), [Detection(PLACARD_BOX, 0.9)])
+        ife.on_detections(frame_facing_wall(1.0, stamp=port.t + 0.2), [Detection.from_box(PLACARD_BOX, 0.9)])
         assert ife.state == "exploring"     # inside the retry wait
     assert ife.n_interrupts == 3
     # drives that moved the robot and then failed are attempts, max_attempts of them
     for k in range(3):
         port.t = 20.0 + 3.5 * k
-        ife.on_detections(frame_facing_wall(1.0, stamp=port.t), [Detection(PLACARD_BOX, 0.9)])
+        ife.on_detections(frame_facing_wall(1.0, stamp=port.t), [Detection.from_box(PLACARD_BOX, 0.9)])
         port.pose = (0.5 * (k + 1), 0.0, 0.0)
         ife.on_drive_result(False, "blocked")
     assert ife.attempts[0].count == 2 and ife.n_interrupts == 5
@@ -231,7 +230,7 @@ def test_wd_waits_for_exploration_then_visits_every_waypoint():
 def test_fe_never_interrupts():
     port = ScriptedPort()
     fe = FrontierExploration(port)
-    fe.on_detections(frame_facing_wall(), [Detection(PLACARD_BOX, 0.9)])
+    fe.on_detections(frame_facing_wall(), [Detection.from_box(PLACARD_BOX, 0.9)])
     assert port.calls == [] and fe.n_detection_frames == 1
     port.done = True
     fe.tick()
@@ -241,9 +240,9 @@ def test_fe_never_interrupts():
 def test_ife_confirmation_needs_two_frames():
     port = ScriptedPort()
     ife = InterruptableFrontierExploration(port, IFEParams(confirm_frames=2, confirm_window_s=1.0))
-    ife.on_detections(frame_facing_wall(stamp=0.0), [Detection(PLACARD_BOX, 0.9)])
+    ife.on_detections(frame_facing_wall(stamp=0.0), [Detection.from_box(PLACARD_BOX, 0.9)])
     assert port.calls == []                           # one sighting
-    ife.on_detections(frame_facing_wall(stamp=5.0), [Detection(PLACARD_BOX, 0.9)])
+    ife.on_detections(frame_facing_wall(stamp=5.0), [Detection.from_box(PLACARD_BOX, 0.9)])
     assert port.calls == []                           # the first one is too old
-    ife.on_detections(frame_facing_wall(stamp=5.4), [Detection(PLACARD_BOX, 0.9)])
+    ife.on_detections(frame_facing_wall(stamp=5.4), [Detection.from_box(PLACARD_BOX, 0.9)])
     assert port.calls[0][0] == "interrupt"

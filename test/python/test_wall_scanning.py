@@ -95,9 +95,9 @@ class _WallPort:
     def register(self, obs): pass
 
     def detect(self):
-        from placard_discovery.discovery.port import Detection
+        from placard_discovery.records import Detection
         self.detects += 1
-        return [Detection((300.0, 150.0, 340.0, 165.0), 0.9)] if self.goal[0] > 3.0 else []
+        return [Detection(300.0, 150.0, 340.0, 165.0, 0.9)] if self.goal[0] > 3.0 else []
 
     def scan(self, box=None):
         self.scans.append(self.goal)

@@ -44,7 +44,8 @@ from typing import List, Optional, Tuple
 
 import numpy as np
 
-from placard_discovery.discovery.port import Detection, DiscoveryPort, Frame, Strategy
+from placard_discovery.discovery.port import DiscoveryPort, Strategy
+from placard_discovery.records import Detection, Frame
 from placard_discovery.discovery.viewpoint import (MIN_WALL_NORMAL_XY, PlaneFit, Viewpoint, box_cloud,
                                                    choose_viewpoint, fit_plane)
 

@@ -16,31 +16,11 @@ ends, and ``tick`` at the control rate.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
 from typing import List, Optional, Protocol, Sequence, Tuple
 
 import numpy as np
 
-from placard_discovery.discovery.semantic_map import Observation
-
-
-@dataclass
-class Frame:
-    """One synchronized RGB-D frame, as the strategies see it."""
-
-    stamp: float                # [s]
-    rgb: Optional[np.ndarray]   # (H, W, 3) uint8, rgb8 (None where only depth is at hand)
-    depth: np.ndarray           # (H, W) float32 [m], NaN invalid (REP 118)
-    K: np.ndarray               # (3, 3) intrinsics of the optical frame
-    T_map_camera: np.ndarray    # (4, 4) pose of the optical frame in map
-
-
-@dataclass
-class Detection:
-    """A passive detection: box (x_min, y_min, x_max, y_max) [px] and score."""
-
-    box: Tuple[float, float, float, float]
-    score: float
+from placard_discovery.records import Detection, Frame, Observation
 
 
 class DiscoveryPort(Protocol):

@@ -42,6 +42,7 @@ import yaml
 
 from placard_discovery.files import write_atomic
 from placard_discovery.geometry import quaternion_from_matrix
+from placard_discovery.records import Observation
 
 FORMAT_VERSION = 1
 PLACARD_WIDTH_M = 0.151
@@ -50,39 +51,6 @@ PLACARD_HEIGHT_M = 0.051
 
 class SemanticMapError(ValueError):
     """A semantic map file that cannot be read; the message names the field."""
-
-
-@dataclass
-class Observation:
-    """One reading of one placard from one view."""
-
-    text: str
-    confidence: float            # text confidence in [0, 1]
-    position: np.ndarray         # placard centre in map [m], shape (3,)
-    normal: np.ndarray           # unit normal out of the wall, shape (3,)
-    stamp: float = 0.0           # [s]
-    reprojection_error_px: float = 0.0
-
-    def __post_init__(self):
-        self.position = np.asarray(self.position, dtype=float).reshape(3)
-        n = np.asarray(self.normal, dtype=float).reshape(3)
-        norm = float(np.linalg.norm(n))
-        if not np.all(np.isfinite(self.position)):
-            raise ValueError("observation position must be finite")
-        if not (norm > 1e-9 and math.isfinite(norm)):
-            raise ValueError("observation normal must be a finite non-zero vector")
-        self.normal = n / norm
-        self.confidence = float(min(max(self.confidence, 0.0), 1.0))
-
-    def to_dict(self) -> dict:
-        return {
-            "text": self.text,
-            "confidence": round(self.confidence, 4),
-            "position": [round(float(v), 4) for v in self.position],
-            "normal": [round(float(v), 4) for v in self.normal],
-            "stamp": round(float(self.stamp), 3),
-            "reprojection_error_px": round(float(self.reprojection_error_px), 3),
-        }
 
 
 @dataclass

@@ -16,8 +16,8 @@ from typing import Callable, Dict, List, Optional
 
 import numpy as np
 
-from placard_discovery.discovery.port import Detection, Frame
-from placard_discovery.discovery.semantic_map import Observation, SemanticMap
+from placard_discovery.discovery.semantic_map import SemanticMap
+from placard_discovery.records import Detection, Frame, Observation
 from placard_discovery.exploration.driver import ExplorationDriver, Owner
 
 
@@ -31,8 +31,7 @@ def frame_detector(kind: str, sim, weights=None, threads: int = 1, threshold=Non
         raise ValueError(f"detector must be 'yolo' or 'oracle', got {kind!r}")
     from placard_discovery.perception.detector import Detector
     net = Detector.load(weights, threads=threads, score_threshold=threshold, verifier=verifier)
-    return lambda frame: [Detection(tuple(float(v) for v in d.box), float(d.score))
-                          for d in net.detect(frame.rgb)]
+    return lambda frame: net.detect(frame.rgb)
 
 
 class CostmapView:
@@ -178,8 +177,7 @@ class SimDiscoveryPort:
 
     def latest_frame(self) -> Optional[Frame]:
         f = self.frame
-        return None if f is None else Frame(stamp=f.stamp, rgb=f.rgb, depth=f.depth, K=f.K,
-                                            T_map_camera=f.T_map_camera)
+        return None if f is None else f.without_ground_truth()
 
     def register(self, observations: List[Observation]) -> None:
         for o in observations:

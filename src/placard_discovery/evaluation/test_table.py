@@ -21,7 +21,6 @@ import json
 import multiprocessing as mp
 import os
 import time
-from dataclasses import replace
 from pathlib import Path
 from typing import Dict, List, Sequence
 

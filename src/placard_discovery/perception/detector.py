@@ -24,32 +24,15 @@ from __future__ import annotations
 
 import math
 import time
-from dataclasses import dataclass
 from pathlib import Path
 from typing import List, Optional, Sequence, Tuple, Union
 
 import numpy as np
 
+from placard_discovery.records import Detection
+
 STRIDE = 8
 DEFAULT_INPUT = (320, 240)      # (width, height) [px]
-
-
-@dataclass
-class Detection:
-    """One detected placard: box in the input image's pixels (x right, y down)."""
-    x_min: float
-    y_min: float
-    x_max: float
-    y_max: float
-    score: float
-
-    @property
-    def box(self) -> Tuple[float, float, float, float]:
-        return (self.x_min, self.y_min, self.x_max, self.y_max)
-
-    @property
-    def height(self) -> float:
-        return self.y_max - self.y_min
 
 
 def default_config(anchors_px: Sequence[Sequence[float]]) -> dict:

@@ -62,7 +62,7 @@ class ScanObservation:
 
     def to_observation(self, stamp: float = 0.0):
         """The semantic map's :class:`Observation` of this reading."""
-        from placard_discovery.discovery.semantic_map import Observation
+        from placard_discovery.records import Observation
         return Observation(text=self.text, confidence=self.confidence, position=self.position,
                            normal=self.normal, stamp=stamp,
                            reprojection_error_px=self.reprojection_error_px)

@@ -57,7 +57,6 @@ def load_training_world(spec: str):
 def sample_views(sim, world, rng: np.random.Generator, n: int, max_tries: int = 40
                  ) -> List[Tuple[np.ndarray, np.ndarray]]:
     """n (rgb, placard mask) pairs: 70 % aimed at placards, 20 % at distractors, 10 % random."""
-    from placard_discovery.sim.simulator import FIRST_SIGN_INSTANCE  # noqa: F401
     signs_p = list(world.placards)
     signs_d = list(world.distractors)
     out = []

@@ -7,13 +7,15 @@ import rospy
 from geometry_msgs.msg import PoseStamped
 from std_msgs.msg import Header
 
-from placard_discovery.discovery.semantic_map import Observation, RegisteredPlacard, quaternion_from_normal
+from placard_discovery.discovery.semantic_map import RegisteredPlacard, quaternion_from_normal
+from placard_discovery.geometry import matrix_from_quaternion
+from placard_discovery.records import Observation
 from placard_discovery.msg import Placard
 
-# Rotation taking the placard frame's z (its normal) back out of a quaternion.
+
 def _normal_from_quaternion(q) -> np.ndarray:
-    x, y, z, w = q.x, q.y, q.z, q.w
-    return np.array([2 * (x * z + w * y), 2 * (y * z - w * x), 1 - 2 * (x * x + y * y)])
+    """The placard frame's z (its normal) of a geometry_msgs/Quaternion."""
+    return matrix_from_quaternion((q.x, q.y, q.z, q.w))[:, 2]
 
 
 def pose_stamped(position, normal, frame_id: str, stamp) -> PoseStamped:

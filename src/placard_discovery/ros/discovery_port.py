@@ -44,8 +44,7 @@ from sensor_msgs.msg import CameraInfo, Image
 from std_msgs.msg import Bool
 
 from placard_discovery import _core
-from placard_discovery.discovery.port import Detection, Frame
-from placard_discovery.discovery.semantic_map import Observation
+from placard_discovery.records import Detection, Frame, Observation
 from placard_discovery.mapping.octomap_mapper import DepthFrameError, depth_to_metres, intrinsics
 from placard_discovery.msg import ExplorationStatus, PlacardArray, PlacardDetectionArray
 from placard_discovery.ros.conversions import observation_from_msg, observation_to_msg
@@ -155,7 +154,7 @@ class RosDiscoveryPort:
         self._depth.append((msg.header.stamp, depth, msg.header.frame_id))
 
     def _on_detections(self, msg):
-        dets = [Detection((d.x_min, d.y_min, d.x_max, d.y_max), d.score) for d in msg.detections]
+        dets = [Detection(d.x_min, d.y_min, d.x_max, d.y_max, d.score) for d in msg.detections]
         self._latest_detections = (msg.header.stamp, dets)
         if not dets or self.strategy is None:
             return

@@ -43,7 +43,7 @@ def image_msg_from_rgb(rgb: np.ndarray, header=None):
 
 def detections_msg(detections, header):
     """PlacardDetectionArray with ``header`` (the image's stamp and frame) of core
-    :class:`~placard_discovery.perception.detector.Detection` objects."""
+    :class:`~placard_discovery.records.Detection` objects."""
     from placard_discovery.msg import PlacardDetection, PlacardDetectionArray
     return PlacardDetectionArray(header=header, detections=[
         PlacardDetection(x_min=d.x_min, y_min=d.y_min, x_max=d.x_max, y_max=d.y_max, score=d.score)

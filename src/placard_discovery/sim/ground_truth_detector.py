@@ -8,7 +8,7 @@ from typing import List
 
 import numpy as np
 
-from placard_discovery.discovery.port import Detection
+from placard_discovery.records import Detection
 
 
 class GroundTruthDetector:
@@ -28,5 +28,5 @@ class GroundTruthDetector:
             x0, y0 = np.clip(uv.min(0), 0, [w - 1, h - 1])
             x1, y1 = np.clip(uv.max(0), 0, [w - 1, h - 1])
             if y1 - y0 >= self.min_height_px and x1 > x0:
-                out.append(Detection((float(x0), float(y0), float(x1), float(y1)), 1.0))
+                out.append(Detection(float(x0), float(y0), float(x1), float(y1), 1.0))
         return out

@@ -24,7 +24,7 @@ from __future__ import annotations
 
 import math
 import os
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from typing import Dict, List, Optional, Tuple
 
 import cv2
@@ -32,6 +32,7 @@ import numpy as np
 
 from placard_discovery.geometry import yaw_matrix
 from placard_discovery.mapping.contacts import BUMPER_EDGE_OFFSET_M
+from placard_discovery.records import Frame
 from placard_discovery.world.model import Sign, World
 
 os.environ.setdefault("MUJOCO_GL", "egl")
@@ -71,28 +72,6 @@ class RobotConfig:
 # Kobuki-style bumpers: zone -> bearing of its centre in base_link [rad]; each covers the
 # front half's third around it (a rear contact presses none).
 BUMPER_ZONES = {"left": math.radians(60.0), "centre": 0.0, "right": math.radians(-60.0)}
-
-
-@dataclass
-class Frame:
-    """One RGB-D frame."""
-    rgb: np.ndarray                 # (H, W, 3) uint8, rgb8
-    depth: np.ndarray               # (H, W) float32 [m] along the optical axis, NaN invalid
-    K: np.ndarray                   # (3, 3)
-    T_map_camera: np.ndarray        # (4, 4) camera_rgb_optical_frame in map
-    stamp: float                    # simulated time [s]
-    pose: Tuple[float, float, float]  # robot (x, y, yaw) in map at the stamp
-    mask: Optional[np.ndarray] = None   # (H, W) int32 instance ids (0: nothing)
-    labels: Optional[Dict[int, dict]] = None  # instance id -> {"class", "id", "text"}
-    depth_true: Optional[np.ndarray] = field(default=None, repr=False)  # noise-free, no range limits
-
-    @property
-    def width(self) -> int:
-        return self.rgb.shape[1]
-
-    @property
-    def height(self) -> int:
-        return self.rgb.shape[0]
 
 
 # camera_link (x forward, y left, z up) -> camera_rgb_optical_frame (z forward, x right, y down)
