@@ -1,6 +1,6 @@
 """The passive placard detector on frames of the test worlds gdc_3ne and gdc_4 (issue 7).
 
-Frames: rendered by placard_discovery.perception.detector_data.test_set (half per
+Frames: rendered by placard_discovery.training.frames.test_set (half per
 world, fixed seeds; 60% aimed at a placard or distractor from 0.6-4.5 m and up to 70 deg
 off its normal, 40% uniform free poses), labelled from the ground-truth mask; the test
 worlds are never in the training data. Accuracy (placard_discovery.perception.
@@ -48,8 +48,8 @@ def run(args) -> dict:
 
     from placard_discovery.paths import SOURCE_ROOT
     from placard_discovery.perception.detector import Detector
-    from placard_discovery.perception.detector_data import test_set
-    from placard_discovery.perception.detector_metrics import detections_at_floor, evaluate
+    from placard_discovery.training.frames import test_set
+    from placard_discovery.evaluation.detector_metrics import detections_at_floor, evaluate
 
     if args.frames < 2:
         from placard_discovery.cli import UsageError
@@ -118,7 +118,7 @@ def _figure(path, fs, names, rows, dets, thr, dets0, thr0, per_kind: int = 8) ->
     the shipped detector's misses (red: ground truth) and false detections (red)."""
     import cv2
     from placard_discovery.perception.detector import box_iou
-    from placard_discovery.perception.detector_data import CLASS_PLACARD, MIN_BOX_HEIGHT_PX
+    from placard_discovery.training.frames import CLASS_PLACARD, MIN_BOX_HEIGHT_PX
     rescued, missed, false = [], [], []
     for i, r in enumerate(rows):
         p = r[(r[:, 1] == CLASS_PLACARD) & (r[:, 5] - r[:, 3] >= MIN_BOX_HEIGHT_PX) & (r[:, 8] >= 0.5)

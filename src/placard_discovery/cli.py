@@ -21,7 +21,7 @@ GROUPS: Dict[str, Tuple[str, str]] = {
     "world": ("placard_discovery.world.commands", "import, generate, check and draw worlds"),
     "sim": ("placard_discovery.sim.commands", "render frames from the MuJoCo simulator"),
     "bench": ("placard_discovery.benchmark", "run a benchmark of bench/ and write its JSON"),
-    "train": ("placard_discovery.perception.commands", "train the detector or the segmenter"),
+    "train": ("placard_discovery.training.commands", "train the detector, its verifier or the segmenter"),
     "run": ("placard_discovery.discovery.commands", "run one discovery trial (ife, wd, fe)"),
     "evaluate": ("placard_discovery.evaluation.commands", "run trials and write the paper's tables"),
     "test-table": ("placard_discovery.evaluation.test_table",

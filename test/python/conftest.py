@@ -10,7 +10,7 @@ import pytest
 def placard_view():
     """A freshly rendered 640 x 480 frame 1.6 m in front of office_small's first placard,
     turned 0.2 rad: (rgb, ground-truth placard boxes (K, 4))."""
-    from placard_discovery.perception.detector_data import label_frame
+    from placard_discovery.training.frames import label_frame
     from placard_discovery.sim import Simulator
     from placard_discovery.world import load_world
     world = load_world("office_small")

@@ -6,7 +6,7 @@ import pytest
 
 from placard_discovery.perception.detector import (Detector, box_iou, build_model, decode,
                                                    default_config, kmeans_anchors, nms, preprocess)
-from placard_discovery.perception.detector_metrics import average_precision, evaluate, match_frame
+from placard_discovery.evaluation.detector_metrics import average_precision, evaluate, match_frame
 
 
 def test_kmeans_anchors_find_the_box_shapes():
@@ -81,7 +81,7 @@ def test_preprocess_downscales_to_the_input():
 
 @pytest.fixture(scope="module")
 def tiny_set():
-    from placard_discovery.perception.detector_data import render_dataset, training_worlds
+    from placard_discovery.training.frames import render_dataset, training_worlds
     worlds = training_worlds(1, seed=3)[:1]
     fs = render_dataset(worlds, [16], seed=3)
     assert not any(n in ("gdc_3ne", "gdc_4") for n in fs.meta["worlds"])
@@ -89,7 +89,7 @@ def tiny_set():
 
 
 def test_the_data_generator_refuses_test_worlds():
-    from placard_discovery.perception.detector_data import render_dataset
+    from placard_discovery.training.frames import render_dataset
     from placard_discovery.world import load_world
     with pytest.raises(ValueError, match="never"):
         render_dataset([("gdc_4", lambda: load_world("gdc_4"))], [1], seed=0)
@@ -105,7 +105,7 @@ def test_labels_come_from_the_mask(tiny_set):
 
 
 def test_other_looks_render_other_appearances_and_concatenate(tiny_set):
-    from placard_discovery.perception.detector_data import (concat_framesets, render_dataset,
+    from placard_discovery.training.frames import (concat_framesets, render_dataset,
                                                              training_worlds)
     worlds = training_worlds(1, seed=3)[:1]
     other = render_dataset(worlds, [4], seed=3, appearance=1)
@@ -119,7 +119,7 @@ def test_other_looks_render_other_appearances_and_concatenate(tiny_set):
 
 
 def test_slam_building_parts_render_gdc_2_alone_in_looks_of_their_own(tmp_path):
-    from placard_discovery.perception import detector_data as dd
+    from placard_discovery.training import frames as dd
     fs = dd.training_set(6, 1, seed=3, cache_dir=tmp_path, looks=1, slam_looks=2, slam_frames=3)
     assert dd.slam_look_ids(1, 2) == [1, 2]
     assert sorted(p.name for p in tmp_path.iterdir()) == [
@@ -138,7 +138,7 @@ def test_scale_jitter_keeps_boxes_on_their_placards(tiny_set):
     """A box of a zoomed crop, scaled back and matched against its source frame, lands on
     one of the frame's placard boxes."""
     import cv2
-    from placard_discovery.perception.detector_training import crop_batch, input_boxes
+    from placard_discovery.training.detector import crop_batch, input_boxes
     rng = np.random.default_rng(0)
     idx = [i for i in range(len(tiny_set)) if len(tiny_set.targets(i)[0])][:4]
     checked = 0
@@ -172,7 +172,7 @@ def test_scale_jitter_keeps_boxes_on_their_placards(tiny_set):
 
 def test_a_short_training_lowers_the_loss(tiny_set):
     import torch
-    from placard_discovery.perception.detector_training import crop_batch, input_boxes, train, yolo_loss
+    from placard_discovery.training.detector import crop_batch, input_boxes, train, yolo_loss
     wh = []
     for i in range(len(tiny_set)):
         t, _ = input_boxes(tiny_set, i)

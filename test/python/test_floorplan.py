@@ -107,7 +107,7 @@ def test_no_wall_in_front_of_any_placard(name):
 
 
 def test_training_generator_refuses_a_test_world():
-    from placard_discovery.perception.detector_data import iter_dataset, training_worlds
+    from placard_discovery.training.frames import iter_dataset, training_worlds
     w = generate_floor("mine", seed=4, scale=0.35, role="test")
     with pytest.raises(ValueError, match="role is test"):
         next(iter_dataset([("mine", lambda: w)], [1], seed=0))

@@ -5,7 +5,7 @@ import pytest
 
 from placard_discovery.perception.detector import Detector, box_iou
 from placard_discovery.perception.verifier import Verifier, build_verifier, crop_squares, default_config
-from placard_discovery.perception.verifier_training import jittered, label_boxes, train
+from placard_discovery.training.verifier import jittered, label_boxes, train
 
 
 def test_a_crop_is_the_square_about_the_box_at_the_crop_size():

@@ -9,7 +9,7 @@ for a CPU (about 0.1 M parameters, tens of ms for 320 x 240).
 
 Weights: ``models/segmenter.pt`` (a plain state dict plus a small config dict, read
 with ``torch.load(weights_only=True)``), trained by ``placard-discovery train
-segmenter`` (:mod:`placard_discovery.perception.segmenter_training`).
+segmenter`` (:mod:`placard_discovery.training.segmenter`).
 """
 
 from __future__ import annotations

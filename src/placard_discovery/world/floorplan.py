@@ -36,7 +36,7 @@ how often). Everything follows from the seed.
 
 Seeds 9001-9999 are reserved for test floors and 5001-5999 for development floors
 (:func:`reserved_role`; worlds/README.md): the detector's procedural training offices
-never use them (:func:`~placard_discovery.perception.detector_data.training_worlds`).
+never use them (:func:`~placard_discovery.training.frames.training_worlds`).
 """
 
 from __future__ import annotations

@@ -19,7 +19,7 @@ procedural office lacks, and which a detector trained on drawn offices alone has
    (a placard beside each room door, flat on the ragged wall; distractors scattered).
 
 Everything follows from the seed. Used for detector training data
-(:mod:`~placard_discovery.perception.detector_data`; the test worlds are never copied)
+(:mod:`~placard_discovery.training.frames`; the test worlds are never copied)
 and by the whole-floor generator (:mod:`~placard_discovery.world.floorplan`). The copy
 keeps the world's role.
 """

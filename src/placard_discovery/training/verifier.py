@@ -2,8 +2,8 @@
 (:mod:`~placard_discovery.perception.verifier`) on the detector's proposals in freshly
 rendered full-resolution frames, and save ``models/verifier.pt``.
 
-Data. Frames are rendered as the detector's are (:mod:`~placard_discovery.perception.
-detector_data`: the same kinds of parts over procedural offices, gdc_2 and the offices'
+Data. Frames are rendered as the detector's are (:mod:`~placard_discovery.training.
+frames`: the same kinds of parts over procedural offices, gdc_2 and the offices'
 ragged copies, in several looks) but from another seed, so that the worlds and frames are
 new to the detector and its proposals there are as it makes them on unseen buildings.
 Each frame gives crops about
@@ -32,8 +32,8 @@ from typing import List, Optional
 import numpy as np
 
 from placard_discovery.perception.detector import box_iou
-from placard_discovery.perception.detector_data import run_parts
-from placard_discovery.perception.detector_training import warmup_cosine
+from placard_discovery.training.frames import run_parts
+from placard_discovery.training.detector import warmup_cosine
 from placard_discovery.perception.verifier import (Verifier, build_verifier, crop_squares,
                                                    default_config, to_input)
 
@@ -64,8 +64,8 @@ def add_arguments(p) -> None:
 def label_boxes(boxes: np.ndarray, rows: np.ndarray):
     """Per box (K, 4): class target (1 placard, 0 not, -1 neither) and the placard box it
     learns offsets to (NaN where none), from a frame's label rows (see module doc)."""
-    from placard_discovery.perception.detector_data import MIN_BOX_HEIGHT_PX
-    from placard_discovery.perception.detector_metrics import _ioa, split_rows
+    from placard_discovery.training.frames import MIN_BOX_HEIGHT_PX
+    from placard_discovery.evaluation.detector_metrics import ioa, split_rows
     boxes = np.asarray(boxes, float).reshape(-1, 4)
     gt, ign = split_rows(rows, MIN_BOX_HEIGHT_PX)
     cls = np.zeros(len(boxes), np.int8)
@@ -83,7 +83,7 @@ def label_boxes(boxes: np.ndarray, rows: np.ndarray):
     else:
         best = np.zeros(len(boxes))
     if len(ign):
-        on_ign = ((box_iou(boxes, ign) >= 0.3) | (_ioa(boxes, ign) >= 0.5)).any(1)
+        on_ign = ((box_iou(boxes, ign) >= 0.3) | (ioa(boxes, ign) >= 0.5)).any(1)
         cls[(best < 0.3) & on_ign] = -1
     return cls, target
 
@@ -103,14 +103,14 @@ def jittered(boxes: np.ndarray, rng: np.random.Generator, copies: int) -> np.nda
 
 # ---------------------------------------------------------------- data
 def parts(frames: int, worlds: int, seed: int) -> List[dict]:
-    """The data's parts (cf. detector_data.training_set): look 0 over every training world
+    """The data's parts (cf. training.frames.training_set): look 0 over every training world
     (15 % gdc_2), looks 1-2 at half the frames (30 % gdc_2), six SLAM-building looks 3-8
     at a quarter (gdc_2 alone; look 8 is held out), two ragged-office looks 9-10 at half."""
-    from placard_discovery.perception.detector_data import _frames_per_world
-    out = [dict(look=0, procedural=worlds, per=_frames_per_world(frames, worlds, 0.15), ragged=False)]
-    out += [dict(look=a, procedural=worlds, per=_frames_per_world(frames // 2, worlds, 0.3), ragged=False)
+    from placard_discovery.training.frames import frames_per_world
+    out = [dict(look=0, procedural=worlds, per=frames_per_world(frames, worlds, 0.15), ragged=False)]
+    out += [dict(look=a, procedural=worlds, per=frames_per_world(frames // 2, worlds, 0.3), ragged=False)
             for a in (1, 2)]
-    out += [dict(look=a, procedural=0, per=_frames_per_world(frames // 4, 0, 1.0), ragged=False)
+    out += [dict(look=a, procedural=0, per=frames_per_world(frames // 4, 0, 1.0), ragged=False)
             for a in range(3, 9)]
     for a in (9, 10):
         n = frames // 2
@@ -131,7 +131,7 @@ def render_part(part: dict, detector_path: Optional[str], path: Optional[str], p
     import torch
     from tqdm import tqdm
     from placard_discovery.perception.detector import Detector
-    from placard_discovery.perception.detector_data import (CLASS_DISTRACTOR, held_out_worlds, iter_dataset,
+    from placard_discovery.training.frames import (CLASS_DISTRACTOR, held_out_worlds, iter_dataset,
                                                             training_worlds)
     torch.set_num_threads(1)
     det = Detector.load(detector_path, threads=1, verifier=None)
@@ -260,7 +260,7 @@ def train(crops, boxes, cls, target, config: dict, epochs: int, batch: int, lr: 
 def choose_threshold(detector, images: np.ndarray, rows: np.ndarray) -> dict:
     """The cascade's operating threshold on held-out whole frames (``rows``: all frames'
     label rows, column 0 the frame): best F1, the detector's rule."""
-    from placard_discovery.perception.detector_metrics import best_f1_threshold, detections_at_floor
+    from placard_discovery.evaluation.detector_metrics import best_f1_threshold, detections_at_floor
     dets = detections_at_floor(detector, images, (images.shape[2], images.shape[1]), floor=0.05)
     return best_f1_threshold(dets, [rows[rows[:, 0] == i] for i in range(len(images))])
 
@@ -269,7 +269,7 @@ def main(args) -> int:
     import torch
     from placard_discovery.paths import SOURCE_ROOT, data_path
     from placard_discovery.perception.detector import Detector, save_checkpoint
-    from placard_discovery.perception.detector_training import save_loss_curve
+    from placard_discovery.training.detector import save_loss_curve
     torch.set_num_threads(max(1, int(args.threads)))
     results = SOURCE_ROOT / "results" / "verifier"
     cache = Path(args.cache) if args.cache else results / "cache"

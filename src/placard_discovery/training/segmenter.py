@@ -48,7 +48,7 @@ def load_training_world(spec: str):
         return generate_office(name=f"office_{seed}", seed=seed, width_m=24.0, height_m=16.0)
     if Path(spec).stem in HELD_OUT_WORLDS:
         raise ValueError(f"{spec} is a test world: the segmenter never trains on it")
-    from placard_discovery.perception.detector_data import refuse_test_role
+    from placard_discovery.training.frames import refuse_test_role
     world = load_world(spec)
     refuse_test_role(world, spec)
     return world

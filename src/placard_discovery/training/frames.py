@@ -275,7 +275,7 @@ def render_dataset(worlds: Iterable[Tuple[str, Callable]], frames_per_world: Seq
     return FrameSet(images, boxes, (640, 480), meta)
 
 
-def _frames_per_world(n_frames: int, n_procedural: int, gdc_share: float) -> List[int]:
+def frames_per_world(n_frames: int, n_procedural: int, gdc_share: float) -> List[int]:
     """Frames per training world: the procedural ones share what gdc_share leaves
     (with no procedural world, gdc_2 takes all)."""
     n_gdc = n_frames if n_procedural == 0 else int(round(n_frames * gdc_share))
@@ -378,9 +378,9 @@ def training_set(n_frames: int, n_procedural: int, seed: int, gdc_share: float =
     todo_all = []   # (n_procedural, frames per world, seed, look, cache path[, ragged]) of every part
     for a, n, g in parts:
         name = f"detector_train_{n_frames}_{n_procedural}_{seed}" + (f"_look{a}" if a else "") + ".npz"
-        todo_all.append((n_procedural, _frames_per_world(n, n_procedural, g), seed, a, cached(name)))
+        todo_all.append((n_procedural, frames_per_world(n, n_procedural, g), seed, a, cached(name)))
     for a in slam_look_ids(looks, slam_looks):
-        todo_all.append((0, _frames_per_world(slam_frames, 0, 1.0), seed, a,
+        todo_all.append((0, frames_per_world(slam_frames, 0, 1.0), seed, a,
                          cached(f"detector_train_slam_{slam_frames}_{seed}_look{a}.npz")))
     if ragged_looks and n_procedural < 1:
         raise ValueError("ragged parts need procedural worlds (n_procedural >= 1)")

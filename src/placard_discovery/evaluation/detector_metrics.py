@@ -1,6 +1,6 @@
 """Detection metrics of the passive detector on labelled frames (PASCAL VOC style).
 
-Per frame, the placard rows of :mod:`~placard_discovery.perception.detector_data` split
+Per frame, the placard rows of :mod:`~placard_discovery.training.frames` split
 into *ground truth* (a population: e.g. boxes >= 12 px high and >= half visible) and
 *ignored* (every other visible placard). Detections are matched greedily by decreasing
 score at IoU >= 0.5 to unmatched ground truth (true positive). As in PASCAL VOC, every
@@ -22,7 +22,7 @@ from typing import Dict, List, Sequence, Tuple
 import numpy as np
 
 from placard_discovery.perception.detector import box_iou
-from placard_discovery.perception.detector_data import CLASS_PLACARD, MIN_BOX_HEIGHT_PX
+from placard_discovery.training.frames import CLASS_PLACARD, MIN_BOX_HEIGHT_PX
 
 IOU_MATCH = 0.5
 IOU_IGNORE = 0.3
@@ -38,7 +38,7 @@ def split_rows(rows: np.ndarray, min_height_px: float, max_distance_m: float = n
     return p[gt, 2:6], p[~gt, 2:6]
 
 
-def _ioa(det: np.ndarray, boxes: np.ndarray) -> np.ndarray:
+def ioa(det: np.ndarray, boxes: np.ndarray) -> np.ndarray:
     """Share of each detection's area inside each box, (len(det), len(boxes))."""
     ix = np.clip(np.minimum(det[:, None, 2], boxes[None, :, 2]) - np.maximum(det[:, None, 0], boxes[None, :, 0]), 0, None)
     iy = np.clip(np.minimum(det[:, None, 3], boxes[None, :, 3]) - np.maximum(det[:, None, 1], boxes[None, :, 1]), 0, None)
@@ -57,7 +57,7 @@ def match_frame(det_boxes: np.ndarray, det_scores: np.ndarray, gt: np.ndarray, i
     iou_g = box_iou(det_boxes, gt) if len(gt) else np.zeros((len(det_boxes), 0))
     ignored = ignored.reshape(-1, 4)
     if len(ignored) and len(det_boxes):
-        on_ignored = ((box_iou(det_boxes, ignored) >= IOU_IGNORE) | (_ioa(det_boxes, ignored) >= 0.5)).any(1)
+        on_ignored = ((box_iou(det_boxes, ignored) >= IOU_IGNORE) | (ioa(det_boxes, ignored) >= 0.5)).any(1)
     else:
         on_ignored = np.zeros(len(det_boxes), bool)
     for i in order:

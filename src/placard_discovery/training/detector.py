@@ -1,6 +1,6 @@
 """``placard-discovery train detector [--quick]``: train the YOLOv2-style placard detector
 (:mod:`~placard_discovery.perception.detector`) from scratch on rendered frames
-(:mod:`~placard_discovery.perception.detector_data`) and save ``models/detector.pt``.
+(:mod:`~placard_discovery.training.frames`) and save ``models/detector.pt``.
 
 YOLOv2 training as Redmon & Farhadi describe it, sized for 2 CPU cores: anchors from
 k-means over the training boxes; each target box is assigned to the cell holding its
@@ -28,7 +28,7 @@ import numpy as np
 
 from placard_discovery.perception.detector import (STRIDE, Detector, build_model, decode,
                                                    default_config, kmeans_anchors, save_checkpoint)
-from placard_discovery.perception.detector_data import FrameSet
+from placard_discovery.training.frames import FrameSet
 
 
 def add_arguments(p) -> None:
@@ -139,7 +139,7 @@ def yolo_loss(raw, anchors: np.ndarray, targets, ignored, stride: int = STRIDE,
 # ---------------------------------------------------------------- data
 def distractor_boxes(fs: FrameSet, i: int) -> np.ndarray:
     """Distractor boxes of frame i in input px (hard negatives to aim crops at)."""
-    from placard_discovery.perception.detector_data import CLASS_DISTRACTOR
+    from placard_discovery.training.frames import CLASS_DISTRACTOR
     b = fs.frame_boxes(i)
     b = b[b[:, 1] == CLASS_DISTRACTOR, 2:6]
     s = np.array([fs.images.shape[2] / fs.source_size[0], fs.images.shape[1] / fs.source_size[1]] * 2, np.float32)
@@ -257,9 +257,9 @@ def train(train_fs: FrameSet, config: dict, epochs: int, batch: int, lr: float, 
 
 def choose_threshold(detector: Detector, val_fs: FrameSet) -> dict:
     """Operating threshold on held-out frames: the score of best F1
-    (:func:`~placard_discovery.perception.detector_metrics.best_f1_threshold`), with its
+    (:func:`~placard_discovery.evaluation.detector_metrics.best_f1_threshold`), with its
     validation metrics and the curve."""
-    from placard_discovery.perception.detector_metrics import best_f1_threshold, detections_at_floor
+    from placard_discovery.evaluation.detector_metrics import best_f1_threshold, detections_at_floor
     dets = detections_at_floor(detector, val_fs.images, val_fs.source_size, floor=0.05)
     return best_f1_threshold(dets, [val_fs.frame_boxes(i) for i in range(len(val_fs))])
 
@@ -303,7 +303,7 @@ def save_loss_curve(history: List[dict], path: Path, keys=("total", "obj", "box"
 def main(args) -> int:
     import torch
     from placard_discovery.paths import SOURCE_ROOT, data_path
-    from placard_discovery.perception import detector_data as dd
+    from placard_discovery.training import frames as dd
     torch.set_num_threads(max(1, int(args.threads)))
     results = SOURCE_ROOT / "results" / "detector"
     cache = Path(args.cache) if args.cache else results / "cache"

@@ -10,11 +10,11 @@ import importlib
 
 # command -> (module, help)
 MODELS = {
-    "detector": ("placard_discovery.perception.detector_training",
+    "detector": ("placard_discovery.training.detector",
                  "train the YOLOv2-style placard detector -> models/detector.pt"),
-    "verifier": ("placard_discovery.perception.verifier_training",
+    "verifier": ("placard_discovery.training.verifier",
                  "train the detector's second-look verifier on its proposals -> models/verifier.pt"),
-    "segmenter": ("placard_discovery.perception.segmenter_training",
+    "segmenter": ("placard_discovery.training.segmenter",
                   "train the FCN placard segmenter -> models/segmenter.pt"),
 }
 
