@@ -57,10 +57,10 @@ EXPLORED_AT_S = (500, 1000, 2000, 3000, 4000, 6000)
 
 
 class _Robot:
-    """What the navigator's base reads of the robot: its pose and the clock."""
+    """What the navigator's base reads of the robot: its pose, its speeds and the clock."""
 
     def __init__(self, pose):
-        self.pose, self.time = pose, 0.0
+        self.pose, self.time, self.v, self.omega = pose, 0.0, 0.0, 0.0
 
 
 def explore(gt, res, origin, start, goal_point, clearance, max_sim_s, variant="default", reachable=None):
@@ -70,7 +70,7 @@ def explore(gt, res, origin, start, goal_point, clearance, max_sim_s, variant="d
     from placard_discovery.exploration.explorer import Explorer
     from placard_discovery.exploration.look_around import LookAround
     from placard_discovery.exploration.replay import RangeSensor2D
-    from placard_discovery.navigation import Navigator, NavStatus
+    from placard_discovery.navigation import Navigator
     from placard_discovery.navigation.local_costmap import integrate_unicycle
 
     explorer_kw, driver_kw = VARIANTS[variant]
@@ -86,8 +86,8 @@ def explore(gt, res, origin, start, goal_point, clearance, max_sim_s, variant="d
     costmap = [_core.inflate(grid, inflation), None]   # [the inflated map, the navigator's copy]
     robot = _Robot((float(start[0]), float(start[1]), float(start[2]) if len(start) > 2 else 0.0))
     nav = Navigator()
-    driver = ExplorationDriver(ex, NavigatorBase(nav, robot, lambda: costmap[1]),
-                               LookAround(ex, start_turn=True), **driver_kw)
+    base = NavigatorBase(nav, robot, lambda: costmap[1])
+    driver = ExplorationDriver(ex, base, LookAround(ex, start_turn=True), **driver_kw)
     def seen() -> float:
         """The reachable floor the sensor has seen so far."""
         return round(float((reachable & (known == 0)).sum() / reachable.sum()), 4)
@@ -114,14 +114,9 @@ def explore(gt, res, origin, start, goal_point, clearance, max_sim_s, variant="d
                                  costmap[0], inflation)
         costmap[1] = _core.Grid2D(costmap[0].to_array(), res, *origin)   # a new object: re-read
 
-    def on_result(status) -> None:
-        if status != NavStatus.SUCCEEDED:
-            refused[nav.reason.split(" (")[0]] += 1
-        driver.on_goal_result(status == NavStatus.SUCCEEDED, robot.time, nav.reason)
-
     dt = 1.0 / CONTROL_HZ
     map_every = int(round(CONTROL_HZ / MAP_HZ))
-    tick, v, wv, driven, t = 0, 0.0, 0.0, 0.0, 0.0
+    tick, driven, t = 0, 0.0, 0.0
     observe()
     driver.start(0.0)
     while t < max_sim_s:
@@ -133,23 +128,17 @@ def explore(gt, res, origin, start, goal_point, clearance, max_sim_s, variant="d
         driver.step(t, robot.pose[:2])
         if driver.done:
             break
-        cmd_v, cmd_w = 0.0, 0.0
-        if driver.owner == Owner.LOOK:
-            cmd_w = driver.turn_rate(t) or 0.0
-        elif driver.owner == Owner.EXPLORER:
-            cmd = nav.step(t, robot.pose, costmap[1], v, wv)
-            if cmd.status == NavStatus.ACTIVE:
-                cmd_v, cmd_w = cmd.v, cmd.w
-            else:
-                on_result(cmd.status)
-        v, wv = cmd_v, cmd_w
-        doing = "look" if driver.owner == Owner.LOOK else (
+        looking = driver.owner == Owner.LOOK
+        v, wv, ended = base.control(driver)
+        if ended not in (None, "SUCCEEDED"):
+            refused[nav.reason.split(" (")[0]] += 1
+        doing = "look" if looking else (
             "drive" if abs(v) > 0.05 else "turn" if abs(wv) > 0.05 else "stopped")
         time_s[doing] += dt
         new = integrate_unicycle(robot.pose, v, wv, dt)
         driven += math.hypot(new[0] - robot.pose[0], new[1] - robot.pose[1])
         t, tick = t + dt, tick + 1
-        robot.pose, robot.time = new, t
+        robot.pose, robot.time, robot.v, robot.omega = new, t, v, wv
     out = {"free_seen": round(float(((known == 0) & (gt == 0)).sum() / (gt == 0).sum()), 4),
            "done": ex.done, "sim_s": round(t, 1), "driven_m": round(driven, 1),
            "goals": ex.goals_sent, "goals_failed": ex.goals_failed,

@@ -210,24 +210,15 @@ class Trial:
     def _control(self):
         """(v, w) for this tick from whoever holds the robot; ends their goal when the
         navigator does."""
-        owner = self.driver.owner
-        if self.sim.time < self.port.hold_until_s or owner == Owner.NONE:
+        if self.sim.time < self.port.hold_until_s:
             return 0.0, 0.0
-        if owner == Owner.LOOK:
-            w = self.driver.turn_rate(self.sim.time)
-            return 0.0, (0.0 if w is None else w)
+        owner = self.driver.owner
         t0 = time.perf_counter()
-        cmd = self.navigator.step(self.sim.time, self.sim.pose, self.port.costmap_grid, self.sim.v, self.sim.omega)
+        v, w, ended = self.port.base.control(self.driver)
         self.timing["plan_control"] += time.perf_counter() - t0
-        status = cmd.status.name
-        if status not in ("SUCCEEDED", "ABORTED", "PREEMPTED"):
-            return cmd.v, cmd.w
-        ok = status == "SUCCEEDED"
-        if owner == Owner.EXPLORER:
-            self.driver.on_goal_result(ok, self.sim.time, "" if ok else cmd.reason)
-        else:
-            self.port.drive_ended(status, cmd.reason)
-        return 0.0, 0.0
+        if ended is not None and owner == Owner.STRATEGY:
+            self.port.drive_ended(ended, self.navigator.reason)
+        return v, w
 
     # ------------------------------------------------------------------ results
     def _finish(self, wall_s: float, reason: str) -> Dict:

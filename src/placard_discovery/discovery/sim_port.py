@@ -12,13 +12,13 @@ its loop.
 from __future__ import annotations
 
 import time
-from typing import Callable, Dict, List, Optional
+from typing import Callable, Dict, List, Optional, Tuple
 
 import numpy as np
 
 from placard_discovery.discovery.semantic_map import SemanticMap
-from placard_discovery.records import Detection, Frame, Observation
 from placard_discovery.exploration.driver import ExplorationDriver, Owner
+from placard_discovery.records import Detection, Frame, Observation
 
 
 def frame_detector(kind: str, sim, weights=None, threads: int = 1, threshold=None, verifier="default"):
@@ -46,7 +46,8 @@ class CostmapView:
 
 class NavigatorBase:
     """The navigator as the exploration driver's base (move_base in the ROS graph);
-    ``costmap()``: the costmap it plans on now."""
+    ``sim``: the robot (``pose``, ``time``, ``v``, ``omega``); ``costmap()``: the costmap
+    it plans on now."""
 
     def __init__(self, navigator, sim, costmap: Callable[[], object]):
         self.navigator, self.sim, self.costmap = navigator, sim, costmap
@@ -61,6 +62,28 @@ class NavigatorBase:
 
     def cancel_goal(self) -> None:
         self.navigator.cancel()
+
+    def control(self, driver: ExplorationDriver) -> Tuple[float, float, Optional[str]]:
+        """(v, w, ended) for this control tick from whoever holds the robot: the
+        look-around's turn, or the navigator's command for the explorer's or the strategy's
+        drive. A drive the navigator ends this tick stops the robot and ``ended`` names its
+        status (SUCCEEDED, ABORTED, PREEMPTED; the reason is ``navigator.reason``); an
+        explorer goal's result goes to the driver here, a strategy's is the caller's."""
+        owner = driver.owner
+        if owner == Owner.NONE:
+            return 0.0, 0.0, None
+        if owner == Owner.LOOK:
+            w = driver.turn_rate(self.sim.time)
+            return 0.0, (0.0 if w is None else w), None
+        sim = self.sim
+        cmd = self.navigator.step(sim.time, sim.pose, self.costmap(), sim.v, sim.omega)
+        status = cmd.status.name
+        if status not in ("SUCCEEDED", "ABORTED", "PREEMPTED"):
+            return cmd.v, cmd.w, None
+        if owner == Owner.EXPLORER:
+            ok = status == "SUCCEEDED"
+            driver.on_goal_result(ok, sim.time, "" if ok else cmd.reason)
+        return 0.0, 0.0, status
 
 
 class SimDiscoveryPort:
