@@ -19,6 +19,10 @@ max_dist: 1.6                    # default: 1.6 [m] — farthest viewing distanc
 revisit_radius: 0.6              # default: 0.6 [m] — detections this close to a known placard are ignored
 max_attempts: 2                  # default: 2 — interrupts per placard at most
 max_range: 4.0                   # default: 4.0 [m] — farther detections wait until the robot is closer
+min_inlier_ratio: 0.5            # default: 0.5 — a box's depth on its fitted wall plane below this share is not trusted
+confirm_frames: 1                # default: 1 — frames that must see a placard before it interrupts ...
+confirm_window: 2.0              # default: 2.0 [s] — ... within this long
+unmoved: 0.1                     # default: 0.1 [m] — a failed drive that moved the robot less is no attempt
 viewpoint_retry: 3.0             # default: 3.0 [s] — no free viewpoint yet (not an attempt): look again after
 oblique_angles: [15.0, 30.0]     # default: [15, 30] [deg] — nothing free along the normal: directions turned this far
 sweep: true                      # default: true — exploration done: visit placards seen but never scanned
@@ -28,4 +32,9 @@ wd:
   spacing: 1.0                   # default: 1.0 [m] — waypoint spacing along a wall
   distance: 1.0                  # default: 1.0 [m] — scanning distance from the wall
   min_distance: 0.5              # default: 0.5 [m] — a waypoint not free at distance comes nearer, down to this
+  canny_low: 50                  # default: 50 — Canny's low threshold on the occupied cells
+  canny_high: 150                # default: 150 — Canny's high threshold
+  hough_threshold: 8             # default: 8 [votes] — the probabilistic Hough transform's threshold
+  min_segment: 0.4               # default: 0.4 [m] — shortest wall segment kept
+  max_gap: 0.15                  # default: 0.15 [m] — gap bridged inside one segment
   scan: always                   # default: always — always: active scan at every reached waypoint (the paper); detected: only where the passive detector fires

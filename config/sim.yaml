@@ -6,6 +6,13 @@ camera_rate: 10.0          # default: 10.0 [Hz] -- simulated-time rate of the RG
 real_time_factor: 1.0      # default: 1.0 -- simulated / wall-clock speed; 0 = as fast as possible
 cmd_timeout: 0.5           # default: 0.5 [s] -- stop when no /cmd_vel came for this long
 publish_map_to_odom: true  # default: true -- identity map -> odom (ground-truth localization)
+# start: [x, y, yaw]       # default: the world's start [m, m, rad] (no value: left out here)
+frames:
+  map: map                 # default: map
+  odom: odom               # default: odom
+  base: base_link          # default: base_link
+  camera: camera_link      # default: camera_link
+  optical: camera_rgb_optical_frame   # default: camera_rgb_optical_frame
 camera:
   width: 640               # default: 640 [px]
   height: 480              # default: 480 [px]

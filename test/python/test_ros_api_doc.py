@@ -1,14 +1,14 @@
 """docs/ros_api.md lists every private parameter each node reads, and no other.
 
-Everything is read as text (no ROS, no import of the package). For each script in
+The scripts are read as text (no ROS). For each script in
 scripts/ but the placard-discovery command, the parameters are the literal names of its
 ``get_param("~name", ...)`` calls plus the dynamic ones, expanded as the script expands
 them:
 - the mapper's ``get_param("~" + name, ...)`` passed to ``mapper_params``: every key of
   PARAM_NAMES in placard_discovery/mapping/octomap_mapper.py;
-- the navigator's ``get_param("~" + prefix + f.name, ...)`` in ``read_params``: every
-  field of each dataclass it is called with (``read_params(NavigatorParams)``,
-  ``read_params(ControllerParams, "controller/")``), but the nested ``controller``;
+- ``read_params(Cls[, "prefix/"])`` (placard_discovery/ros/params.py): the names
+  ``placard_discovery.params.ros_names`` gives the core dataclass ``Cls`` (the one place
+  that rule is written, imported here: the package's core needs no ROS);
 - the sim's ``get_param("~frames/" + k, v) for k, v in ((...), ...)``: the tuple's keys.
 A dynamic call none of these expands fails the test, so a new one cannot slip by unread.
 Each parameter must be an item ``- `~name` (...`` under ``### Parameters`` of the node's
@@ -27,6 +27,7 @@ NOT_NODES = {"placard-discovery"}
 LITERAL = re.compile(r'get_param\(\s*"(~[^"]*)"\s*[,)]')
 DYNAMIC = re.compile(r'get_param\(\s*"(~[^"]*)"\s*\+\s*')
 ITEM = re.compile(r"^- `(~[^`]+)` \(", re.M)
+CORE_READ = re.compile(r'(?<!def )\bread_params\(\s*(\w+)\s*(?:,\s*"([^"]*)")?\s*\)')
 
 
 def node_scripts():
@@ -43,24 +44,6 @@ def param_names_keys():
     return keys
 
 
-def dataclass_fields(cls):
-    """Field names of the dataclass ``cls`` defined somewhere under src/placard_discovery."""
-    for path in sorted(SRC.rglob("*.py")):
-        text = path.read_text()
-        m = re.search(r"^@dataclass\b.*\nclass %s\b[^\n]*:\n" % re.escape(cls), text, re.M)
-        if not m:
-            continue
-        body = []
-        for line in text[m.end():].splitlines():
-            if line.strip() and not line.startswith((" ", "\t")):
-                break
-            body.append(line)
-        fields = re.findall(r"^    ([a-z_]\w*)\s*:", "\n".join(body), re.M)
-        assert fields, "dataclass %s has no fields" % cls
-        return fields
-    raise AssertionError("dataclass %s not found under src/placard_discovery" % cls)
-
-
 def expand(script, text, m):
     """The names a dynamic get_param call reads, or an assertion naming the call."""
     prefix = m.group(1)
@@ -69,13 +52,6 @@ def expand(script, text, m):
     rest = text[m.end():]
     if prefix == "~" and re.match(r"name\s*,", rest) and "mapper_params(lambda name" in before:
         return ["~" + k for k in param_names_keys()]
-    if prefix == "~" and re.match(r"prefix\s*\+\s*f\.name\b", rest):
-        names = []
-        calls = re.findall(r'(?<!def )\bread_params\(\s*(\w+)\s*(?:,\s*"([^"]*)")?\s*\)', text)
-        assert calls, "%s: read_params is never called" % script.name
-        for cls, pre in calls:
-            names += ["~" + pre + f for f in dataclass_fields(cls) if f != "controller"]
-        return names
     loop = re.match(r'(\w+)\s*,[^)]*\)\s*for\s+(\w+)\s*,\s*\w+\s+in\s+\((.*?)\)\s*\}', rest, re.S)
     if loop and loop.group(1) == loop.group(2):
         keys = re.findall(r'\(\s*"([^"]+)"\s*,', loop.group(3))
@@ -86,9 +62,22 @@ def expand(script, text, m):
                          % (script.name, line_no, prefix))
 
 
+def core_class(name):
+    """The class ``name`` of the module under src/placard_discovery that defines it."""
+    import importlib
+    for path in sorted(SRC.rglob("*.py")):
+        if re.search(r"^class %s\b" % re.escape(name), path.read_text(), re.M):
+            module = ".".join(("placard_discovery",) + path.relative_to(SRC).with_suffix("").parts)
+            return getattr(importlib.import_module(module), name)
+    raise AssertionError("class %s not found under src/placard_discovery" % name)
+
+
 def params_read(script):
+    from placard_discovery import params
     text = script.read_text()
     names = set(LITERAL.findall(text))
+    for cls, prefix in CORE_READ.findall(text):
+        names.update(n for n, _ in params.ros_names(core_class(cls), prefix))
     for m in DYNAMIC.finditer(text):
         names.update(expand(script, text, m))
     return names
@@ -126,11 +115,70 @@ def test_every_documented_parameter_is_read():
 
 
 def test_the_expansions_find_what_the_code_defines():
-    """The mapper's and the navigator's helpers give the parameters of the core."""
+    """The mapper's table and the core reader give the parameters of the core."""
     mapper = params_read(SCRIPTS / "mapper")
     assert {"~sensor_model/max_range", "~bounds/max_y", "~grow_margin", "~frame_id"} <= mapper
     navigator = params_read(SCRIPTS / "navigator")
     assert {"~cost_weight", "~unknown_is_obstacle", "~controller/max_linear_vel",
-            "~controller/collision_dt_s", "~inflation/lethal_threshold"} <= navigator
+            "~controller/collision_dt", "~progress_min_dist", "~inflation/lethal_threshold"} <= navigator
     assert "~controller" not in navigator
+    assert {"~goal_clearance", "~min_blob_cells"} <= params_read(SCRIPTS / "explorer")
+    assert {"~confirm_frames", "~oblique_angles", "~wd/scan", "~wd/spacing"} <= params_read(SCRIPTS / "discovery")
     assert {"~frames/map", "~frames/optical"} <= params_read(SCRIPTS / "sim")
+
+
+# Parameters a node's yaml cannot hold, as they have no default value (shown as a comment).
+NO_DEFAULT = {"sim": {"~start"}}
+
+
+def yaml_params(path):
+    """{~name: value} of a config/*.yaml, nested keys joined with '/'."""
+    import yaml
+
+    def flat(d, pre=""):
+        out = {}
+        for k, v in d.items():
+            if isinstance(v, dict):
+                out.update(flat(v, pre + k + "/"))
+            else:
+                out["~" + pre + k] = v
+        return out
+    return flat(yaml.safe_load(path.read_text()) or {})
+
+
+def test_every_yaml_lists_every_parameter_of_its_node():
+    configs = sorted((ROOT / "config").glob("*.yaml"))
+    assert configs
+    bad = []
+    for path in configs:
+        script = SCRIPTS / path.stem
+        assert script.is_file(), "config/%s: no node %s in scripts/" % (path.name, path.stem)
+        listed, read = set(yaml_params(path)), params_read(script) - NO_DEFAULT.get(path.stem, set())
+        bad += ["%s: %s not listed" % (path.name, n) for n in sorted(read - listed)]
+        bad += ["%s: %s not read" % (path.name, n) for n in sorted(listed - read)]
+    assert not bad, "\n".join(bad)
+
+
+def test_the_yaml_values_of_core_parameters_are_the_core_defaults():
+    """A yaml lists the defaults: for the parameters read from a core dataclass, its own."""
+    import dataclasses
+
+    from placard_discovery import params
+    wrong = []
+    for path in sorted((ROOT / "config").glob("*.yaml")):
+        listed = yaml_params(path)
+        for cls_name, prefix in CORE_READ.findall((SCRIPTS / path.stem).read_text()):
+            cls = core_class(cls_name)
+            defaults = params.read(cls, lambda _n, d: d, prefix)
+            for name, field_path in params.ros_names(cls, prefix):
+                value = defaults
+                for part in field_path.split("."):
+                    value = getattr(value, part)
+                value = list(value) if isinstance(value, tuple) else value
+                if value is None:     # the parameter server has no null: the yaml says -1
+                    value = -1
+                if name in listed and listed[name] != value and not (
+                        isinstance(value, float) and abs(listed[name] - value) < 1e-9):
+                    wrong.append("%s: %s is %r, the default %r" % (path.name, name, listed[name], value))
+            assert dataclasses.is_dataclass(cls)
+    assert not wrong, "\n".join(wrong)

@@ -66,6 +66,8 @@ class IFEParams:
     # no viewpoint free along the normal: try directions turned this far from it [deg]
     oblique_deg: Tuple[float, ...] = (15.0, 30.0)
 
+    ROS_NAMES = {"oblique_deg": "oblique_angles"}   # the node's parameter names (placard_discovery.params)
+
 
 @dataclass
 class Attempt:

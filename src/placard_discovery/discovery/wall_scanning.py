@@ -57,6 +57,8 @@ class WallScanParams:
     # "detected" only when the passive detector finds something in the frame there
     wd_scan: str = "always"
 
+    ROS_NAMES = {"wd_scan": "scan"}   # the node's parameter names, under ~wd/ (placard_discovery.params)
+
 
 WD_SCAN_MODES = ("always", "detected")
 

@@ -75,6 +75,9 @@ class NavigatorParams:
     blind_range_m: float = 0.5
     blind_half_fov_rad: float = 0.506   # [rad] (29 deg)
 
+    # the node's names where the unit suffix alone would give two fields one name
+    ROS_NAMES = {"progress_min_m": "progress_min_dist", "progress_min_rad": "progress_min_angle"}
+
 
 class Navigator:
     """Plan, follow, replan, recover; one goal at a time."""
