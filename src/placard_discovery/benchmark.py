@@ -54,6 +54,8 @@ def register(subparsers) -> None:
 
 
 def _run(name: str, module, args) -> int:
+    from placard_discovery.evaluation.provenance import git_state
+    git = git_state()      # the code the bench loaded
     t0 = time.perf_counter()
     figures = module.run(args)
     figures = dict(figures)
@@ -61,17 +63,18 @@ def _run(name: str, module, args) -> int:
             "machine": f"{platform.machine()}, {os.cpu_count()} cores", "python": sys.version.split()[0]}
     print(json.dumps(figures, indent=2))
     models = getattr(module, "models", None)
-    write_json(args.json, {**figures, "_meta": meta}, models=models(args) if models else {})
+    write_json(args.json, {**figures, "_meta": meta}, models=models(args) if models else {}, git=git)
     return 0
 
 
-def write_json(path: Optional[str], doc: dict, models: Optional[dict] = None) -> None:
+def write_json(path: Optional[str], doc: dict, models: Optional[dict] = None, git=None) -> None:
     """Write ``doc`` to ``path`` (nothing when path is None), creating the folder, with
-    its ``"provenance"`` (revision, the hashes of ``models`` {name: path}, command)."""
+    its ``"provenance"`` (revision, the hashes of ``models`` {name: path}, command; ``git``:
+    the (revision, dirty) read when the work started, default now)."""
     if not path:
         return
     from placard_discovery.evaluation.provenance import provenance
-    doc = {**doc, "provenance": provenance(models or {})}
+    doc = {**doc, "provenance": provenance(models or {}, git=git)}
     os.makedirs(os.path.dirname(os.path.abspath(path)), exist_ok=True)
     with open(path, "w", encoding="utf-8") as f:
         json.dump(doc, f, indent=2)

@@ -51,3 +51,9 @@ def test_bench_json_carries_the_provenance(tmp_path):
     doc = json.loads(out.read_text())
     assert doc["ms"] == 1.0 and doc["_meta"]["bench"] == "x"
     assert set(doc["provenance"]["models"]) == {"segmenter.pt"} and "git_revision" in doc["provenance"]
+
+
+def test_the_revision_read_at_the_start_is_the_one_recorded():
+    """A run records the code it loaded: the (revision, dirty) read when it started."""
+    p = provenance({}, git=("0" * 40, True))
+    assert p["git_revision"] == "0" * 40 and p["git_dirty"] is True

@@ -12,7 +12,9 @@ Every metrics.json of a run, evaluate's summary.json and the bench JSON files ca
 detector.pt, the net alone no verifier.pt, FE no segmenter.pt); a file that is missing
 has a null hash. Outside a git checkout (an installed package, no ``git``) the revision
 and the dirty flag are null. ``git_dirty`` is true when a tracked file differs from the
-revision (untracked files do not count).
+revision (untracked files do not count). A run or a bench reads the revision when it
+starts (``git``, from :func:`git_state`): the code it loaded then, not a commit made while
+it ran.
 """
 
 from __future__ import annotations
@@ -101,10 +103,12 @@ def _shown(path: Path) -> str:
 
 
 def provenance(models: Optional[Mapping[str, PathLike]] = None,
-               command: Optional[Sequence[str]] = None, root: Optional[PathLike] = None) -> Dict:
+               command: Optional[Sequence[str]] = None, root: Optional[PathLike] = None,
+               git: Optional[Tuple[Optional[str], Optional[bool]]] = None) -> Dict:
     """The provenance record (module doc); ``models``: name -> path of the model files used
-    (see :func:`model_paths`); ``command``: default ``sys.argv``."""
-    rev, dirty = git_state(root)
+    (see :func:`model_paths`); ``command``: default ``sys.argv``; ``git``: the (revision,
+    dirty) read when the work started (default: read now)."""
+    rev, dirty = git_state(root) if git is None else git
     models = {k: Path(v) for k, v in (models or {}).items()}
     return {"git_revision": rev, "git_dirty": dirty,
             "models": {k: file_sha256(p) for k, p in models.items()},

@@ -41,6 +41,8 @@ class TrialRecord:
         self._gt_centres = np.array([p.centre for p in world.placards], float).reshape(-1, 3)
         self._gt_detected = np.zeros(len(self._gt_centres), bool)
         self._traj = self._open_trajectory(resume)
+        from placard_discovery.evaluation.provenance import git_state
+        self._git = git_state()       # the code this run loaded, not what is checked out at its end
 
     # ------------------------------------------------------------------ during the run
     def log(self, message: str) -> None:
@@ -118,7 +120,7 @@ class TrialRecord:
         reachable = reachable_floor(self.world.grid, self.world.resolution, self.world.origin, start)
         m.update(self.coverage.explored(reachable))
         m.update(strategy.stats())
-        m["provenance"] = provenance(models)
+        m["provenance"] = provenance(models, git=self._git)
         m["exploration"] = explorer_stats
         m["collision_events"] = self.collision_events
         fates = placard_fates(scores, [p.centre for p in self.world.placards],
