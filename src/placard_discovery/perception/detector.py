@@ -84,6 +84,12 @@ def fuse_for_inference(net):
     return nn.Sequential(*out).eval()
 
 
+def sigmoid(x: np.ndarray) -> np.ndarray:
+    """The logistic function of logits, without float32's overflow warning (exp(88) is the
+    largest float32 exponential; beyond it the probability is 0 or 1 to float precision)."""
+    return 1.0 / (1.0 + np.exp(-np.clip(x, -88.0, 88.0)))
+
+
 def decode(raw, anchors_px, stride: int = STRIDE):
     """Raw head output (N, A*5, Gh, Gw) -> (boxes (N, Gh*Gw*A, 4) x0 y0 x1 y1 [input px],
     objectness logits (N, Gh*Gw*A)). Differentiable."""
@@ -234,7 +240,7 @@ class Detector:
         b = b * np.array([sx, sy, sx, sy], np.float32)
         b[:, [0, 2]] = b[:, [0, 2]].clip(0, rgb.shape[1])
         b[:, [1, 3]] = b[:, [1, 3]].clip(0, rgb.shape[0])
-        return 1.0 / (1.0 + np.exp(-logits[keep])), b
+        return sigmoid(logits[keep]), b
 
     def proposals(self, rgb: np.ndarray, floor: float, max_out: int) -> Tuple[np.ndarray, np.ndarray]:
         """The net's (scores, boxes) in ``rgb``'s pixels with score >= ``floor`` after greedy

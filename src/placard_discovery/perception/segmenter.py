@@ -20,6 +20,7 @@ from typing import Optional, Union
 import numpy as np
 
 from placard_discovery.paths import data_path
+from placard_discovery.perception.detector import sigmoid
 
 DEFAULT_WEIGHTS = "models/segmenter.pt"
 INPUT_SIZE = (320, 240)   # (width, height) the network sees [px]
@@ -101,7 +102,7 @@ class Segmenter:
             logit = self.net(preprocess(rgb))[0, 0].numpy()
         H, W = rgb.shape[:2]
         logit = cv2.resize(logit, (W, H), interpolation=cv2.INTER_LINEAR)
-        return 1.0 / (1.0 + np.exp(-logit))
+        return sigmoid(logit)
 
     def __call__(self, rgb: np.ndarray) -> np.ndarray:
         """(H, W) uint8 binary mask (1: placard)."""

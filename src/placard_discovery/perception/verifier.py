@@ -31,6 +31,8 @@ from typing import Tuple, Union
 
 import numpy as np
 
+from placard_discovery.perception.detector import sigmoid
+
 CROP_PX = 48
 
 
@@ -128,7 +130,7 @@ class Verifier:
         crops, sides = crop_squares(rgb, boxes, int(c["crop_px"]), float(c["context"]), float(c["min_side_px"]))
         with torch.inference_mode():
             out = self.net(torch.from_numpy(to_input(crops))).numpy()
-        prob = 1.0 / (1.0 + np.exp(-out[:, 0]))
+        prob = sigmoid(out[:, 0])
         refined = boxes + out[:, 1:5] * sides[:, None]
         h, w = rgb.shape[:2]
         refined[:, [0, 2]] = refined[:, [0, 2]].clip(0, w)
