@@ -1,5 +1,6 @@
 """The paper's placard metrics with an optimal assignment."""
 
+import numpy as np
 import pytest
 
 from placard_discovery.evaluation.metrics import score_placards
@@ -81,3 +82,41 @@ def test_placard_fates_say_where_each_missed_placard_was_lost():
     # no strategy attempts (FE): only what the camera and the detector did
     assert placard_fates(score_placards([], gt), [p for p, _ in gt], [], detected, seen)[4:] == \
         ["seen_not_detected", "detected_not_attempted", "seen_not_detected", "never_seen"]
+
+
+def test_a_trial_record_scores_a_run_without_a_strategy(tmp_path):
+    """The ROS evaluator's use: the truth of the graph in place of the simulator, no
+    strategy or explorer stats; the metrics and files are the runner's."""
+    import json
+    import math
+    from types import SimpleNamespace
+
+    from placard_discovery.evaluation.trial_record import TrialRecord
+    from placard_discovery.records import Detection
+    from placard_discovery.sim.simulator import CameraConfig, RobotConfig
+    from placard_discovery.world.io import load_world
+
+    world = load_world("office_small")
+    target = world.placards[0]
+    # stand 1.5 m in front of the first placard, facing it
+    x, y = target.centre[0] + 1.5 * target.normal[0], target.centre[1] + 1.5 * target.normal[1]
+    yaw = math.atan2(-target.normal[1], -target.normal[0])
+    truth = SimpleNamespace(time=0.0, pose=(x, y, yaw), camera=CameraConfig(), robot=RobotConfig())
+    record = TrialRecord(world, truth, str(tmp_path))
+    from placard_discovery.sim.simulator import Simulator
+    with Simulator(world, seed=0, start=(x, y, yaw)) as sim:
+        frame = sim.render()
+        T, K = frame.T_map_camera, frame.K
+    record.view(SimpleNamespace(T_map_camera=T), active=False)
+    P = np.linalg.inv(T) @ np.append(target.centre, 1.0)
+    u, v = (K @ P[:3])[:2] / P[2]
+    record.detections(SimpleNamespace(T_map_camera=T, K=K), [Detection(u - 20, v - 8, u + 20, v + 8, 0.9)])
+    record.pose(0)
+    truth.time = 10.0
+    m = record.finish({"world": world.name, "strategy": "ife", "seed": 0, "runtime_s": 10.0, "wall_s": 1.0,
+                       "rtf": 10.0, "n_interrupts": 0, "collisions": 0},
+                      [(target.centre, target.text)])
+    assert m["tp"] == 1 and "exploration" not in m and m["placards"][0]["fate"] == "found"
+    assert set(m["placard_fates"]) <= {"found", "seen_not_detected", "never_seen", "detected_not_attempted"}
+    assert json.loads((tmp_path / "metrics.json").read_text())["tp"] == 1
+    assert (tmp_path / "run.log").exists() and (tmp_path / "trajectory.csv").read_text().startswith("t,x,y,yaw")

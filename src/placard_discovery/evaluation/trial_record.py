@@ -1,10 +1,10 @@
 """What a simulated trial records for its evaluation, apart from the system under test.
 
-The runner's loop hands every view, detection, collision and pose to a
-:class:`TrialRecord`; the record holds everything that needs the true world (wall
-coverage, the floor seen, which true placards were detected or seen, why a collision
-happened) and, at the end, writes ``metrics.json``, ``run.log``, ``trajectory.csv`` and
-the report. Nothing here feeds back into the robot.
+The runner's loop and the ROS graph's evaluator node hand every view, detection,
+collision and pose to a :class:`TrialRecord`; the record holds everything that needs the
+true world (wall coverage, the floor seen, which true placards were detected or seen, why a
+collision happened) and, at the end, writes ``metrics.json``, ``run.log``,
+``trajectory.csv`` and the report. Nothing here feeds back into the robot.
 """
 
 from __future__ import annotations
@@ -24,8 +24,11 @@ from placard_discovery.files import write_json_atomic
 
 
 class TrialRecord:
-    """The evaluation side of one trial on ``world`` with the simulator ``sim``; files go
-    to ``out_dir`` (None: nothing is written; ``resume``: the trajectory is appended)."""
+    """The evaluation side of one trial on ``world``; files go to ``out_dir`` (None:
+    nothing is written; ``resume``: the trajectory is appended). ``sim`` is the simulator,
+    or what stands for it (the evaluator node's view of the graph): ``time`` [s], the true
+    ``pose`` (x, y, yaw), ``camera`` (a :class:`~placard_discovery.sim.CameraConfig`) and
+    ``robot.radius_m``."""
 
     def __init__(self, world, sim, out_dir: Optional[str] = None, resume: bool = False):
         self.world = world
@@ -49,7 +52,8 @@ class TrialRecord:
         self.log_lines.append(f"[{self.sim.time:9.1f}] {message}")
 
     def view(self, frame, active: bool) -> None:
-        """A camera view (``active``: during an active scan) for the wall coverage."""
+        """A camera view (``frame.T_map_camera``; ``active``: during an active scan) for the
+        wall coverage."""
         self.coverage.observe_camera(frame.T_map_camera, active=active)
 
     def detections(self, frame, detections) -> None:
@@ -100,10 +104,13 @@ class TrialRecord:
                  + ", ".join(f"{k} {n}" for k, n in sorted(known.items())))
 
     # ------------------------------------------------------------------ the end
-    def finish(self, metrics: Dict, registered, strategy, explorer_stats: Dict,
+    def finish(self, metrics: Dict, registered, strategy=None, explorer_stats: Optional[Dict] = None,
                grid=None, models: Optional[Dict[str, str]] = None) -> Dict:
         """Complete the run's ``metrics`` (scores, coverage, fates, provenance of the code
-        and the ``models`` files: name -> path) and write the run's files; returns the metrics."""
+        and the ``models`` files: name -> path) and write the run's files; returns the
+        metrics. ``strategy`` (its stats and attempts) and ``explorer_stats`` where the
+        caller has them (the ROS graph's evaluator does not: its fates then come from what
+        the camera saw and the detector boxed only)."""
         from placard_discovery.evaluation.provenance import provenance
         if self._traj is not None:
             self._traj[0].close()
@@ -119,12 +126,15 @@ class TrialRecord:
         start = self.trajectory[0][1:3] if self.trajectory else self.sim.pose[:2]
         reachable = reachable_floor(self.world.grid, self.world.resolution, self.world.origin, start)
         m.update(self.coverage.explored(reachable))
-        m.update(strategy.stats())
+        if strategy is not None:
+            m.update(strategy.stats())
         m["provenance"] = provenance(models, git=self._git)
-        m["exploration"] = explorer_stats
+        if explorer_stats is not None:
+            m["exploration"] = explorer_stats
         m["collision_events"] = self.collision_events
         fates = placard_fates(scores, [p.centre for p in self.world.placards],
-                              strategy.attempt_records(), self._gt_detected, self._gt_seen())
+                              strategy.attempt_records() if strategy is not None else [],
+                              self._gt_detected, self._gt_seen())
         m["placard_fates"] = {k: fates.count(k) for k in FATES if k in fates}
         m["placards"] = [{"text": p.text, "fate": f} for p, f in zip(self.world.placards, fates)]
         if self.out_dir:
