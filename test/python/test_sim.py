@@ -122,6 +122,14 @@ def test_drive_limits_and_collision(world):
         assert s.bumper == "left"
         left = s.bumper_points()[0]
         assert math.atan2(left[1], left[0]) == pytest.approx(math.radians(60))
+        # pressed against the wall, a command with a turn still turns the round base
+        # (forward blocked, no new contact counted), so the robot can come free
+        x, y, th = s.pose
+        hits = s.collisions
+        for _ in range(10):
+            s.step(0.1, 0.05, 0.3)
+        assert s.pose[:2] == pytest.approx((x, y), abs=0.02) and s.pose[2] > th + 0.15
+        assert s.collisions == hits and s.v == 0.0
         # turning in place is always allowed; backing away frees the robot
         assert s.step(0.1, 0.0, 1.0)
         x, y, _ = s.pose

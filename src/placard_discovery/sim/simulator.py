@@ -241,9 +241,10 @@ class Simulator:
     def step(self, dt: float, v: float = 0.0, omega: float = 0.0) -> bool:
         """Advance the clock by ``dt`` [s] driving with commanded (v [m/s], omega [rad/s])
         (or ``step(dt, (v, omega))``),
-        limited in speed and acceleration. Returns False when a wall stopped the motion
-        (the robot stays at its last free pose, its speed drops to zero, and a collision
-        is counted once per contact)."""
+        limited in speed and acceleration. Returns False when a wall stopped the motion:
+        the robot stays at its last free position, its forward speed drops to zero (it
+        still turns: a round base turns in place against a wall), and a collision is
+        counted once per contact."""
         if isinstance(v, (tuple, list, np.ndarray)):  # step(dt, (v, omega)): a cmd_vel pair
             v, omega = float(v[0]), float(v[1])
         if dt <= 0:
@@ -257,7 +258,7 @@ class Simulator:
         n = max(1, int(math.ceil(abs(self.v) * dt / rb.max_substep_m)))
         h = dt / n
         x, y, th = self._pose
-        for _ in range(n):
+        for k in range(n):
             if abs(self.omega) > 1e-9:
                 th2 = th + self.omega * h
                 x2 = x + self.v / self.omega * (math.sin(th2) - math.sin(th))
@@ -267,8 +268,11 @@ class Simulator:
                 x2, y2 = x + self.v * h * math.cos(th), y + self.v * h * math.sin(th)
             if abs(self.v) > 0 and self.in_collision(x2, y2) and \
                     not self._escaping(x, y, x2, y2):
+                # The wall stops the translation; a round base still turns in place (its
+                # footprint does not change), so the rest of the step's rotation is kept.
+                th += self.omega * h * (n - k)
                 self._pose[:] = (x, y, math.atan2(math.sin(th), math.cos(th)))
-                self.v = self.omega = 0.0
+                self.v = 0.0
                 if not self._blocked:
                     self.collisions += 1
                 self.bumper = self._bumper_zone(x2, y2, th)
