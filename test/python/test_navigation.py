@@ -245,12 +245,18 @@ def test_shipped_config_matches_the_defaults():
 
     from placard_discovery.paths import data_path
 
+    from placard_discovery import params
+
     doc = yaml.safe_load(data_path("config", "navigator.yaml").read_text())
-    for f in dataclasses.fields(NavigatorParams):
-        if f.name != "controller":
-            assert doc[f.name] == f.default, f.name
-    for f in dataclasses.fields(ControllerParams):
-        assert doc["controller"][f.name] == f.default, f.name
+
+    def get(name, default):          # "~controller/xy_goal_tolerance" -> doc["controller"][...]
+        node = doc
+        for part in name.lstrip("~").split("/"):
+            node = node[part]
+        return node
+    shipped = params.read(NavigatorParams, get)
+    assert shipped == NavigatorParams()
+    assert dataclasses.asdict(shipped.controller) == dataclasses.asdict(ControllerParams())
 
 
 def test_bad_goals_abort_with_a_reason():
