@@ -161,6 +161,25 @@ def test_no_progress_gives_one_recovery_then_fails():
     assert t < 20.0
 
 
+def test_a_robot_that_cannot_back_off_escapes_to_the_open_side():
+    """No progress with a wall close behind (back-off not free) and an obstacle close in
+    front: the recovery turns the robot in place to the open side and drives that way."""
+    grid = room_grid()
+    grid[38:, 14] = 100        # 0.27 m behind the robot at (1.0, 2.0), facing +x, up to the top wall
+    grid[38:, 26] = 100        # 0.33 m in front of it, the same: open only to the right (-y)
+    costmap = costmap_of(grid)
+    nav = Navigator(NavigatorParams(progress_timeout_s=2.0))
+    status, _, _, cmds = drive(nav, costmap, (1.0, 2.0, 0.0), (5.0, 2.0, 0.0), frozen=True, max_t=4.0)
+    assert status == NavStatus.ACTIVE and nav._recovery is not None
+    assert nav._recovery["phase"] == "escape_turn"
+    heading = nav._recovery["heading"]
+    assert yaw_err(heading, -math.pi / 2) < 0.3          # the open side: right
+    assert cmds[-1][0] == 0.0 and cmds[-1][1] < 0.0      # turning in place, clockwise
+    obstacles = nav._local.obstacles_near(1.0, 2.0, 1.0)
+    clearance = float(LocalCostmap.clearance(np.array([1.0, 2.0]), obstacles)[0])
+    assert not nav.controller._motion_free((1.0, 2.0, 0.0), -0.1, 0.0, obstacles, clearance)
+
+
 def test_cancel_preempts():
     nav = Navigator()
     costmap = costmap_of(room_grid())

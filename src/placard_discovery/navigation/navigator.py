@@ -9,7 +9,9 @@ returns a ``NavCommand`` (v, w, status). While ACTIVE it
   than ``max_deviation_m`` from it, or when the controller finds every motion blocked;
 - follows the path with regulated pure pursuit (regulated_pure_pursuit.py);
 - watches progress: no progress for ``progress_timeout_s`` -> one recovery (back off
-  ``recovery_backoff_m`` if the space behind is free, then turn in place towards the path
+  ``recovery_backoff_m`` if the space behind is free; if it is not, turn in place to the
+  heading that leads away from the nearest obstacles and drive that far along it, as
+  move_base's rotate recovery turns to clear its view; then turn in place towards the path
   and replan); no progress again -> ABORTED.
 
 It always ends SUCCEEDED or ABORTED with a reason (or PREEMPTED on ``cancel``), never hangs.
@@ -272,17 +274,29 @@ class Navigator:
         p = self.params
         rec = self._recovery
         ctrl = self.controller
-        if rec["phase"] == "backoff":
+        if rec["phase"] in ("backoff", "escape_drive"):
             moved = math.hypot(pose[0] - rec["start"][0], pose[1] - rec["start"][1])
             obstacles = self._local.obstacles_near(pose[0], pose[1], 1.0)
             clearance = float(LocalCostmap.clearance(np.array(pose[:2]), obstacles)[0])
-            v = -p.recovery_backoff_vel
+            v = p.recovery_backoff_vel * (-1.0 if rec["phase"] == "backoff" else 1.0)
             if (moved < p.recovery_backoff_m and t - rec["t0"] < p.recovery_timeout_s
                     and ctrl._motion_free(pose, v, 0.0, obstacles, clearance)):
                 return v, 0.0
-            rec["phase"] = "turn"
-            if not self._replan(pose, "recovery"):
-                return 0.0, 0.0
+            heading = None
+            if rec["phase"] == "backoff" and moved < 0.5 * p.recovery_backoff_m:
+                heading = self._escape_heading(pose, obstacles, clearance)
+            if heading is not None:
+                rec.update(phase="escape_turn", heading=heading, t0=t)
+            else:
+                rec["phase"] = "turn"
+                if not self._replan(pose, "recovery"):
+                    return 0.0, 0.0
+        if rec["phase"] == "escape_turn":
+            err = wrap_angle(rec["heading"] - pose[2])
+            if abs(err) > 0.15 and t - rec["t0"] < p.recovery_timeout_s:
+                return 0.0, ctrl._rotation(err, w_now, dt)
+            rec.update(phase="escape_drive", start=pose[:2], t0=t)
+            return 0.0, 0.0
         # Turn in place towards the path's first lookahead point, then resume.
         ahead = ctrl.lookahead_point(0, ctrl.p.max_lookahead_m)
         err = wrap_angle(math.atan2(ahead[1] - pose[1], ahead[0] - pose[0]) - pose[2])
@@ -293,6 +307,24 @@ class Navigator:
         self._best_remaining = math.inf
         self._best_yaw_err = math.inf
         return 0.0, 0.0
+
+    def _escape_heading(self, pose, obstacles, clearance: float,
+                        n_headings: int = 24) -> Optional[float]:
+        """The heading [rad] whose straight drive of ``recovery_backoff_m`` is free and ends
+        farthest from the obstacles (None: no heading is free): where the robot can go when
+        it cannot back off."""
+        p, ctrl = self.params, self.controller
+        best, best_clear = None, -math.inf
+        for k in range(n_headings):
+            th = pose[2] + 2.0 * math.pi * k / n_headings
+            if not ctrl._motion_free((pose[0], pose[1], th), p.recovery_backoff_vel, 0.0, obstacles, clearance):
+                continue
+            end = np.array([[pose[0] + p.recovery_backoff_m * math.cos(th),
+                             pose[1] + p.recovery_backoff_m * math.sin(th)]])
+            c = float(LocalCostmap.clearance(end, obstacles)[0])
+            if c > best_clear + 1e-9:
+                best, best_clear = wrap_angle(th), c
+        return best
 
 
 def carry_mask(mask: Optional[np.ndarray], old, new) -> np.ndarray:
