@@ -15,8 +15,9 @@ changes, done when no frontier is reachable) against ``forever``, explore_lite's
 failed goal blacklisted for good, 8-connected blobs, no reachability check),
 ``replan_on_cleared`` (a goal whose frontier was seen on the way given up for the next, as
 explore_lite re-plans) and ``gain`` (blobs ranked by distance minus a third of their
-length, explore_lite's scales). ``explored_fraction`` is the reachable floor (0.27 m clearance, connected to the start) the sensor saw, as in ``run``'s
-metrics; ``explored_at`` the same at fixed times.
+length, explore_lite's scales). ``explored_fraction`` is the reachable floor (0.27 m
+clearance, connected to the start) the sensor saw, as in ``run``'s metrics;
+``explored_at`` the same at fixed times.
 """
 
 from __future__ import annotations
@@ -88,6 +89,7 @@ def explore(gt, res, origin, start, goal_point, clearance, max_sim_s, variant="d
     nav = Navigator()
     base = NavigatorBase(nav, robot, lambda: costmap[1])
     driver = ExplorationDriver(ex, base, LookAround(ex, start_turn=True), **driver_kw)
+
     def seen() -> float:
         """The reachable floor the sensor has seen so far."""
         return round(float((reachable & (known == 0)).sum() / reachable.sum()), 4)

@@ -76,10 +76,7 @@ class LocalCostmap:
             win = self.cells[rr0:rr1 + 1, cc0:cc1 + 1]
             mask = win >= self.lethal_value
             if self.unknown_is_obstacle:
-                unknown = win < 0
-                if self.known_free is not None:
-                    unknown &= ~self.known_free[rr0:rr1 + 1, cc0:cc1 + 1]
-                mask |= unknown
+                mask |= self._unknown(win, cc0, rr0)
             elif self.blind is not None:
                 mask |= self._blind_unknown(win, cc0, rr0)
             rows, cols = np.nonzero(mask)
@@ -99,12 +96,17 @@ class LocalCostmap:
             pts.append(np.asarray(border, dtype=float))
         return np.concatenate(pts) if pts else np.zeros((0, 2))
 
-    def _blind_unknown(self, win: np.ndarray, c0: int, r0: int) -> np.ndarray:
-        """Unknown cells of the window (top-left cell c0, r0) inside the blind sector."""
-        bx, by, byaw, half_fov, rng = self.blind
+    def _unknown(self, win: np.ndarray, c0: int, r0: int) -> np.ndarray:
+        """Unknown cells of the window (top-left cell c0, r0) that ``known_free`` does not mark."""
         unknown = win < 0
         if self.known_free is not None:
             unknown &= ~self.known_free[r0:r0 + win.shape[0], c0:c0 + win.shape[1]]
+        return unknown
+
+    def _blind_unknown(self, win: np.ndarray, c0: int, r0: int) -> np.ndarray:
+        """Unknown cells of the window (top-left cell c0, r0) inside the blind sector."""
+        bx, by, byaw, half_fov, rng = self.blind
+        unknown = self._unknown(win, c0, r0)
         if not unknown.any():
             return unknown
         res = self.resolution
