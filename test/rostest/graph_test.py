@@ -37,6 +37,7 @@ class GraphWatcher:
         self.max_placards = 0       # the most placards /placards ever held
         self.seen_texts = set()     # every text /placards ever held
         self.discovery_state = ""
+        self.discovery_states = []  # [(sim time [s], state)] at each change of /discovery/state
         self.explorer_status = None
         self.transitions = []       # [(stamp [s], state)] of /explorer/status at each change
         self.explorer_goals = []    # [(stamp [s], goal id)] sent by the explorer to move_base
@@ -55,7 +56,18 @@ class GraphWatcher:
 
     def _on_state(self, msg):
         with self.lock:
+            if msg.data != self.discovery_state:
+                self.discovery_states.append((round(sim_now(), 1), msg.data))
             self.discovery_state = msg.data
+
+    def summary(self):
+        """Where the graph stands, for a failing test's message: the discovery node's last
+        state changes, the explorer's state and reason, the placards registered."""
+        with self.lock:
+            st = self.explorer_status
+            explorer = "none" if st is None else "state %d (%s)" % (st.state, st.reason)
+            return "discovery states %s; explorer %s; %d placards" % (
+                self.discovery_states[-8:], explorer, len(self.placards))
 
     def _on_status(self, msg):
         with self.lock:
