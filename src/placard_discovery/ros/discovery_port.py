@@ -19,8 +19,11 @@ that ``cancel_goal()`` under that lock needs) but queued and handed over by
 (an explorer goal, an operator's rviz goal) is a failed drive for the strategy. Calls to
 the explorer's services give up after ``service_timeout``, the scanner's after
 ``scan_timeout``.
-The explorer's interrupt carries this node's name as its owner: a respawned discovery
-node resumes an exploration its predecessor left interrupted (:meth:`adopt_interrupt`).
+The explorer's interrupt carries this node's name as its owner. The port remembers whether
+its strategy holds the explorer interrupted; when the explorer reports itself interrupted by
+this node while the strategy does not hold it (a predecessor that died mid-scan, a resume
+that was lost, an interrupt call that timed out and landed late), the node's tick resumes
+it (:meth:`reconcile_exploration`), so no lost call leaves exploration paused for good.
 """
 
 from __future__ import annotations
@@ -78,6 +81,8 @@ class RosDiscoveryPort:
         self._drive_seq = 0
         self._drive_results = queue.Queue()           # (seq, status, text) from actionlib
         self._owner = rospy.get_name()                # the interrupt's owner tag
+        self._holding = False                         # the strategy holds the explorer interrupted
+        self._resumed_at = -math.inf                  # [s] the last resume call
 
         ns = params["explorer_ns"]
         self.interrupt_srv = rospy.ServiceProxy(ns + "/interrupt", InterruptExploration)
@@ -250,24 +255,28 @@ class RosDiscoveryPort:
         return r is not None and bool(r.ok)
 
     def interrupt_exploration(self, reason: str) -> bool:
-        return self._call_ok(self.interrupt_srv, f"{self._owner}: {reason}")
+        self._holding = self._call_ok(self.interrupt_srv, f"{self._owner}: {reason}")
+        return self._holding
 
     def resume_exploration(self) -> bool:
+        self._holding = False
+        self._resumed_at = rospy.Time.now().to_sec()
         return self._call_ok(self.resume_srv, self._owner)
 
-    def adopt_interrupt(self, timeout_s: float = 3.0) -> bool:
-        """At start-up: when the explorer is interrupted by this node's name (a predecessor
-        that died mid-scan), resume it. Waits up to ``timeout_s`` for the explorer's
-        (latched) status. True when it was resumed."""
-        deadline = rospy.Time.now() + rospy.Duration(timeout_s)
-        while self._explorer_msg is None and rospy.Time.now() < deadline and not rospy.is_shutdown():
-            rospy.sleep(0.1)
+    def reconcile_exploration(self, retry_s: float = 5.0) -> bool:
+        """Resume the explorer when its status says it is interrupted by this node while
+        the strategy does not hold it (module docstring). Call from the node's tick; acts on
+        a status stamped after the last resume, at most every ``retry_s`` [s]. True when it
+        resumed."""
         msg = self._explorer_msg
-        if msg is None or msg.state != ExplorationStatus.INTERRUPTED or \
+        if self._holding or msg is None or msg.state != ExplorationStatus.INTERRUPTED or \
                 not msg.reason.startswith(self._owner + ":"):
             return False
-        rospy.logwarn("discovery: the explorer was left interrupted by this node (%s): resuming",
-                      msg.reason)
+        now = rospy.Time.now().to_sec()
+        if msg.header.stamp.to_sec() <= self._resumed_at or now < self._resumed_at + retry_s:
+            return False
+        rospy.logwarn("discovery: the explorer is interrupted by this node (%s) but the strategy "
+                      "does not hold it: resuming", msg.reason)
         return self.resume_exploration()
 
     def exploration_done(self) -> bool:
