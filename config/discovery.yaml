@@ -13,6 +13,9 @@ text_pattern: '^\d\.\d{3}[A-Z]?$'   # default: the room-number pattern (regular 
 register_off_pattern: false      # default: false — also register readings off the room-number pattern
 service_timeout: 10.0            # default: 10.0 [s] — the explorer's ~interrupt / ~resume calls give up after this
 scan_timeout: 60.0               # default: 60.0 [s] — the scanner's ~scan call gives up after this
+confirm_timeout: 5.0             # default: 5.0 [s] — an observation /placards does not show this long after it was published is published again ...
+confirm_tries: 5                 # default: 5 — ... this many publications at most
+confirm_radius: 0.5              # default: 0.5 [m] — /placards shows an observation: a placard this close to it
 # IFE (Algorithm 2)
 min_dist: 0.8                    # default: 0.8 [m] — nearest viewing distance tried
 max_dist: 1.6                    # default: 1.6 [m] — farthest viewing distance tried

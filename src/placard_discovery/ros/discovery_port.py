@@ -8,7 +8,8 @@ uses) reaches the rest of the graph only through this class:
 - scanning: the scanner's ``~scan`` service; passive detections from
   ``/placards/detections`` matched by stamp to the depth frames;
 - the semantic map: observations published on ``/placards/observations``, registered
-  placards read back from ``/placards``;
+  placards read back from ``/placards``; an observation ``/placards`` does not show within
+  ``confirm_timeout`` is published again (:meth:`confirm_registrations`);
 - the costmap: ``/map`` inflated in the core as the navigator does; the robot and camera
   poses from tf2.
 
@@ -73,7 +74,8 @@ class RosDiscoveryPort:
         self._raw = None                              # /map cells with /map_updates applied
         self._raw_info = None                         # (resolution, origin x, origin y)
         self._explorer_msg = None                     # the explorer's latest status
-        self._registered: List[np.ndarray] = []
+        self._registered: List[np.ndarray] = []       # positions of /placards
+        self._unconfirmed: List[list] = []            # [observation, published at [s], tries]
         self._depth = collections.deque(maxlen=30)    # (stamp, depth array, frame_id)
         self._info = None                             # latest depth camera_info
         self._latest_detections = (rospy.Time(0), [])
@@ -109,8 +111,14 @@ class RosDiscoveryPort:
         self._explorer_msg = msg
 
     def _on_placards(self, msg):
-        self._registered = [np.array([p.pose.pose.position.x, p.pose.pose.position.y,
-                                      p.pose.pose.position.z]) for p in msg.placards]
+        registered = [np.array([p.pose.pose.position.x, p.pose.pose.position.y,
+                                p.pose.pose.position.z]) for p in msg.placards]
+        with self.lock:
+            self._registered = registered
+            self._unconfirmed = [u for u in self._unconfirmed if not self._on_map_already(u[0], registered)]
+
+    def _on_map_already(self, observation: Observation, registered) -> bool:
+        return any(np.linalg.norm(q - observation.position) <= self.p["confirm_radius"] for q in registered)
 
     def _on_map(self, msg):
         cells = np.asarray(msg.data, dtype=np.int8)
@@ -352,15 +360,41 @@ class RosDiscoveryPort:
         return self._frame_at(self._depth[-1][0]) if self._depth else None
 
     def register(self, observations: List[Observation]) -> None:
+        self._publish_observations(observations)
+        now = rospy.Time.now().to_sec()
+        self._unconfirmed += [[o, now, 1] for o in observations]
+
+    def _publish_observations(self, observations: List[Observation]) -> None:
         msg = PlacardArray(placards=[observation_to_msg(o, self.p["global_frame"]) for o in observations])
         msg.header.stamp = rospy.Time.now()
         msg.header.frame_id = self.p["global_frame"]
         self.obs_pub.publish(msg)
-        for o in observations:  # known at once, before /placards comes back
-            self._registered.append(np.asarray(o.position, float))
+
+    def confirm_registrations(self) -> None:
+        """Publish again each observation that /placards has not shown within
+        ``confirm_timeout`` [s] of its publication (the semantic map was down: killed,
+        respawning, not yet connected), up to ``confirm_tries`` times; a registered placard
+        is never lost to a semantic map that missed it. Call from the node's tick. A
+        duplicate the map did get is merged into the same placard."""
+        now = rospy.Time.now().to_sec()
+        for u in list(self._unconfirmed):
+            observation, published, tries = u
+            if now - published < self.p["confirm_timeout"]:
+                continue
+            if tries >= self.p["confirm_tries"]:
+                rospy.logerr("discovery: the semantic map never showed '%s' at (%.2f, %.2f) after %d "
+                             "publications; given up", observation.text, observation.position[0],
+                             observation.position[1], tries)
+                self._unconfirmed.remove(u)
+                continue
+            rospy.logwarn("discovery: '%s' is not on /placards %.0f s after it was published: publishing "
+                          "it again", observation.text, now - published)
+            self._publish_observations([observation])
+            u[1], u[2] = now, tries + 1
 
     def registered_positions(self) -> List[np.ndarray]:
-        return list(self._registered)
+        """/placards' positions and those of observations it does not show yet."""
+        return list(self._registered) + [np.asarray(u[0].position, float) for u in self._unconfirmed]
 
     def log(self, message: str) -> None:
         rospy.loginfo("discovery: %s", message)
