@@ -120,3 +120,29 @@ def test_a_trial_record_scores_a_run_without_a_strategy(tmp_path):
     assert set(m["placard_fates"]) <= {"found", "seen_not_detected", "never_seen", "detected_not_attempted"}
     assert json.loads((tmp_path / "metrics.json").read_text())["tp"] == 1
     assert (tmp_path / "run.log").exists() and (tmp_path / "trajectory.csv").read_text().startswith("t,x,y,yaw")
+
+
+def test_a_collision_is_logged_with_what_the_robot_map_held_and_pictured(tmp_path):
+    from types import SimpleNamespace
+
+    from placard_discovery import _core
+    from placard_discovery.evaluation.trial_record import TrialRecord
+    from placard_discovery.sim.simulator import CameraConfig, RobotConfig
+    from placard_discovery.world.io import load_world
+
+    world = load_world("office_small")
+    rows, cols = np.nonzero(world.grid >= 100)
+    r, c = rows[len(rows) // 2], cols[len(cols) // 2]       # against a true wall cell
+    x = world.origin[0] + (c + 0.5) * world.resolution
+    y = world.origin[1] + (r + 0.5) * world.resolution + 0.2
+    truth = SimpleNamespace(time=5.0, pose=(x, y, 0.0), camera=CameraConfig(), robot=RobotConfig())
+    record = TrialRecord(world, truth, str(tmp_path))
+    record.pose(0)
+    cells = np.full(world.grid.shape, -1, np.int8)           # the robot mapped nothing
+    grid = _core.Grid2D(cells, world.resolution, world.origin[0], world.origin[1])
+    record.collision(0.1, 0.3, grid, "explorer", path=np.array([[x - 1, y], [x, y], [x + 1, y]]))
+    event = record.collision_events[0]
+    held = event["wall_cells_in_robot_map"]
+    assert held["unknown"] >= 1 and held["free"] == 0 and held["occupied"] == 0
+    assert (tmp_path / "collisions" / "collision_01.png").stat().st_size > 1000
+    assert "collision at" in record.log_lines[-1]

@@ -130,7 +130,8 @@ class Trial:
                 hits = self.sim.collisions
                 self.sim.step(dt, v, w)
                 if self.sim.collisions > hits:
-                    self.record.collision(v, w, self.grid, self.driver.owner.value)
+                    self.record.collision(v, w, self.grid, self.driver.owner.value,
+                                          path=self.navigator.controller.path)
                 if self.sim.bumper is not None:
                     self._bumper_tick()
                 self.record.pose(tick)

@@ -110,3 +110,42 @@ def draw_timeline(out_path: str, series: Dict[str, List[Sequence[float]]], n_gt:
     fig.tight_layout()
     fig.savefig(out_path, dpi=110)
     plt.close(fig)
+
+
+def draw_collision(out_path: str, world, grid, pose: Sequence[float], radius_m: float,
+                   path: Optional[np.ndarray], trail: Optional[np.ndarray], hfov_rad: float,
+                   title: str = "", half_m: float = 2.5, dpi: int = 100) -> None:
+    """A close-up of one collision: the robot's own map (``grid``: unknown grey, free
+    white, occupied black) with the true walls over it (red), the path the navigator
+    followed (blue), the trail of the last seconds (green), the robot's disc and its
+    camera's field of view at the contact; ``half_m`` around the robot."""
+    x, y, yaw = pose[:3]
+    fig, ax = plt.subplots(figsize=(5.2, 5.6))
+    if grid is not None:
+        cells = grid.to_array()
+        img = np.where(cells < 0, 0.75, np.where(cells > 0, 0.0, 1.0))
+        ext = (grid.origin_x, grid.origin_x + grid.width * grid.resolution,
+               grid.origin_y, grid.origin_y + grid.height * grid.resolution)
+        ax.imshow(img, cmap="gray", vmin=0, vmax=1, origin="lower", extent=ext, interpolation="nearest")
+    walls = np.ma.masked_where(world.grid < 100, np.ones(world.grid.shape))
+    x0, y0, x1, y1 = world.extent
+    ax.imshow(walls, cmap="autumn", alpha=0.55, origin="lower", extent=(x0, x1, y0, y1),
+              interpolation="nearest")
+    if path is not None and len(path):
+        ax.plot(path[:, 0], path[:, 1], "-", color="#2166ac", lw=1.5, label="path")
+    if trail is not None and len(trail):
+        ax.plot(trail[:, 0], trail[:, 1], "-", color="#1a9850", lw=1.2, label="trail")
+    ax.add_patch(plt.Circle((x, y), radius_m, fill=False, color="#762a83", lw=1.5))
+    r = 1.5
+    for a in (yaw - hfov_rad / 2, yaw + hfov_rad / 2):
+        ax.plot([x, x + r * np.cos(a)], [y, y + r * np.sin(a)], ":", color="#762a83", lw=1.0)
+    ax.plot([x, x + radius_m * np.cos(yaw)], [y, y + radius_m * np.sin(yaw)], "-", color="#762a83", lw=1.5)
+    ax.set_xlim(x - half_m, x + half_m)
+    ax.set_ylim(y - half_m, y + half_m)
+    ax.set_aspect("equal")
+    ax.set_title(title, fontsize=8)
+    ax.legend(loc="lower left", fontsize=7, framealpha=0.8)
+    ax.set_xlabel("x [m] (robot map: grey unknown, black occupied; red: true walls)", fontsize=7)
+    fig.tight_layout()
+    fig.savefig(out_path, dpi=dpi)
+    plt.close(fig)

@@ -77,9 +77,11 @@ class TrialRecord:
         if self._traj is not None and tick % 10 == 0:
             self._traj[1].writerow(self.trajectory[-1])
 
-    def collision(self, v: float, w: float, grid, driver: str) -> None:
+    def collision(self, v: float, w: float, grid, driver: str, path=None) -> None:
         """Why the robot touched a wall: what its own map (``grid``) held where the true
-        wall is."""
+        wall is; with an output folder, a close-up picture of it
+        (``collisions/collision_<n>.png``: the robot's map, the true walls, the ``path``
+        the navigator followed, the last 20 s of trajectory, the camera's view)."""
         x, y, yaw = self.sim.pose
         world = self.world
         r = self.sim.robot.radius_m + world.resolution
@@ -102,6 +104,22 @@ class TrialRecord:
         self.log(f"collision at ({x:.2f}, {y:.2f}), yaw {yaw:.2f}, cmd ({v:.2f}, {w:.2f}), "
                  f"driver {driver}; the true wall cells there are in the robot's map: "
                  + ", ".join(f"{k} {n}" for k, n in sorted(known.items())))
+        if self.out_dir:
+            self._draw_collision(grid, path, f"collision {len(self.collision_events)} at "
+                                 f"t = {self.sim.time:.1f} s, cmd ({v:.2f}, {w:.2f}), {driver}\n"
+                                 f"true wall cells there in its map: {dict(known)}")
+
+    def _draw_collision(self, grid, path, title: str) -> None:
+        from placard_discovery.evaluation.plots import draw_collision
+        folder = os.path.join(self.out_dir, "collisions")
+        os.makedirs(folder, exist_ok=True)
+        t = self.sim.time
+        trail = np.array([p[1:3] for p in self.trajectory if p[0] >= t - 20.0]).reshape(-1, 2)
+        cam = self.sim.camera
+        draw_collision(os.path.join(folder, f"collision_{len(self.collision_events):02d}.png"), self.world,
+                       grid, self.sim.pose, self.sim.robot.radius_m,
+                       None if path is None else np.asarray(path, float).reshape(-1, 2), trail,
+                       2 * math.atan(cam.width / 2 / cam.K()[0, 0]), title)
 
     # ------------------------------------------------------------------ the end
     def finish(self, metrics: Dict, registered, strategy=None, explorer_stats: Optional[Dict] = None,
