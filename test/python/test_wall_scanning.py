@@ -155,3 +155,22 @@ def test_wd_scan_rejects_an_unknown_mode():
     from placard_discovery.discovery.wall_scanning import WallScanningDiscovery
     with pytest.raises(ValueError, match="wd_scan"):
         WallScanningDiscovery(_WallPort(), WallScanParams(wd_scan="sometimes"))
+
+
+def test_wd_attempts_are_its_waypoints_at_their_wall_points_for_the_fates():
+    from placard_discovery.evaluation.metrics import placard_fates, score_placards
+    wd, port = _run_wd("always", stop_after=4)
+    records = wd.attempt_records()
+    assert len(records) == wd.stats()["waypoints_planned"]
+    tried = [r for r in records if r["count"]]
+    assert [r["scanned"] for r in tried] == [False, True, True, False]   # drives 0 and 3 failed
+    inner = (0.6, 0.6, 5.4, 3.4)          # the room's inner faces (x0, y0, x1, y1) [m]
+    for r in records:                     # each on a wall face, not at the waypoint
+        x, y = r["position"]
+        assert min(abs(x - inner[0]), abs(x - inner[2]), abs(y - inner[1]), abs(y - inner[3])) < 0.06, r
+    # a placard beside a scanned waypoint's wall point, one beside a failed one, one far
+    # from every waypoint (outside the room: no waypoint faces it)
+    gt = [tuple(tried[1]["position"]) + (1.5,), tuple(tried[0]["position"]) + (1.5,), (20.0, 20.0, 1.5)]
+    fates = placard_fates(score_placards([], [(g, "x") for g in gt]), gt, records, [True] * 3, [True] * 3,
+                          unattempted=wd.unattempted_fate)
+    assert fates == ["scanned_not_read", "drive_failed", "no_waypoint"]

@@ -99,6 +99,10 @@ class Strategy:
         ``registered``: for the evaluation's placard fates. None here."""
         return []
 
+    # the fate of a missed placard no attempt went for (None: what the camera and the
+    # passive detector did; see evaluation.metrics.placard_fates)
+    unattempted_fate: Optional[str] = None
+
     def scan_and_register(self) -> List[Observation]:
         """An active scan of the current view; its observations go to the semantic map."""
         observations = self.port.scan()

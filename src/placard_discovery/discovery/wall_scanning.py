@@ -169,6 +169,15 @@ def merge_duplicates(waypoints: List[WallWaypoint], radius_m: float,
     return kept
 
 
+def wall_point(w: WallWaypoint) -> Tuple[float, float]:
+    """The point of its wall segment nearest to the waypoint: the wall it faces."""
+    a = np.array(w.segment[:2])
+    d = np.array(w.segment[2:]) - a
+    t = float(np.clip(np.dot(np.array([w.x, w.y]) - a, d) / max(float(np.dot(d, d)), 1e-12), 0.0, 1.0))
+    q = a + t * d
+    return float(q[0]), float(q[1])
+
+
 def nearest(waypoints: List[WallWaypoint], x: float, y: float) -> int:
     """Index of the waypoint nearest to (x, y) (straight-line distance, as the paper's
     GetClosest)."""
@@ -183,6 +192,7 @@ class WallScanningDiscovery(Strategy):
     when it finds something (``"detected"``)."""
 
     name = "wd"
+    unattempted_fate = "no_waypoint"     # a missed placard no waypoint faced
 
     def __init__(self, port, params: WallScanParams = None):
         super().__init__(port)            # states: exploring | scanning | done
@@ -194,6 +204,7 @@ class WallScanningDiscovery(Strategy):
         self.n_reached = 0                # (n_interrupts stays 0: WD never interrupts)
         self.n_failed = 0                 # drives that ended without reaching the waypoint
         self._current: Optional[WallWaypoint] = None
+        self._visits: List[dict] = []     # each waypoint tried: its wall point, reached, read
 
     def stats(self) -> dict:
         """Waypoints planned, reached, failed and not tried (left when the run ended)."""
@@ -201,6 +212,15 @@ class WallScanningDiscovery(Strategy):
         return {"wd_scan": self.params.wd_scan, "waypoints_planned": self.n_waypoints,
                 "waypoints_reached": self.n_reached, "waypoints_failed": self.n_failed,
                 "waypoints_skipped": max(0, self.n_waypoints - tried)}
+
+    def attempt_records(self) -> List[dict]:
+        """Each waypoint as an attempt at the wall point it faces (the nearest point of its
+        segment): ``count`` 1 once driven to, ``scanned`` when reached and scanned (or
+        looked at by the passive detector, ``wd_scan="detected"``), ``registered`` when the
+        scan read a placard; waypoints never tried (the run ended) with count 0."""
+        left = [{"position": list(wall_point(w)), "count": 0, "searches": 0, "scanned": False,
+                 "registered": False} for w in self.waypoints]
+        return self._visits + left
 
     def tick(self) -> None:
         if self.state == "exploring" and self.port.exploration_done():
@@ -217,12 +237,22 @@ class WallScanningDiscovery(Strategy):
     def on_drive_result(self, success: bool, reason: str = "") -> None:
         if self.state != "scanning" or self._current is None:
             return
+        w = self._current
+        visit = {"position": [round(float(v), 3) for v in wall_point(w)], "count": 1, "searches": 0,
+                 "scanned": False, "registered": False}
         if success:
             self.n_reached += 1
+            read = None
             if self.params.wd_scan == "always" or self.port.detect():
-                self.scan_and_register()
+                read = [o.text for o in self.scan_and_register()]
+            visit["scanned"] = True
+            visit["registered"] = bool(read)
+            self.port.log(f"wd: waypoint ({w.x:.2f}, {w.y:.2f}) reached; "
+                          + ("no detection there" if read is None else f"scanned: {read}"))
         else:
             self.n_failed += 1
+            self.port.log(f"wd: waypoint ({w.x:.2f}, {w.y:.2f}) not reached ({reason})")
+        self._visits.append(visit)
         self.waypoints.remove(self._current)
         self._current = None
         self._next()

@@ -9,7 +9,7 @@ one placard count one TP and one FP, whatever their order). Distances are 3-D.
 from __future__ import annotations
 
 from dataclasses import dataclass, field
-from typing import Dict, List, Sequence, Tuple
+from typing import Dict, List, Optional, Sequence, Tuple
 
 import numpy as np
 from scipy.optimize import linear_sum_assignment
@@ -87,13 +87,13 @@ def score_placards(registered: Sequence[Tuple[Sequence[float], str]],
 
 
 # What became of each ground-truth placard, first match wins (see placard_fates).
-FATES = ("found", "misread", "scanned_not_read", "drive_failed", "no_viewpoint",
+FATES = ("found", "misread", "scanned_not_read", "drive_failed", "no_viewpoint", "no_waypoint",
          "detected_not_attempted", "seen_not_detected", "never_seen")
 
 
 def placard_fates(scores: PlacardScores, ground_truth: Sequence[Sequence[float]],
                   attempts: Sequence[Dict], detected: Sequence[bool], seen: Sequence[bool],
-                  attempt_radius_m: float = 1.0) -> List[str]:
+                  attempt_radius_m: float = 1.0, unattempted: Optional[str] = None) -> List[str]:
     """The fate of each ground-truth placard (one of FATES), to say where a missed one
     was lost:
 
@@ -103,9 +103,12 @@ def placard_fates(scores: PlacardScores, ground_truth: Sequence[Sequence[float]]
       afar, not an attempt) within ``attempt_radius_m``: ``scanned_not_read`` (a scan from its
       viewpoint registered nothing here), ``drive_failed`` (interrupts spent on drives that
       did not arrive), ``no_viewpoint`` (no free or reachable viewpoint was ever found);
-    - else ``detected_not_attempted`` (the passive detector boxed it, but no attempt
-      followed: plane fit refused, out of range, seen as registered), ``seen_not_detected``
-      (its wall was in the camera's view) or ``never_seen``.
+    - else ``unattempted`` when the strategy names one (WD: ``no_waypoint``, no wall
+      waypoint faces it: its wall gave no Hough segment or no free waypoint; WD's attempts
+      are its waypoints, at the wall point each faces), or ``detected_not_attempted`` (the
+      passive detector boxed it, but no attempt followed: plane fit refused, out of range,
+      seen as registered), ``seen_not_detected`` (its wall was in the camera's view) or
+      ``never_seen``.
     """
     G = np.asarray([np.asarray(p, float)[:2] for p in ground_truth]).reshape(-1, 2)
     fates = [""] * len(G)
@@ -125,6 +128,6 @@ def placard_fates(scores: PlacardScores, ground_truth: Sequence[Sequence[float]]
                 fates[i] = ("scanned_not_read" if a.get("scanned") else
                             "drive_failed" if a.get("count", 0) > 0 else "no_viewpoint")
                 continue
-        fates[i] = ("detected_not_attempted" if detected[i] else
+        fates[i] = (unattempted if unattempted else "detected_not_attempted" if detected[i] else
                     "seen_not_detected" if seen[i] else "never_seen")
     return fates

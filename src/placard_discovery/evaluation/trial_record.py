@@ -152,7 +152,8 @@ class TrialRecord:
         m["collision_events"] = self.collision_events
         fates = placard_fates(scores, [p.centre for p in self.world.placards],
                               strategy.attempt_records() if strategy is not None else [],
-                              self._gt_detected, self._gt_seen())
+                              self._gt_detected, self._gt_seen(),
+                              unattempted=getattr(strategy, "unattempted_fate", None))
         m["placard_fates"] = {k: fates.count(k) for k in FATES if k in fates}
         m["placards"] = [{"text": p.text, "fate": f} for p, f in zip(self.world.placards, fates)]
         if self.out_dir:
