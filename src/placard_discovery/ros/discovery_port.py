@@ -4,7 +4,9 @@ The discovery node's strategy (IFE, WD or FE, the same classes the in-process ru
 uses) reaches the rest of the graph only through this class:
 
 - exploration: the explorer's ``~interrupt`` / ``~resume`` services and ``~status``;
-- driving: the ``move_base`` action (our navigator or a robot's own move_base);
+- driving: the ``move_base`` action (our navigator or a robot's own move_base), through
+  :class:`~placard_discovery.ros.move_base_client.MoveBaseClient` (a goal never
+  acknowledged fails);
 - scanning: the scanner's ``~scan`` service; passive detections from
   ``/placards/detections`` matched by stamp to the depth frames;
 - the semantic map: observations published on ``/placards/observations``, registered
@@ -31,17 +33,15 @@ from __future__ import annotations
 
 import collections
 import math
-import queue
 import re
 import threading
 from typing import List, Optional
 
-import actionlib
 import numpy as np
 import rospy
 import tf2_ros
 from actionlib_msgs.msg import GoalStatus
-from move_base_msgs.msg import MoveBaseAction, MoveBaseGoal
+from move_base_msgs.msg import MoveBaseGoal
 from map_msgs.msg import OccupancyGridUpdate
 from nav_msgs.msg import OccupancyGrid
 from sensor_msgs.msg import CameraInfo, Image
@@ -53,6 +53,7 @@ from placard_discovery.mapping.octomap_mapper import DepthFrameError, depth_to_m
 from placard_discovery.msg import ExplorationStatus, PlacardArray, PlacardDetectionArray
 from placard_discovery.ros.conversions import observation_from_msg, observation_to_msg
 from placard_discovery.ros.mapping import matrix_from_transform
+from placard_discovery.ros.move_base_client import MoveBaseClient
 from placard_discovery.ros.navigation_msgs import quaternion_from_yaw
 from placard_discovery.srv import InterruptExploration, ScanPlacard
 
@@ -79,9 +80,6 @@ class RosDiscoveryPort:
         self._depth = collections.deque(maxlen=30)    # (stamp, depth array, frame_id)
         self._info = None                             # latest depth camera_info
         self._latest_detections = (rospy.Time(0), [])
-        self._drive_active = False
-        self._drive_seq = 0
-        self._drive_results = queue.Queue()           # (seq, status, text) from actionlib
         self._owner = rospy.get_name()                # the interrupt's owner tag
         self._holding = False                         # the strategy holds the explorer interrupted
         self._resumed_at = -math.inf                  # [s] the last resume call
@@ -90,7 +88,7 @@ class RosDiscoveryPort:
         self.interrupt_srv = rospy.ServiceProxy(ns + "/interrupt", InterruptExploration)
         self.resume_srv = rospy.ServiceProxy(ns + "/resume", InterruptExploration)
         self.scan_srv = rospy.ServiceProxy(params["scan_service"], ScanPlacard)
-        self.move_base = actionlib.SimpleActionClient(params["move_base_action"], MoveBaseAction)
+        self.move_base = MoveBaseClient(params["move_base_action"])
         self.obs_pub = rospy.Publisher("/placards/observations", PlacardArray, queue_size=10)
         # true while an active view is taken (scan, or WD's detection at a waypoint): the
         # evaluator counts those frames as active wall coverage
@@ -289,7 +287,7 @@ class RosDiscoveryPort:
 
     def exploration_done(self) -> bool:
         msg = self._explorer_msg
-        return msg is not None and msg.state == ExplorationStatus.DONE and not self._drive_active
+        return msg is not None and msg.state == ExplorationStatus.DONE and self.move_base.active is None
 
     def drive_to(self, x: float, y: float, yaw: float) -> None:
         goal = MoveBaseGoal()
@@ -297,37 +295,25 @@ class RosDiscoveryPort:
         goal.target_pose.header.stamp = rospy.Time.now()
         goal.target_pose.pose.position.x, goal.target_pose.pose.position.y = x, y
         goal.target_pose.pose.orientation = quaternion_from_yaw(yaw)
-        self._drive_seq += 1
-        seq = self._drive_seq
-        self._drive_active = True
-        if not self.move_base.wait_for_server(rospy.Duration(5.0)):
-            self._drive_results.put((seq, GoalStatus.ABORTED, "no move_base action server"))
+        if not self.move_base.wait_for_server(5.0):
+            self.move_base.fail("no move_base action server")
             return
-        self.move_base.send_goal(goal, done_cb=lambda status, result: self._drive_results.put(
-            (seq, status, self.move_base.get_goal_status_text())))
+        self.move_base.send(goal)
 
     def deliver(self) -> None:
         """Hand the strategy the result of its drive, if one came (call with the lock held,
         from the node's tick). Results of drives this port replaced or cancelled are
-        dropped; a drive pre-empted by someone else failed."""
-        while True:
-            try:
-                seq, status, text = self._drive_results.get_nowait()
-            except queue.Empty:
-                return
-            if seq != self._drive_seq:
-                continue   # replaced by a newer goal, or cancelled by this port
-            self._drive_active = False
-            if self.strategy is None:
-                continue
-            if status == GoalStatus.PREEMPTED:
-                text = "pre-empted by another move_base client" + (f" ({text})" if text else "")
-            self.strategy.on_drive_result(status == GoalStatus.SUCCEEDED, text or "")
+        dropped (MoveBaseClient); a drive pre-empted by someone else failed."""
+        result = self.move_base.take_result()
+        if result is None or self.strategy is None:
+            return
+        status, text = result
+        if status == GoalStatus.PREEMPTED:
+            text = "pre-empted by another move_base client" + (f" ({text})" if text else "")
+        self.strategy.on_drive_result(status == GoalStatus.SUCCEEDED, text or "")
 
     def cancel_drive(self) -> None:
-        self._drive_seq += 1
-        self._drive_active = False
-        self.move_base.cancel_goal()
+        self.move_base.cancel()
 
     def scan(self, box=None) -> List[Observation]:
         self.active_pub.publish(Bool(data=True))
