@@ -90,6 +90,7 @@ class TrialRecord:
         ys = world.origin[1] + (rows + 0.5) * world.resolution
         near = (xs - x) ** 2 + (ys - y) ** 2 <= r * r
         known = Counter()
+        gap = None
         if grid is not None and near.any():
             cx = np.floor((xs[near] - grid.origin_x) / grid.resolution).astype(np.int64)
             cy = np.floor((ys[near] - grid.origin_y) / grid.resolution).astype(np.int64)
@@ -98,9 +99,11 @@ class TrialRecord:
             vals[inside] = _core.grid_values(grid, cy[inside] * grid.width + cx[inside])
             known.update({"unknown": int((vals < 0).sum()), "free": int((vals == 0).sum()),
                           "occupied": int((vals > 0).sum())})
+            gap = _gap_to_occupied(grid, cx[inside & (vals <= 0)], cy[inside & (vals <= 0)])
         self.collision_events.append({"t": round(self.sim.time, 1), "x": round(x, 2), "y": round(y, 2),
                                       "yaw": round(yaw, 2), "cmd": [round(v, 2), round(w, 2)],
-                                      "driver": driver, "wall_cells_in_robot_map": dict(known)})
+                                      "driver": driver, "wall_cells_in_robot_map": dict(known),
+                                      "cells_to_occupied": gap})
         self.log(f"collision at ({x:.2f}, {y:.2f}), yaw {yaw:.2f}, cmd ({v:.2f}, {w:.2f}), "
                  f"driver {driver}; the true wall cells there are in the robot's map: "
                  + ", ".join(f"{k} {n}" for k, n in sorted(known.items())))
@@ -205,3 +208,20 @@ class TrialRecord:
         out = np.full((h, w), -1, np.int8)
         out[ok] = g[r[ok], c[ok]]
         return out
+
+
+def _gap_to_occupied(grid, cx: np.ndarray, cy: np.ndarray, reach: int = 4) -> Optional[int]:
+    """The fewest cells (8-neighbour steps) from one of the cells (cx, cy) of ``grid`` to an
+    occupied cell of it, up to ``reach`` (None: none that near, or no cell given): how far
+    the touched wall lay from what the robot's map knew as wall."""
+    if not len(cx):
+        return None
+    cells = grid.to_array()
+    best = None
+    for c, r in zip(cx.tolist(), cy.tolist()):
+        win = cells[max(0, r - reach):r + reach + 1, max(0, c - reach):c + reach + 1]
+        rr, cc = np.nonzero(win > 0)
+        if len(rr):
+            d = int(np.max(np.abs(np.stack([rr + max(0, r - reach) - r, cc + max(0, c - reach) - c])), axis=0).min())
+            best = d if best is None else min(best, d)
+    return best
