@@ -50,3 +50,4 @@ controller:
   collision_horizon: 1.0        # default: 1.0 [s]
   collision_min_dist: 0.15      # default: 0.15 [m]
   collision_dt: 0.05            # default: 0.05 [s]
+  look_before_sweep: true       # default: true — turn to see unknown cells the next motion would sweep (outside the camera's view) first

@@ -360,3 +360,36 @@ def test_the_navigator_remembers_its_footprint_as_the_grid_grows():
     big = _core.Grid2D(np.zeros((grid.shape[0] + 10, grid.shape[1] + 10), np.int8), RES, -0.5, -0.5)
     moved = carry_mask(nav._swept, nav._grid, big)
     assert moved[r + 10, c + 10] and moved.sum() == nav._swept.sum()
+
+
+def test_an_arc_over_unknown_cells_the_camera_does_not_see_waits_for_a_look():
+    # The path turns left round a corner; beside the robot, left of its heading and outside
+    # the camera's 58 deg, lies a patch of unknown cells the arc would sweep (a wall the
+    # camera never faced). The robot turns in place towards it before it drives the arc;
+    # once the patch is mapped free, it drives on.
+    grid = room_grid()
+    grid[44:52, 40:46] = -1            # x 2.0..2.3, y 2.2..2.6: ahead-left of (1.9, 2.0)
+    costmap = costmap_of(grid)
+    path = np.array([[1.9, 2.0], [2.2, 2.1], [2.4, 2.5], [2.5, 3.2]])
+    ctrl = RegulatedPurePursuit()
+    ctrl.set_path(path, math.pi / 2)
+    local = LocalCostmap.from_grid(costmap)
+    local.blind = (1.9, 2.0, 0.0, math.radians(29.0), 0.5)
+    out = ctrl.compute((1.9, 2.0, 0.0), local, 0.1, 0.1, 0.0)
+    assert out.looking and out.w > 0.0 and out.v < 0.1          # slowing, turning left to look
+    assert not out.blocked
+    seen = LocalCostmap.from_grid(costmap_of(room_grid()))      # the patch mapped free
+    seen.blind = local.blind
+    ctrl.set_path(path, math.pi / 2)
+    out = ctrl.compute((1.9, 2.0, 0.0), seen, 0.1, 0.1, 0.0)
+    assert not out.looking and out.v > 0.1
+    off = RegulatedPurePursuit(ControllerParams(look_before_sweep=False))
+    off.set_path(path, math.pi / 2)
+    assert not off.compute((1.9, 2.0, 0.0), local, 0.1, 0.1, 0.0).looking
+    # the cells already in the camera's sector are not waited for
+    ahead = room_grid()
+    ahead[38:42, 48:60] = -1           # x 2.4..3.0, y 1.9..2.1: straight ahead, beyond 0.5 m
+    straight = LocalCostmap.from_grid(costmap_of(ahead))
+    straight.blind = (1.9, 2.0, 0.0, math.radians(29.0), 0.5)
+    ctrl.set_path(np.array([[1.9, 2.0], [5.0, 2.0]]), 0.0)
+    assert not ctrl.compute((1.9, 2.0, 0.0), straight, 0.1, 0.3, 0.0).looking

@@ -96,6 +96,29 @@ class LocalCostmap:
             pts.append(np.asarray(border, dtype=float))
         return np.concatenate(pts) if pts else np.zeros((0, 2))
 
+    def unseen_near(self, x: float, y: float, radius_m: float) -> np.ndarray:
+        """(K, 2) map centres of the unknown cells (less ``known_free``) within a square of
+        half-size radius_m that the camera (``blind``: its pose and half field of view)
+        does not see now: outside its sector, no frame maps them before the robot gets
+        there. Empty without a camera sector or when unknown cells are obstacles anyway."""
+        if self.blind is None or self.unknown_is_obstacle:
+            return np.zeros((0, 2))
+        res = self.resolution
+        h, w = self.cells.shape
+        c0 = max(int(math.floor((x - radius_m - self.origin_x) / res)), 0)
+        c1 = min(int(math.floor((x + radius_m - self.origin_x) / res)), w - 1)
+        r0 = max(int(math.floor((y - radius_m - self.origin_y) / res)), 0)
+        r1 = min(int(math.floor((y + radius_m - self.origin_y) / res)), h - 1)
+        if c0 > c1 or r0 > r1:
+            return np.zeros((0, 2))
+        rows, cols = np.nonzero(self._unknown(self.cells[r0:r1 + 1, c0:c1 + 1], c0, r0))
+        px = self.origin_x + (cols + c0 + 0.5) * res
+        py = self.origin_y + (rows + r0 + 0.5) * res
+        bx, by, byaw, half_fov, _ = self.blind
+        off = np.arctan2(py - by, px - bx) - byaw
+        outside = np.abs(np.arctan2(np.sin(off), np.cos(off))) > half_fov
+        return np.column_stack([px[outside], py[outside]])
+
     def _unknown(self, win: np.ndarray, c0: int, r0: int) -> np.ndarray:
         """Unknown cells of the window (top-left cell c0, r0) that ``known_free`` does not mark."""
         unknown = win < 0

@@ -11,6 +11,11 @@ turns larger than ``rotate_to_heading_angle_rad`` are made in place. Commands re
 motion is checked for collision against the costmap (the robot disc swept along the
 predicted arc); when it would collide, shorter lookaheads are tried (they follow the
 collision-free path more tightly) and, failing those, the robot stops and reports it.
+Look before sweeping (``look_before_sweep``): a motion whose disc would sweep unknown cells
+the camera does not see now (beside the robot on an arc: a depth camera sees only ahead,
+and nothing nearer than its minimum range) is not taken; the robot stops and turns in
+place towards the nearest of them first, so that they are mapped, or, nearer than the
+camera's minimum range, count as obstacles (LocalCostmap's blind sector).
 At the goal position the robot rotates in place to the goal yaw; it is done when within
 ``xy_goal_tolerance_m`` and ``yaw_goal_tolerance_rad``.
 """
@@ -55,6 +60,7 @@ class ControllerParams:
     collision_horizon_s: float = 1.0     # how far ahead the next motion is checked
     collision_min_dist_m: float = 0.15   # ... but at least this far along the arc
     collision_dt_s: float = 0.05
+    look_before_sweep: bool = True       # turn to see unknown cells the next motion would sweep first
 
 
 @dataclass
@@ -67,6 +73,7 @@ class ControlOutput:
     deviation_m: float = 0.0    # distance from the path
     remaining_m: float = 0.0    # path length left [m]
     clearance_m: float = math.inf
+    looking: bool = False       # turning in place to see the cells the next motion sweeps
 
 
 class RegulatedPurePursuit:
@@ -155,9 +162,15 @@ class RegulatedPurePursuit:
         clearance = float(LocalCostmap.clearance(np.array([[x, y]]), obstacles)[0])
         lookahead = float(np.clip(abs(v_now) * p.lookahead_time_s, p.min_lookahead_m, p.max_lookahead_m))
         candidates = [lookahead, 0.5 * lookahead, 0.15]
+        unseen = costmap.unseen_near(x, y, reach) if p.look_before_sweep else np.zeros((0, 2))
         for la in candidates:
             v, w = self._pursue(pose, idx, la, remaining, clearance, dt, v_now, w_now)
             if self._motion_free(pose, v, w, obstacles, clearance):
+                bearing = self._unseen_swept(pose, v, w, unseen)
+                if bearing is not None:
+                    return ControlOutput(_ramp(0.0, v_now, p.max_linear_accel * dt),
+                                         self._rotation(bearing, w_now, dt), looking=True,
+                                         deviation_m=deviation, remaining_m=remaining, clearance_m=clearance)
                 return ControlOutput(v, w, deviation_m=deviation, remaining_m=remaining,
                                      clearance_m=clearance)
         # Every candidate collides. Within the goal tolerance that is as close as the robot
@@ -205,20 +218,40 @@ class RegulatedPurePursuit:
                   math.sqrt(2.0 * p.max_angular_accel * abs(err)))
         return _ramp(math.copysign(mag, err), w_now, p.max_angular_accel * dt)
 
+    def _swept_centres(self, pose, v, w) -> np.ndarray:
+        """The disc's centres along (v, w) over the collision horizon (at least
+        collision_min_dist_m along the arc)."""
+        p = self.p
+        horizon = p.collision_horizon_s
+        if abs(v) > 1e-6:
+            horizon = max(horizon, p.collision_min_dist_m / abs(v))
+        n = max(1, int(math.ceil(horizon / p.collision_dt_s)))
+        return np.asarray([integrate_unicycle(pose, v, w, p.collision_dt_s * (k + 1))[:2] for k in range(n)])
+
     def _motion_free(self, pose, v, w, obstacles, clearance_now) -> bool:
         """The disc swept along (v, w) for the horizon stays clear of every obstacle cell
         (when already too close, it must not get closer)."""
         p = self.p
         if len(obstacles) == 0 or (abs(v) < 1e-6 and abs(w) < 1e-6):
             return True
-        horizon = p.collision_horizon_s
-        if abs(v) > 1e-6:
-            horizon = max(horizon, p.collision_min_dist_m / abs(v))
-        n = max(1, int(math.ceil(horizon / p.collision_dt_s)))
-        pts = [integrate_unicycle(pose, v, w, p.collision_dt_s * (k + 1))[:2] for k in range(n)]
-        clear = LocalCostmap.clearance(np.asarray(pts), obstacles)
+        clear = LocalCostmap.clearance(self._swept_centres(pose, v, w), obstacles)
         limit = min(p.robot_radius_m + p.collision_padding_m, clearance_now - 1e-3)
         return bool(np.all(clear >= limit))
+
+    def _unseen_swept(self, pose, v, w, unseen) -> Optional[float]:
+        """The bearing [rad] from the robot's heading to the nearest unseen cell the
+        (padded) disc swept along (v, w) would cover, or None. The cells under the robot's
+        own footprint are not unseen (the navigator's known_free)."""
+        if len(unseen) == 0 or abs(v) < 1e-6:
+            return None
+        r = self.p.robot_radius_m + self.p.collision_padding_m
+        covered = LocalCostmap.clearance(unseen, self._swept_centres(pose, v, w)) < r
+        if not covered.any():
+            return None
+        x, y, yaw = pose
+        hit = unseen[covered]
+        k = int(np.argmin(np.hypot(hit[:, 0] - x, hit[:, 1] - y)))
+        return wrap_angle(math.atan2(hit[k, 1] - y, hit[k, 0] - x) - yaw)
 
 
 def _ramp(target: float, current: float, max_step: float) -> float:
