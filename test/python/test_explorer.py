@@ -193,7 +193,9 @@ def test_interrupt_and_resume():
     e.next_goal()
     e.on_goal_result(False)
     assert e.next_goal() is None and e.done
-    assert not e.interrupt("too late")                # nothing left to interrupt
+    # done, it can still be held (a client drives after exploration): resume looks again
+    assert e.interrupt("a visit after exploration") and e.state == ExplorerState.INTERRUPTED
+    assert e.next_goal() is None and e.resume() and e.next_goal() is None and e.done
 
 
 def test_path_rule_prefers_the_blob_that_is_nearer_by_path():

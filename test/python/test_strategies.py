@@ -125,10 +125,11 @@ def test_ife_visits_placards_seen_without_a_viewpoint_when_exploration_is_done()
     port.done, mapped["yet"] = True, True      # the robot went elsewhere; exploration ends
     ife.tick()
     assert ife.state == "approaching" and not ife.finished and ife.n_sweep_visits == 1
-    kind, x, y, yaw = port.calls[0]
+    assert port.calls[0][0] == "interrupt"     # held for the visit: a reopened frontier sends no goal
+    kind, x, y, yaw = port.calls[1]
     assert kind == "drive" and math.isclose(x, WALL_X - 0.8, abs_tol=0.03)
     ife.on_drive_result(True)
-    assert [c[0] for c in port.calls[1:]] == ["scan", "register"]   # no resume: exploration is done
+    assert [c[0] for c in port.calls[2:]] == ["scan", "register", "resume"]   # the explorer looks again
     ife.tick()
     assert ife.finished and ife.n_interrupts == 0
 
@@ -167,7 +168,8 @@ def test_ife_a_placard_seen_only_from_afar_is_visited_when_exploration_is_done()
     port.done = True                           # never seen nearer; exploration ends
     ife.tick()
     assert ife.state == "approaching" and ife.n_sweep_visits == 1
-    kind, x, y, yaw = port.calls[0]
+    assert port.calls[0][0] == "interrupt"
+    kind, x, y, yaw = port.calls[1]
     assert kind == "drive" and math.isclose(x, WALL_X - 0.8, abs_tol=0.05)
     # seen nearer while exploring, the sighting becomes an ordinary attempt
     port2 = ScriptedPort()
@@ -218,11 +220,12 @@ def test_wd_waits_for_exploration_then_visits_every_waypoint():
     wd.tick()
     n = wd.n_waypoints
     assert n >= 10 and wd.state == "scanning"
-    first = port.calls[0]
+    assert port.calls[0][0] == "interrupt"      # held while WD drives
+    first = port.calls[1]
     assert first[0] == "drive" and math.hypot(first[1] - 1.0, first[2] - 1.0) < 1.5  # nearest first
     for k in range(n):
         wd.on_drive_result(k % 2 == 0)
-    assert wd.finished and wd.n_reached == (n + 1) // 2
+    assert wd.finished and wd.n_reached == (n + 1) // 2 and port.calls[-1][0] == "resume"
     assert sum(c[0] == "drive" for c in port.calls) == n
     assert sum(c[0] == "scan" for c in port.calls) == wd.n_reached
 

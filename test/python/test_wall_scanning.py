@@ -79,6 +79,7 @@ class _WallPort:
         self.goal = None
         self.scans, self.detects = [], 0
         self.done = False
+        self.held = []                    # ("interrupt" | "resume") calls, in order
 
     def costmap(self):
         port = self
@@ -93,6 +94,8 @@ class _WallPort:
     def log(self, m): pass
     def drive_to(self, x, y, yaw): self.goal = (x, y, yaw)
     def register(self, obs): pass
+    def interrupt_exploration(self, reason): self.held.append("interrupt"); return True
+    def resume_exploration(self): self.held.append("resume"); return True
 
     def detect(self):
         from placard_discovery.records import Detection
@@ -127,6 +130,8 @@ def test_wd_scan_always_scans_every_reached_waypoint_as_the_paper():
     assert len(port.scans) == wd.n_scans == s["waypoints_reached"]
     assert port.detects == 0                        # ScanImage alone, no passive check first
     assert any(g[0] < 3.0 for g in port.scans)      # also where a detector would see nothing
+    # the explorer is held from the first waypoint to the end (a reopened frontier sends no goal)
+    assert port.held == ["interrupt", "resume"] and wd.finished
 
 
 def test_wd_scan_detected_scans_only_where_the_detector_fires():

@@ -97,6 +97,7 @@ class InterruptableFrontierExploration(Strategy):
         self._target: Optional[Attempt] = None
         self._viewpoint: Optional[Viewpoint] = None
         self._drive_from: Tuple[float, float] = (math.nan, math.nan)   # robot (x, y) at the drive's start
+        self._sweep_visit = False          # the drive is a visit after exploration
         self.n_sweep_visits = 0            # placards visited after exploration (sweep)
 
     def stats(self) -> dict:
@@ -180,7 +181,7 @@ class InterruptableFrontierExploration(Strategy):
         else:
             x, y, _ = self.port.robot_pose()
             moved = math.hypot(x - self._drive_from[0], y - self._drive_from[1])
-            if moved < self.params.unmoved_m and not self.port.exploration_done():
+            if moved < self.params.unmoved_m and not self._sweep_visit:
                 # nothing was spent: as when no viewpoint was free, look again later
                 target.count -= 1
                 target.searches += 1
@@ -190,9 +191,9 @@ class InterruptableFrontierExploration(Strategy):
             else:
                 self.port.log(f"ife: viewpoint not reached ({reason})")
         self._target = self._viewpoint = None
+        self._sweep_visit = False
         self.state = "exploring"
-        if not self.port.exploration_done():   # not after a visit of the sweep
-            self.port.resume_exploration()
+        self.port.resume_exploration()   # after a visit too: the explorer looks again
 
     # -- internals ------------------------------------------------------------------------
     def _confirmed(self, stamp: float, centre: np.ndarray) -> bool:
@@ -230,7 +231,11 @@ class InterruptableFrontierExploration(Strategy):
             attempt.count += 1
             self.n_sweep_visits += 1
             self._target, self._viewpoint = attempt, viewpoint
+            self._sweep_visit = True
             self.state = "approaching"
+            # held for the drive, so that a frontier reopening meanwhile sends no goal
+            self.port.interrupt_exploration(f"visit of the placard at ({attempt.position[0]:.2f}, "
+                                            f"{attempt.position[1]:.2f})")
             self.port.log(f"ife: exploration done, visiting the placard seen at "
                           f"({attempt.position[0]:.2f}, {attempt.position[1]:.2f}): viewpoint "
                           f"{viewpoint.describe()}")
@@ -254,7 +259,7 @@ class InterruptableFrontierExploration(Strategy):
         x, y = viewpoint.placard_xy
         reason = f"placard at ({x:.2f}, {y:.2f})"
         if not self.port.interrupt_exploration(reason):
-            return  # exploration already done: nothing to interrupt
+            return  # the call failed (the ROS graph): not held, so no drive
         self.n_interrupts += 1
         self._target, self._viewpoint = attempt, viewpoint
         self.state = "approaching"

@@ -229,6 +229,8 @@ class WallScanningDiscovery(Strategy):
             self.n_waypoints = len(self.waypoints)
             self.port.log(f"wd: exploration done; {self.n_waypoints} wall waypoints")
             self.state = "scanning"
+            # held from here on: a frontier that reopens while WD drives sends no goal
+            self.port.interrupt_exploration("wd: wall scanning")
             self._next()
 
     def on_detections(self, frame, detections) -> None:
@@ -260,6 +262,7 @@ class WallScanningDiscovery(Strategy):
     def _next(self) -> None:
         if not self.waypoints:
             self.state = "done"
+            self.port.resume_exploration()   # as after IFE: the explorer has the last word
             self.port.log(f"wd: done; reached {self.n_reached} of {self.n_waypoints} waypoints "
                           f"({self.n_failed} failed; scan {self.params.wd_scan}, {self.n_scans} scans)")
             return

@@ -160,8 +160,8 @@ class ExplorationDriver:
 
     # ------------------------------------------------------------------ who holds the base
     def interrupt(self, reason: str = "") -> bool:
-        """Pause exploration: a frontier goal or a turn in progress is abandoned. False
-        when exploration is done."""
+        """Pause exploration (done or not: Explorer.interrupt): a frontier goal or a turn
+        in progress is abandoned."""
         if not self.explorer.interrupt(reason):
             return False
         self.cancel()

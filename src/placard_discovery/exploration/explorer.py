@@ -631,9 +631,9 @@ class Explorer:
 
     def interrupt(self, reason: str = "") -> bool:
         """Pause exploration (e.g. to scan a placard); the current goal is abandoned, not
-        blacklisted. False when exploration is done."""
-        if self.state == ExplorerState.DONE:
-            return False
+        blacklisted. When done, too: a client that drives after exploration is done (IFE's
+        visits, WD's wall waypoints) holds it, so a frontier that reopens meanwhile sends
+        no goal; resume() looks again. True."""
         self._last_reached = None
         self.state = ExplorerState.INTERRUPTED
         self.reason = reason
