@@ -22,9 +22,12 @@ import json
 import math
 import time
 from pathlib import Path
-from typing import Dict, List
+from typing import TYPE_CHECKING, Dict, List
 
 import numpy as np
+
+if TYPE_CHECKING:   # torch is imported where it is used (training only)
+    import torch
 
 from placard_discovery.perception.detector import (STRIDE, Detector, build_model, decode,
                                                    default_config, kmeans_anchors, save_checkpoint)
