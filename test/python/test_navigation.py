@@ -393,3 +393,12 @@ def test_an_arc_over_unknown_cells_the_camera_does_not_see_waits_for_a_look():
     straight.blind = (1.9, 2.0, 0.0, math.radians(29.0), 0.5)
     ctrl.set_path(np.array([[1.9, 2.0], [5.0, 2.0]]), 0.0)
     assert not ctrl.compute((1.9, 2.0, 0.0), straight, 0.1, 0.3, 0.0).looking
+
+
+def test_the_robot_radius_is_one_value():
+    from placard_discovery.robot import INSCRIBED_PADDING_M, RADIUS_M
+    from placard_discovery.sim.simulator import RobotConfig
+    from placard_discovery.world.placement import ROBOT_CLEARANCE_M
+    assert RobotConfig().radius_m == ControllerParams().robot_radius_m == RADIUS_M
+    assert _core.InflationParams().inscribed_radius == pytest.approx(RADIUS_M + INSCRIBED_PADDING_M)
+    assert RADIUS_M < ROBOT_CLEARANCE_M < _core.InflationParams().inscribed_radius

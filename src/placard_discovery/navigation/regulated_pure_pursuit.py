@@ -29,6 +29,7 @@ from typing import Optional, Tuple
 import numpy as np
 
 from placard_discovery.navigation.local_costmap import LocalCostmap, integrate_unicycle
+from placard_discovery.robot import RADIUS_M
 
 
 def wrap_angle(a: float) -> float:
@@ -55,7 +56,7 @@ class ControllerParams:
     min_approach_vel: float = 0.05       # [m/s]
     xy_goal_tolerance_m: float = 0.10
     yaw_goal_tolerance_rad: float = 0.10
-    robot_radius_m: float = 0.25
+    robot_radius_m: float = RADIUS_M     # the disc checked (placard_discovery.robot)
     collision_padding_m: float = 0.04    # the disc checked is radius + padding (cells are 5 cm squares)
     collision_horizon_s: float = 1.0     # how far ahead the next motion is checked
     collision_min_dist_m: float = 0.15   # ... but at least this far along the arc

@@ -33,6 +33,7 @@ import numpy as np
 from placard_discovery.geometry import yaw_matrix
 from placard_discovery.mapping.contacts import BUMPER_EDGE_OFFSET_M
 from placard_discovery.records import Frame
+from placard_discovery.robot import RADIUS_M
 from placard_discovery.world.model import Sign, World
 
 os.environ.setdefault("MUJOCO_GL", "egl")
@@ -61,7 +62,7 @@ class CameraConfig:
 
 @dataclass
 class RobotConfig:
-    radius_m: float = 0.25
+    radius_m: float = RADIUS_M      # [m] (placard_discovery.robot)
     max_v: float = 0.5              # [m/s]
     max_omega: float = 1.0          # [rad/s]
     max_acc: float = 1.0            # [m/s^2]

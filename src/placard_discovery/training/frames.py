@@ -106,7 +106,7 @@ class RenderSpec:
     max_dist_m: float = 4.5
     max_angle_deg: float = 70.0
     yaw_jitter_deg: float = 26.0    # the sign lands anywhere across the 58 deg view
-    clearance_m: float = 0.3        # robot radius 0.25 m + margin
+    clearance_m: float = 0.3        # the robot radius (placard_discovery.robot) + margin
     input_size: Tuple[int, int] = (320, 240)
 
 

@@ -13,9 +13,10 @@ from typing import List, Optional, Sequence, Tuple
 
 import numpy as np
 
+from placard_discovery.robot import RADIUS_M, REACHABLE_MARGIN_M
 from placard_discovery.world.model import FREE, WALL, Distractor, World
 
-ROBOT_CLEARANCE_M = 0.27   # robot radius 0.25 m + margin: what "reachable" asks of free space
+ROBOT_CLEARANCE_M = round(RADIUS_M + REACHABLE_MARGIN_M, 6)   # 0.27 m: what "reachable" asks of free space
 
 # kind -> (width [m], height [m], centre height [m], texts)
 DISTRACTOR_SPECS = {
@@ -246,7 +247,7 @@ def clearance_m(grid: np.ndarray, res: float) -> np.ndarray:
 
 
 def best_start(world: World, near: Optional[Sequence[float]] = None,
-               robot_radius_m: float = 0.25) -> Tuple[float, float, float]:
+               robot_radius_m: float = RADIUS_M) -> Tuple[float, float, float]:
     """A start pose in wide free space: the cell of most clearance (or the cell nearest
     ``near`` with clearance >= 2 radii)."""
     clear = clearance_m(world.grid, world.resolution)
