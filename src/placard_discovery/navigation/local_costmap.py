@@ -114,10 +114,14 @@ class LocalCostmap:
         rows, cols = np.nonzero(self._unknown(self.cells[r0:r1 + 1, c0:c1 + 1], c0, r0))
         px = self.origin_x + (cols + c0 + 0.5) * res
         py = self.origin_y + (rows + r0 + 0.5) * res
-        bx, by, byaw, half_fov, _ = self.blind
-        off = np.arctan2(py - by, px - bx) - byaw
-        outside = np.abs(np.arctan2(np.sin(off), np.cos(off))) > half_fov
+        outside = self._bearing(px, py) > self.blind[3]
         return np.column_stack([px[outside], py[outside]])
+
+    def _bearing(self, px: np.ndarray, py: np.ndarray) -> np.ndarray:
+        """|angle| [rad] between the camera's heading (``blind``) and each map point."""
+        bx, by, byaw = self.blind[:3]
+        off = np.arctan2(py - by, px - bx) - byaw
+        return np.abs(np.arctan2(np.sin(off), np.cos(off)))
 
     def _unknown(self, win: np.ndarray, c0: int, r0: int) -> np.ndarray:
         """Unknown cells of the window (top-left cell c0, r0) that ``known_free`` does not mark."""
@@ -128,17 +132,15 @@ class LocalCostmap:
 
     def _blind_unknown(self, win: np.ndarray, c0: int, r0: int) -> np.ndarray:
         """Unknown cells of the window (top-left cell c0, r0) inside the blind sector."""
-        bx, by, byaw, half_fov, rng = self.blind
+        bx, by, _, half_fov, rng = self.blind
         unknown = self._unknown(win, c0, r0)
         if not unknown.any():
             return unknown
         res = self.resolution
         rows, cols = np.nonzero(unknown)
-        dx = self.origin_x + (cols + c0 + 0.5) * res - bx
-        dy = self.origin_y + (rows + r0 + 0.5) * res - by
-        off = np.arctan2(dy, dx) - byaw
-        bearing = np.abs(np.arctan2(np.sin(off), np.cos(off)))
-        inside = (dx * dx + dy * dy <= rng * rng) & (bearing <= half_fov)
+        px = self.origin_x + (cols + c0 + 0.5) * res
+        py = self.origin_y + (rows + r0 + 0.5) * res
+        inside = ((px - bx) ** 2 + (py - by) ** 2 <= rng * rng) & (self._bearing(px, py) <= half_fov)
         out = np.zeros_like(unknown)
         out[rows[inside], cols[inside]] = True
         return out

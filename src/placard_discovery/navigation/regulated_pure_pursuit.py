@@ -163,10 +163,11 @@ class RegulatedPurePursuit:
         clearance = float(LocalCostmap.clearance(np.array([[x, y]]), obstacles)[0])
         lookahead = float(np.clip(abs(v_now) * p.lookahead_time_s, p.min_lookahead_m, p.max_lookahead_m))
         candidates = [lookahead, 0.5 * lookahead, 0.15]
-        unseen = costmap.unseen_near(x, y, reach) if p.look_before_sweep else np.zeros((0, 2))
         for la in candidates:
             v, w = self._pursue(pose, idx, la, remaining, clearance, dt, v_now, w_now)
             if self._motion_free(pose, v, w, obstacles, clearance):
+                # only for the motion taken: the unseen cells are looked up once per tick
+                unseen = costmap.unseen_near(x, y, reach) if p.look_before_sweep else np.zeros((0, 2))
                 bearing = self._unseen_swept(pose, v, w, unseen)
                 if bearing is not None:
                     return ControlOutput(_ramp(0.0, v_now, p.max_linear_accel * dt),
