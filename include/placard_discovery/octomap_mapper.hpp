@@ -54,6 +54,12 @@ struct OctoMapperParams {
   int pixel_stride = 8;             ///< use every n-th pixel along rows and columns
   bool no_return_clears = true;     ///< +inf or beyond-max_range depth: free up to max_range
   bool nan_is_no_return = false;    ///< treat NaN depth as "no return" too (else dropped)
+  /// sensor_model/invalid_guard_range: a sampled pixel without a valid reading (NaN, zero,
+  /// closer than min_range) may look at a surface too near to measure. The voxels along its
+  /// ray up to this distance [m] from the camera are not cleared by the frame's other rays
+  /// (which graze them); they keep their state. 0: off (octomap_server). Default: a
+  /// Kinect-class camera's minimum range.
+  double invalid_guard_range = 0.5;
   bool discretize = false;          ///< merge endpoints in one voxel before ray casting
   bool reference_insert = false;    ///< use octomap's own insertPointCloud (slower, same map)
   /// Keep only the voxels of the projected band (one voxel margin) in the tree: the grid is
@@ -81,6 +87,7 @@ struct InsertResult {
   long points_hit = 0;    ///< rays that ended on a return inside max_range
   long rays_free = 0;     ///< rays without a return, cleared up to max_range
   long points_dropped = 0;///< sampled pixels dropped (NaN, -inf, <= 0, closer than min_range)
+  long rays_guarded = 0;  ///< dropped pixels whose near ray guarded voxels (invalid_guard_range)
   long voxels_changed = 0;///< leaf voxels created or changed occupied/free state
   double update_ms = 0.0; ///< time spent ray casting and updating the tree [ms]
   double project_ms = 0.0;///< time spent on the incremental 2-D projection [ms]
@@ -122,12 +129,12 @@ class OctoMapper {
   bool writeBinary(const std::string& path) const;
 
  private:
-  InsertResult integrate(const void* cloud, const Eigen::Vector3d& origin_map);
+  InsertResult integrate(const void* cloud, const void* guard, const Eigen::Vector3d& origin_map);
   void ensureGridCovers(int kx0, int ky0, int kx1, int ky1, InsertResult& r);
   void initBoundedGrid();
 
   struct Workspace;  // per-insertion scratch: flat key sets, the key ray
-  void rayCastUpdate(const void* cloud, const Eigen::Vector3d& origin_map);
+  void rayCastUpdate(const void* cloud, const void* guard, const Eigen::Vector3d& origin_map);
   bool clampedFree(const void* key) const;
   void setClampedFree(const void* key, bool on);
 

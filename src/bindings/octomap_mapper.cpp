@@ -69,6 +69,7 @@ PD_BINDING(octomap_mapper) {
       .def_readwrite("pixel_stride", &OctoMapperParams::pixel_stride)
       .def_readwrite("no_return_clears", &OctoMapperParams::no_return_clears)
       .def_readwrite("nan_is_no_return", &OctoMapperParams::nan_is_no_return)
+      .def_readwrite("invalid_guard_range", &OctoMapperParams::invalid_guard_range)
       .def_readwrite("discretize", &OctoMapperParams::discretize)
       .def_readwrite("reference_insert", &OctoMapperParams::reference_insert)
       .def_readwrite("band_only", &OctoMapperParams::band_only)
@@ -85,6 +86,7 @@ PD_BINDING(octomap_mapper) {
       .def_readonly("points_hit", &InsertResult::points_hit)
       .def_readonly("rays_free", &InsertResult::rays_free)
       .def_readonly("points_dropped", &InsertResult::points_dropped)
+      .def_readonly("rays_guarded", &InsertResult::rays_guarded)
       .def_readonly("voxels_changed", &InsertResult::voxels_changed)
       .def_readonly("update_ms", &InsertResult::update_ms)
       .def_readonly("project_ms", &InsertResult::project_ms);

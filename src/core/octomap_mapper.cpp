@@ -77,7 +77,7 @@ constexpr double kCacheZ0 = -0.5;  // lowest z of the bitmap [m] (below the floo
 }  // namespace
 
 struct OctoMapper::Workspace {
-  FlatKeySet free_keys, occupied_keys, endpoints;
+  FlatKeySet free_keys, occupied_keys, endpoints, guarded_keys;
   octomap::KeyRay ray;
 };
 
@@ -99,6 +99,9 @@ void OctoMapperParams::validate() const {
   require(std::floor(occupancy_max_z / resolution - 0.5) >=
               std::ceil(occupancy_min_z / resolution - 0.5),
           "[occupancy_min_z, occupancy_max_z] holds no voxel centre");
+  require(finite(invalid_guard_range) && invalid_guard_range >= 0.0 &&
+              invalid_guard_range < max_range,
+          "sensor_model/invalid_guard_range must lie in [0, max_range)");
   require(pixel_stride >= 1, "pixel_stride must be >= 1");
   require(finite(bound_min_x) && finite(bound_min_y) && finite(bound_max_x) &&
               finite(bound_max_y),
@@ -212,9 +215,18 @@ InsertResult OctoMapper::insertDepth(const float* depth, int width, int height, 
   const int stride = params_.pixel_stride;
   const double max_range = params_.max_range, min_range = params_.min_range;
   const double no_return_range = max_range + 2.0 * params_.resolution;  // cut to max_range
-  octomap::Pointcloud cloud;
+  const double guard_range = params_.invalid_guard_range;
+  octomap::Pointcloud cloud, guard;  // returns / no-return rays; ends of guarded near rays
   cloud.reserve(size_t((width + stride - 1) / stride) * size_t((height + stride - 1) / stride));
   long hits = 0, free_rays = 0, dropped = 0;
+  // A pixel without a valid reading: dropped, and its near ray guarded when asked.
+  auto drop = [&](double rx, double ry, double ray_norm) {
+    ++dropped;
+    if (guard_range <= 0.0) return;
+    const double s = guard_range / ray_norm;
+    const Eigen::Vector3d p = R * Eigen::Vector3d(rx * s, ry * s, s) + t;
+    guard.push_back(float(p.x()), float(p.y()), float(p.z()));
+  };
   for (int v = stride / 2; v < height; v += stride) {
     const float* row = depth + long(v) * row_stride;
     const double ry = (v - K.cy) / K.fy;
@@ -226,7 +238,7 @@ InsertResult OctoMapper::insertDepth(const float* depth, int width, int height, 
       if (std::isfinite(d) && d > 0.0f) {
         const double range = d * ray_norm;
         if (range < min_range) {
-          ++dropped;
+          drop(rx, ry, ray_norm);
           continue;
         }
         if (range > max_range) {
@@ -246,14 +258,15 @@ InsertResult OctoMapper::insertDepth(const float* depth, int width, int height, 
         ++free_rays;
         scale = no_return_range / ray_norm;
       } else {
-        ++dropped;
+        drop(rx, ry, ray_norm);  // NaN (unless nan_is_no_return), -inf (too near), zero, < 0
         continue;
       }
       const Eigen::Vector3d p_map = R * Eigen::Vector3d(rx * scale, ry * scale, scale) + t;
       cloud.push_back(float(p_map.x()), float(p_map.y()), float(p_map.z()));
     }
   }
-  InsertResult r = integrate(&cloud, t);
+  InsertResult r = integrate(&cloud, &guard, t);
+  r.rays_guarded = long(guard.size());
   r.points_hit = hits;
   r.rays_free = free_rays;
   r.points_dropped = dropped;
@@ -283,14 +296,15 @@ InsertResult OctoMapper::insertPoints(const std::vector<Eigen::Vector3d>& p_map,
     }
     cloud.push_back(float(q.x()), float(q.y()), float(q.z()));
   }
-  InsertResult r = integrate(&cloud, origin_map);
+  InsertResult r = integrate(&cloud, nullptr, origin_map);
   r.points_hit = hits;
   r.rays_free = free_rays;
   r.points_dropped = dropped;
   return r;
 }
 
-InsertResult OctoMapper::integrate(const void* cloud_ptr, const Eigen::Vector3d& origin_map) {
+InsertResult OctoMapper::integrate(const void* cloud_ptr, const void* guard_ptr,
+                                   const Eigen::Vector3d& origin_map) {
   const auto& cloud = *static_cast<const octomap::Pointcloud*>(cloud_ptr);
   using Clock = std::chrono::steady_clock;
   auto ms_since = [](Clock::time_point t0) {
@@ -306,7 +320,7 @@ InsertResult OctoMapper::integrate(const void* cloud_ptr, const Eigen::Vector3d&
                                              float(origin_map.z())),
                             params_.max_range, /*lazy_eval=*/false, params_.discretize);
   else
-    rayCastUpdate(&cloud, origin_map);
+    rayCastUpdate(&cloud, guard_ptr, origin_map);
   r.voxels_changed = long(tree_->numChangesDetected());
   r.update_ms = ms_since(t_update);
   const Clock::time_point t_project = Clock::now();
@@ -381,11 +395,14 @@ void OctoMapper::setClampedFree(const void* key_ptr, bool on) {
 }
 
 // octomap's computeUpdate + insert loop (OccupancyOcTreeBase::insertPointCloud), same keys.
-void OctoMapper::rayCastUpdate(const void* cloud_ptr, const Eigen::Vector3d& origin_map) {
+void OctoMapper::rayCastUpdate(const void* cloud_ptr, const void* guard_ptr,
+                               const Eigen::Vector3d& origin_map) {
   const auto& input = *static_cast<const octomap::Pointcloud*>(cloud_ptr);
+  const auto* guard = static_cast<const octomap::Pointcloud*>(guard_ptr);
   Workspace& ws = *ws_;
   ws.free_keys.clear();
   ws.occupied_keys.clear();
+  ws.guarded_keys.clear();
   const octomap::point3d origin(float(origin_map.x()), float(origin_map.y()), float(origin_map.z()));
   octomap::Pointcloud discrete;
   const octomap::Pointcloud* scan = &input;
@@ -419,9 +436,22 @@ void OctoMapper::rayCastUpdate(const void* cloud_ptr, const Eigen::Vector3d& ori
       addRay(origin + direction * float(max_range));
     }
   }
+  // The near rays of pixels without a reading: their voxels (end voxel included) are not
+  // cleared by this frame's other rays.
+  const bool guarding = guard != nullptr && guard->size() > 0;
+  if (guarding)
+    for (size_t i = 0; i < guard->size(); ++i) {
+      const octomap::point3d& p = (*guard)[i];
+      if (!tree_->computeRayKeys(origin, p, ws.ray)) continue;
+      for (const octomap::OcTreeKey& k : ws.ray)
+        if (inZ(k)) ws.guarded_keys.insert(packKey(k));
+      octomap::OcTreeKey key;
+      if (tree_->coordToKeyChecked(p, key) && inZ(key)) ws.guarded_keys.insert(packKey(key));
+    }
   const float clamp_min_log = tree_->getClampingThresMinLog();
   for (uint64_t packed : ws.free_keys.keys()) {
     if (ws.occupied_keys.contains(packed)) continue;  // occupied endpoints win
+    if (guarding && ws.guarded_keys.contains(packed)) continue;  // may hold a too-near surface
     const octomap::OcTreeKey k = unpackKey(packed);
     const octomap::OcTreeNode* node = tree_->updateNode(k, false, false);
     if (node != nullptr && node->getLogOdds() <= clamp_min_log) setClampedFree(&k, true);

@@ -327,3 +327,57 @@ TEST(OctoMapper, HitOffsetMovesReturnsBehindTheSurface) {
   p.hit_offset = -0.01;
   EXPECT_THROW(OctoMapper{p}, std::invalid_argument);
 }
+
+// A thin post nearer than the camera's minimum range reads NaN; the rays beside it cross
+// its voxel on their way to the wall behind. Without the guard they clear the voxel, and a
+// robot would drive into a post its map holds free; with it the voxel stays unknown.
+TEST(OctoMapper, InvalidPixelsGuardTheirNearRay) {
+  const Eigen::Isometry3d T = cameraPose(0, 0, 0.5, 0);
+  const PinholeIntrinsics K = kinect();
+  const double wall_x = 2.01;
+  const Eigen::Vector3d lo(0.355, 0.012, 0.0), hi(0.37, 0.03, 2.5);  // the post, in one voxel
+  std::vector<float> depth(size_t(kW) * kH);
+  long nan_pixels = 0;
+  for (int v = 0; v < kH; ++v)
+    for (int u = 0; u < kW; ++u) {
+      const Eigen::Vector3d d = T.linear() * Eigen::Vector3d((u - K.cx) / K.fx, (v - K.cy) / K.fy, 1.0);
+      double t0 = 0.0, t1 = std::numeric_limits<double>::infinity();  // slab test
+      for (int a = 0; a < 3; ++a) {
+        const double o = T.translation()[a];
+        if (std::abs(d[a]) < 1e-12) {
+          if (o < lo[a] || o > hi[a]) t0 = t1 + 1;
+          continue;
+        }
+        double s0 = (lo[a] - o) / d[a], s1 = (hi[a] - o) / d[a];
+        if (s0 > s1) std::swap(s0, s1);
+        t0 = std::max(t0, s0);
+        t1 = std::min(t1, s1);
+      }
+      float& px = depth[size_t(v) * kW + u];
+      px = float((wall_x - T.translation().x()) / d.x());  // depth = t: unit optical z
+      if (t0 <= t1 && t0 * d.norm() < 0.5) {
+        px = std::numeric_limits<float>::quiet_NaN();  // too near to measure
+        ++nan_pixels;
+      }
+    }
+  ASSERT_GT(nan_pixels, 100);
+  for (double guard : {0.0, 0.5}) {
+    OctoMapperParams p;
+    p.invalid_guard_range = guard;
+    p.pixel_stride = 2;
+    OctoMapper mapper(p);
+    const InsertResult r = mapper.insertDepth(depth.data(), kW, kH, kW, K, T);
+    EXPECT_EQ(r.rays_guarded > 0, guard > 0.0);
+    const Grid2D& g = mapper.grid();
+    int x, y;
+    ASSERT_TRUE(g.worldToCell(0.36, 0.02, x, y));
+    EXPECT_EQ(g.at(x, y), guard > 0.0 ? kUnknown : kFree) << "guard " << guard;
+    ASSERT_TRUE(g.worldToCell(1.0, 0.0, x, y));
+    EXPECT_EQ(g.at(x, y), kFree) << "guard " << guard;     // the open floor ahead
+    ASSERT_TRUE(g.worldToCell(2.03, 0.0, x, y));
+    EXPECT_EQ(g.at(x, y), kOccupied) << "guard " << guard;  // the wall behind
+  }
+  OctoMapperParams bad;
+  bad.invalid_guard_range = -0.1;
+  EXPECT_THROW(OctoMapper{bad}, std::invalid_argument);
+}

@@ -32,6 +32,7 @@ PARAM_NAMES: Dict[str, str] = {
     "pixel_stride": "pixel_stride",
     "no_return_clears": "no_return_clears",
     "nan_is_no_return": "nan_is_no_return",
+    "sensor_model/invalid_guard_range": "invalid_guard_range",
     "discretize": "discretize",
     "reference_insert": "reference_insert",
     "band_only": "band_only",
