@@ -77,3 +77,36 @@ def test_turned_directions_when_nothing_is_free_along_the_normal():
     assert "deg off the normal" in vp.describe()
     # straight ahead still wins whenever it is free
     assert choose_viewpoint(plane, lambda x, y: True, 0.8, 1.6, (15.0, 30.0)).angle_deg == 0.0
+
+
+class _Costmap:
+    """A costmap as the strategies see it: 5 cm cells, origin (0, 0)."""
+
+    def __init__(self, cells):
+        self.cells, self.resolution, self.origin = cells, 0.05, (0.0, 0.0)
+
+
+def test_mapped_wall_normal_replaces_a_fit_that_is_off_the_wall():
+    from placard_discovery.discovery.viewpoint import (PlaneFit, choose_viewpoint, map_wall_normal,
+                                                       with_map_normal)
+    cells = np.zeros((100, 100), np.int8)
+    cells[:, 60] = 100                    # a wall x = 3.0 .. 3.05 along y, open to -x
+    # the fitted plane is 70 degrees off the wall (a box that let in a door frame)
+    off = math.radians(70)
+    plane = PlaneFit(centre=np.array([3.0, 2.5, 1.5]), normal=np.array([-math.cos(off), -math.sin(off), 0.0]),
+                     inlier_ratio=0.9, n_points=200)
+    n = map_wall_normal(_Costmap(cells), plane.centre[:2], plane.normal[:2])
+    assert n == pytest.approx([-1.0, 0.0], abs=1e-6)
+    # nothing is free along the fitted normal (it runs along the wall into clutter) ...
+    is_free = lambda x, y: x < 2.8 and abs(y - 2.5) < 0.3
+    assert choose_viewpoint(plane, is_free, 0.8, 1.6, (15.0, 30.0)) is None
+    # ... and along the map's normal the paper's first free distance is found
+    mapped = with_map_normal(plane, _Costmap(cells))
+    vp = choose_viewpoint(mapped, is_free, 0.8, 1.6, (15.0, 30.0))
+    assert vp is not None and vp.angle_deg == 0.0 and vp.x == pytest.approx(2.2) and vp.y == pytest.approx(2.5)
+    # a fit that agrees with the map gives no second search; a corner gives no map normal
+    assert with_map_normal(PlaneFit(plane.centre, np.array([-1.0, 0.05, 0.0]), 0.9, 200), _Costmap(cells)) is None
+    corner = cells.copy()
+    corner[50, 40:61] = 100
+    assert map_wall_normal(_Costmap(corner), (3.0, 2.5), (-1.0, 0.0)) is None
+    assert map_wall_normal(_Costmap(np.zeros((100, 100), np.int8)), (3.0, 2.5), (-1.0, 0.0)) is None

@@ -26,7 +26,9 @@ Beyond the paper, so that the robot does not loop on one placard:
   final costmap (``sweep``): on gdc_3ne, seed 0, a placard seen from a corridor the
   robot then left for good was lost otherwise;
 - when nothing along the normal is free, GetWaypoint also tries directions turned by
-  ``oblique_deg`` from it (:func:`~.viewpoint.choose_viewpoint`);
+  ``oblique_deg`` from it (:func:`~.viewpoint.choose_viewpoint`), and then, when the mapped
+  wall at the placard lies more than 20 degrees off the fitted plane, the same search
+  along the map's normal (``map_normal``; :func:`~.viewpoint.with_map_normal`);
 - detections farther than ``max_range_m`` (depth too noisy to fit a plane) wait until the
   robot is closer; a placard seen only from that far is remembered, and the sweep visits
   it when exploration is done (on gdc_3ne, seed 0, with the explorer re-planning once a
@@ -47,7 +49,7 @@ import numpy as np
 from placard_discovery.discovery.port import DiscoveryPort, Strategy
 from placard_discovery.records import Detection, Frame
 from placard_discovery.discovery.viewpoint import (MIN_WALL_NORMAL_XY, PlaneFit, Viewpoint, box_cloud,
-                                                   choose_viewpoint, fit_plane)
+                                                   choose_viewpoint, fit_plane, with_map_normal)
 
 
 @dataclass
@@ -65,6 +67,8 @@ class IFEParams:
     sweep: bool = True               # exploration done: visit placards seen but never scanned
     # no viewpoint free along the normal: try directions turned this far from it [deg]
     oblique_deg: Tuple[float, ...] = (15.0, 30.0)
+    # still none: search along the normal of the mapped wall at the placard as well
+    map_normal: bool = True
 
     ROS_NAMES = {"oblique_deg": "oblique_angles"}   # the node's parameter names (placard_discovery.params)
 
@@ -154,7 +158,7 @@ class InterruptableFrontierExploration(Strategy):
                 self.attempts.append(attempt)
             attempt.plane = plane
             attempt.far_only = False
-            viewpoint = choose_viewpoint(plane, self.port.is_free, p.min_dist_m, p.max_dist_m, p.oblique_deg)
+            viewpoint = self._find_viewpoint(plane)
             if viewpoint is None:
                 attempt.searches += 1
                 attempt.retry_at = frame.stamp + p.viewpoint_retry_s
@@ -207,6 +211,25 @@ class InterruptableFrontierExploration(Strategy):
         self._sightings.append((stamp, centre.copy()))
         return len(frames - {stamp}) + 1 >= p.confirm_frames
 
+    def _find_viewpoint(self, plane: PlaneFit) -> Optional[Viewpoint]:
+        """GetWaypoint's search along the fitted normal (and turned from it); when none
+        is free, along the mapped wall's normal (``map_normal``)."""
+        p = self.params
+        viewpoint = choose_viewpoint(plane, self.port.is_free, p.min_dist_m, p.max_dist_m, p.oblique_deg)
+        if viewpoint is not None or not p.map_normal:
+            return viewpoint
+        costmap = self.port.costmap()
+        mapped = with_map_normal(plane, costmap) if costmap is not None else None
+        if mapped is None:
+            return None
+        viewpoint = choose_viewpoint(mapped, self.port.is_free, p.min_dist_m, p.max_dist_m, p.oblique_deg)
+        if viewpoint is not None:
+            self.port.log(f"ife: no free viewpoint along the fitted normal ({plane.normal[0]:.2f}, "
+                          f"{plane.normal[1]:.2f}) of the placard at ({plane.centre[0]:.2f}, "
+                          f"{plane.centre[1]:.2f}); the mapped wall's ({mapped.normal[0]:.2f}, "
+                          f"{mapped.normal[1]:.2f}) gives {viewpoint.describe()}")
+        return viewpoint
+
     def _sweep_next(self) -> bool:
         """Exploration is done: drive to the nearest placard seen but never scanned that
         has attempts left and a free viewpoint on the final costmap (True), giving up on
@@ -219,8 +242,7 @@ class InterruptableFrontierExploration(Strategy):
                    and a.plane is not None and not self._near_any(a.position, registered)]
         pending.sort(key=lambda a: math.hypot(a.position[0] - x, a.position[1] - y))
         for attempt in pending:
-            viewpoint = choose_viewpoint(attempt.plane, self.port.is_free, p.min_dist_m, p.max_dist_m,
-                                         p.oblique_deg)
+            viewpoint = self._find_viewpoint(attempt.plane)
             if viewpoint is None:
                 attempt.count = p.max_attempts
                 n = attempt.plane.normal

@@ -17,6 +17,13 @@ with it -- choose a viewpoint from which to scan the placard:
    of it (on gdc_3ne, 3.436B sits 0.25 m from one: lost in every trial before).
 
 The variable distance is what lets IFE look past a low obstacle in front of the wall.
+
+6. beyond the paper: a plane fitted to one frame's box can be wrong (a box that lets in a
+   door frame or the side wall of a corner: floor_d1 6.422's fit was 70 degrees off its
+   wall, and no viewpoint along it was ever free). When no viewpoint along the fitted
+   normal is free, the wall of the map at the placard gives a second normal
+   (``map_wall_normal``: the principal line of the mapped obstacle cells around it) and
+   the same search runs along that (``with_map_normal``).
 """
 
 from __future__ import annotations
@@ -124,6 +131,52 @@ def fit_plane(cloud: np.ndarray, camera_xyz: Sequence[float], threshold_m: float
         normal = -normal
     return PlaneFit(centre=np.median(pts, axis=0), normal=normal,
                     inlier_ratio=best_count / n, n_points=n)
+
+
+def map_wall_normal(costmap, centre_xy: Sequence[float], hint_xy: Sequence[float],
+                    radius_m: float = 0.3, lethal: int = 100, min_cells: int = 5,
+                    max_spread: float = 0.2) -> Optional[np.ndarray]:
+    """The unit (x, y) normal of the mapped wall at ``centre_xy``: the obstacle cells
+    (cost >= ``lethal``) of ``costmap`` (``cells``, ``resolution``, ``origin``) within
+    ``radius_m`` of it lie along a line (principal axis); the normal is perpendicular to
+    it, on the side of ``hint_xy`` (a direction, e.g. the fitted normal). None with fewer
+    than ``min_cells`` cells or when they do not lie along one line (second spread over
+    first above ``max_spread``: a corner, a pillar, clutter)."""
+    cells = np.asarray(costmap.cells)
+    res = float(costmap.resolution)
+    ox, oy = float(costmap.origin[0]), float(costmap.origin[1])
+    k = int(math.ceil(radius_m / res))
+    c0 = int(math.floor((centre_xy[0] - ox) / res))
+    r0 = int(math.floor((centre_xy[1] - oy) / res))
+    h, w = cells.shape
+    ra, rb, ca, cb = max(0, r0 - k), min(h, r0 + k + 1), max(0, c0 - k), min(w, c0 + k + 1)
+    if ra >= rb or ca >= cb:
+        return None
+    rows, cols = np.nonzero(cells[ra:rb, ca:cb] >= lethal)
+    pts = np.stack([ox + (cols + ca + 0.5) * res, oy + (rows + ra + 0.5) * res], axis=1)
+    pts = pts[np.hypot(pts[:, 0] - centre_xy[0], pts[:, 1] - centre_xy[1]) <= radius_m]
+    if len(pts) < min_cells:
+        return None
+    evals, evecs = np.linalg.eigh(np.cov((pts - pts.mean(axis=0)).T))
+    if evals[1] <= 0 or evals[0] > max_spread * evals[1]:
+        return None
+    line = evecs[:, 1]
+    normal = np.array([-line[1], line[0]])
+    if float(np.dot(normal, np.asarray(hint_xy, dtype=float)[:2])) < 0:
+        normal = -normal
+    return normal
+
+
+def with_map_normal(plane: PlaneFit, costmap, min_angle_deg: float = 20.0) -> Optional[PlaneFit]:
+    """``plane`` with its normal replaced by the mapped wall's (``map_wall_normal``, on
+    the fitted normal's side), or None when the map gives none or one within
+    ``min_angle_deg`` of the fit (the same search again would change nothing)."""
+    fitted = plane.normal[:2] / max(float(np.linalg.norm(plane.normal[:2])), 1e-9)
+    n = map_wall_normal(costmap, plane.centre[:2], fitted)
+    if n is None or math.degrees(math.acos(float(np.clip(np.dot(n, fitted), -1.0, 1.0)))) < min_angle_deg:
+        return None
+    return PlaneFit(centre=plane.centre.copy(), normal=np.array([n[0], n[1], 0.0]),
+                    inlier_ratio=plane.inlier_ratio, n_points=plane.n_points)
 
 
 def candidate_distances(min_dist_m: float, max_dist_m: float) -> np.ndarray:
