@@ -346,6 +346,31 @@ def test_unknown_cells_in_the_cameras_blind_range_ahead_stop_the_robot():
     assert on._local.blind is not None
 
 
+def test_unknown_cells_beside_a_mapped_wall_keep_counting_as_unknown():
+    # Inflation writes the inscribed cost over an unknown cell beside a mapped wall: the
+    # costmap alone calls it known. The map it was inflated from still says unknown, and
+    # the blind sector takes it from there (floor_d1 seed 0 drove into such a cell at 645 s).
+    grid = room_grid()
+    grid[46, 48] = 100                 # a mapped wall speck at (2.4, 2.3) ...
+    grid[46, 46:48] = -1               # ... and the unknown wall cells beside it, never faced
+    costmap = costmap_of(grid)
+    assert costmap.to_array()[46, 46] == 99
+    blind = (1.95, 2.25, 0.0, math.radians(29.0), 0.5)
+    near = lambda local: {(round(x, 3), round(y, 3)) for x, y in local.obstacles_near(1.95, 2.25, 1.0)}
+    alone = LocalCostmap.from_grid(costmap)
+    alone.blind = blind
+    assert (2.325, 2.325) not in near(alone)
+    raw = LocalCostmap.from_grid(costmap, unknown=grid < 0)
+    raw.blind = blind
+    assert {(2.325, 2.325), (2.375, 2.325)} <= near(raw)
+    # the navigator reads them from the grid it is given with the costmap
+    nav = Navigator()
+    g = _core.Grid2D(grid, RES, 0.0, 0.0)
+    nav.set_goal((3.0, 2.25, 0.0), (1.95, 2.25, 0.0), costmap, 0.0, grid=g)
+    nav.step(0.1, (1.95, 2.25, 0.0), costmap, grid=g)
+    assert nav._local.unknown is not None and nav._local.unknown[46, 46]
+
+
 def test_the_navigator_remembers_its_footprint_as_the_grid_grows():
     from placard_discovery.navigation.navigator import carry_mask
     nav = Navigator(NavigatorParams(blind_range_m=0.0))   # the blind sector would block the way out

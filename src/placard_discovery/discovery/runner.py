@@ -79,7 +79,8 @@ class Trial:
                                                        threads=config.torch_threads))
         # a camera sees ahead only: the start turn is owed, and done when exploration starts
         look = LookAround(self.explorer, rate_rad_s=config.look_around_rad_s, start_turn=True)
-        base = NavigatorBase(self.navigator, self.sim, lambda: self.port.costmap_grid)
+        base = NavigatorBase(self.navigator, self.sim, lambda: self.port.costmap_grid,
+                             lambda: self.port.map_grid)
         self.driver = ExplorationDriver(self.explorer, base, look,
                                         replan_on_cleared_goal=config.replan_on_cleared_goal)
         self.timing = {"render": 0.0, "detect": 0.0, "map": 0.0, "plan_control": 0.0, "scan": 0.0}
@@ -205,7 +206,8 @@ class Trial:
             self.explorer.apply_patch(b.x0, b.y0, cells[b.y0:b.y1 + 1, b.x0:b.x1 + 1])
         self.grid = grid
         # the navigator re-reads the costmap when it is a new object
-        self.port.set_costmap(_core.Grid2D(costmap.to_array(), grid.resolution, grid.origin_x, grid.origin_y))
+        self.port.set_costmap(_core.Grid2D(costmap.to_array(), grid.resolution, grid.origin_x, grid.origin_y),
+                              grid)
         self.n_map_updates += 1
 
     def _control(self):

@@ -47,14 +47,16 @@ class CostmapView:
 class NavigatorBase:
     """The navigator as the exploration driver's base (move_base in the ROS graph);
     ``sim``: the robot (``pose``, ``time``, ``v``, ``omega``); ``costmap()``: the costmap
-    it plans on now."""
+    it plans on now; ``grid()``: the map that costmap was inflated from (or None)."""
 
-    def __init__(self, navigator, sim, costmap: Callable[[], object]):
-        self.navigator, self.sim, self.costmap = navigator, sim, costmap
+    def __init__(self, navigator, sim, costmap: Callable[[], object],
+                 grid: Callable[[], object] = lambda: None):
+        self.navigator, self.sim, self.costmap, self.grid = navigator, sim, costmap, grid
 
     def drive(self, x: float, y: float, yaw: float) -> Optional[str]:
         """Start a drive to (x, y, yaw); None when it started, else why it was refused."""
-        status = self.navigator.set_goal((x, y, yaw), self.sim.pose, self.costmap(), self.sim.time)
+        status = self.navigator.set_goal((x, y, yaw), self.sim.pose, self.costmap(), self.sim.time,
+                                         grid=self.grid())
         return self.navigator.reason if status.name == "ABORTED" else None
 
     def send_goal(self, goal) -> Optional[str]:
@@ -76,7 +78,7 @@ class NavigatorBase:
             w = driver.turn_rate(self.sim.time)
             return 0.0, (0.0 if w is None else w), None
         sim = self.sim
-        cmd = self.navigator.step(sim.time, sim.pose, self.costmap(), sim.v, sim.omega)
+        cmd = self.navigator.step(sim.time, sim.pose, self.costmap(), sim.v, sim.omega, grid=self.grid())
         status = cmd.status.name
         if status not in ("SUCCEEDED", "ABORTED", "PREEMPTED"):
             return cmd.v, cmd.w, None
@@ -113,6 +115,7 @@ class SimDiscoveryPort:
         self.strategy = None
         self.frame = None                # the latest simulator frame
         self.costmap_grid = None         # the navigator's costmap (_core.Grid2D)
+        self.map_grid = None             # the map it was inflated from (_core.Grid2D)
         self.hold_until_s = -1.0         # the robot stands still until then (scans) [s]
         self.registrations: List[float] = []   # simulated time of each new placard
         self._view: Optional[CostmapView] = None
@@ -121,8 +124,10 @@ class SimDiscoveryPort:
     def attach(self, strategy) -> None:
         self.strategy = strategy
 
-    def set_costmap(self, grid) -> None:
-        self.costmap_grid = grid
+    def set_costmap(self, costmap, grid=None) -> None:
+        """The new costmap, and the map it was inflated from."""
+        self.costmap_grid = costmap
+        self.map_grid = grid
         self._view = None
 
     def drive_ended(self, status: str, reason: str) -> None:

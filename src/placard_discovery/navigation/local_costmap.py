@@ -25,6 +25,9 @@ class LocalCostmap:
     lethal_value: cells >= this are obstacles for the clearance (100: only obstacles, not
     the inscribed zone); unknown_is_obstacle: count unknown (-1) cells as obstacles too,
     except those ``known_free`` marks (the cells the robot's footprint has covered).
+    ``unknown``: (H, W) bool, the unknown cells of the map the costmap was inflated from
+    (inflation writes the inscribed cost over unknown cells beside a wall, so the costmap
+    alone no longer shows them), or None: the costmap's own -1 cells.
     ``blind``: (x, y, yaw, half_fov_rad, range_m) of a depth camera whose near range is
     blind, or None: the unknown cells inside that sector count as obstacles (a surface
     nearer than a camera's minimum range returns no depth, so it stays unknown however
@@ -33,7 +36,7 @@ class LocalCostmap:
 
     def __init__(self, cells: np.ndarray, resolution: float, origin_x: float, origin_y: float,
                  lethal_value: int = 100, unknown_is_obstacle: bool = False,
-                 known_free: Optional[np.ndarray] = None):
+                 known_free: Optional[np.ndarray] = None, unknown: Optional[np.ndarray] = None):
         self.cells = cells
         self.resolution = float(resolution)
         self.origin_x = float(origin_x)
@@ -43,6 +46,7 @@ class LocalCostmap:
         # (H, W) bool or None: unknown cells known to be free all the same (the robot's own
         # footprint has been there), never obstacles
         self.known_free = known_free
+        self.unknown = unknown
         self.blind: Optional[Tuple[float, float, float, float, float]] = None
 
     @classmethod
@@ -125,7 +129,10 @@ class LocalCostmap:
 
     def _unknown(self, win: np.ndarray, c0: int, r0: int) -> np.ndarray:
         """Unknown cells of the window (top-left cell c0, r0) that ``known_free`` does not mark."""
-        unknown = win < 0
+        if self.unknown is None:
+            unknown = win < 0
+        else:
+            unknown = self.unknown[r0:r0 + win.shape[0], c0:c0 + win.shape[1]].copy()
         if self.known_free is not None:
             unknown &= ~self.known_free[r0:r0 + win.shape[0], c0:c0 + win.shape[1]]
         return unknown

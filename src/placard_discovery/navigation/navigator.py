@@ -105,9 +105,11 @@ class Navigator:
 
     # -- goals --------------------------------------------------------------------------
     def set_goal(self, goal: Tuple[float, float, float], pose: Tuple[float, float, float],
-                 costmap, t: float) -> NavStatus:
+                 costmap, t: float, grid=None) -> NavStatus:
         """Start driving to goal (x, y, yaw in the costmap frame) from pose; plans at once.
-        Replaces any current goal. Returns ACTIVE, or ABORTED when there is no path."""
+        Replaces any current goal. Returns ACTIVE, or ABORTED when there is no path.
+        ``grid``: the map the costmap was inflated from (same geometry), or None; the
+        controller's unknown-cell rules read its unknown cells (see :meth:`step`)."""
         self.goal = (float(goal[0]), float(goal[1]), float(goal[2]))
         self.plan = None
         self.plan_ms = []
@@ -124,7 +126,7 @@ class Navigator:
             return self._abort("robot pose is not finite")
         if costmap is None:
             return self._abort("no costmap yet")
-        self._use_costmap(costmap)
+        self._use_costmap(costmap, grid)
         if not self._replan(pose, "new goal"):
             return self.status
         self._progress_t = t
@@ -140,10 +142,14 @@ class Navigator:
 
     # -- control tick -------------------------------------------------------------------
     def step(self, t: float, pose: Tuple[float, float, float], costmap=None,
-             v_now: Optional[float] = None, w_now: Optional[float] = None) -> NavCommand:
+             v_now: Optional[float] = None, w_now: Optional[float] = None, grid=None) -> NavCommand:
         """One control tick at time t [s]: pose (x, y, yaw) of base_link in the costmap frame,
         the current costmap (a new object when the map changed), the measured velocity
-        (default: the last command)."""
+        (default: the last command). ``grid``: the map the costmap was inflated from (same
+        geometry), read when the costmap is new: the blind sector and look-before-sweep
+        rules take its unknown cells (inflation writes the inscribed cost over an unknown
+        cell beside a mapped wall, which is how floor_d1 seed 0 drove into one at 645 s);
+        None: the costmap's own unknown cells."""
         if self.status != NavStatus.ACTIVE:
             return NavCommand(0.0, 0.0, self.status, self.reason)
         dt = 0.1 if self._last_t is None else float(np.clip(t - self._last_t, 1e-3, 0.5))
@@ -154,7 +160,7 @@ class Navigator:
 
         if costmap is not None and costmap is not self._grid:
             resized = not same_geometry(costmap, self._grid)
-            self._use_costmap(costmap)
+            self._use_costmap(costmap, grid)
             if resized and self.plan is not None:
                 # The grid grew (exploration): the plan's cells are re-indexed from its points.
                 cells = cells_of(costmap, self.plan.poses_map)
@@ -212,11 +218,12 @@ class Navigator:
         self._last_cmd = (0.0, 0.0)
         return self.status
 
-    def _use_costmap(self, costmap) -> None:
+    def _use_costmap(self, costmap, grid=None) -> None:
         old, self._grid = self._grid, costmap
         self._swept = carry_mask(self._swept, old, costmap)
+        unknown = grid.to_array() < 0 if grid is not None and same_geometry(grid, costmap) else None
         self._local = LocalCostmap.from_grid(costmap, unknown_is_obstacle=self.params.unknown_is_obstacle,
-                                             known_free=self._swept)
+                                             known_free=self._swept, unknown=unknown)
 
     def _sweep(self, pose) -> None:
         """Mark the cells under the robot's footprint (centres within its radius) free."""
