@@ -427,3 +427,7 @@ def test_the_robot_radius_is_one_value():
     assert RobotConfig().radius_m == ControllerParams().robot_radius_m == RADIUS_M
     assert _core.InflationParams().inscribed_radius == pytest.approx(RADIUS_M + INSCRIBED_PADDING_M)
     assert RADIUS_M < ROBOT_CLEARANCE_M < _core.InflationParams().inscribed_radius
+    # the drive limits too: the simulator's base and the controller's commands
+    robot, ctrl = RobotConfig(), ControllerParams()
+    assert (robot.max_v, robot.max_omega, robot.max_acc, robot.max_alpha) == (
+        ctrl.max_linear_vel, ctrl.max_angular_vel, ctrl.max_linear_accel, ctrl.max_angular_accel)

@@ -29,7 +29,8 @@ from typing import Optional, Tuple
 import numpy as np
 
 from placard_discovery.navigation.local_costmap import LocalCostmap, integrate_unicycle
-from placard_discovery.robot import RADIUS_M
+from placard_discovery.robot import (MAX_ANGULAR_ACCEL, MAX_ANGULAR_VEL, MAX_LINEAR_ACCEL, MAX_LINEAR_VEL,
+                                     RADIUS_M)
 
 
 def wrap_angle(a: float) -> float:
@@ -39,10 +40,10 @@ def wrap_angle(a: float) -> float:
 
 @dataclass
 class ControllerParams:
-    max_linear_vel: float = 0.5          # [m/s]
-    max_angular_vel: float = 1.0         # [rad/s]
-    max_linear_accel: float = 1.0        # [m/s^2]
-    max_angular_accel: float = 3.0       # [rad/s^2]
+    max_linear_vel: float = MAX_LINEAR_VEL        # [m/s] (placard_discovery.robot)
+    max_angular_vel: float = MAX_ANGULAR_VEL      # [rad/s]
+    max_linear_accel: float = MAX_LINEAR_ACCEL    # [m/s^2]
+    max_angular_accel: float = MAX_ANGULAR_ACCEL  # [rad/s^2]
     lookahead_time_s: float = 1.5        # lookahead = speed * this, clamped to [min, max]
     min_lookahead_m: float = 0.3
     max_lookahead_m: float = 0.9

@@ -33,7 +33,8 @@ import numpy as np
 from placard_discovery.geometry import yaw_matrix
 from placard_discovery.mapping.contacts import BUMPER_EDGE_OFFSET_M
 from placard_discovery.records import Frame
-from placard_discovery.robot import RADIUS_M
+from placard_discovery.robot import (MAX_ANGULAR_ACCEL, MAX_ANGULAR_VEL, MAX_LINEAR_ACCEL, MAX_LINEAR_VEL,
+                                     RADIUS_M)
 from placard_discovery.world.model import Sign, World
 
 os.environ.setdefault("MUJOCO_GL", "egl")
@@ -63,10 +64,10 @@ class CameraConfig:
 @dataclass
 class RobotConfig:
     radius_m: float = RADIUS_M      # [m] (placard_discovery.robot)
-    max_v: float = 0.5              # [m/s]
-    max_omega: float = 1.0          # [rad/s]
-    max_acc: float = 1.0            # [m/s^2]
-    max_alpha: float = 3.0          # [rad/s^2]
+    max_v: float = MAX_LINEAR_VEL         # [m/s] (placard_discovery.robot)
+    max_omega: float = MAX_ANGULAR_VEL    # [rad/s]
+    max_acc: float = MAX_LINEAR_ACCEL     # [m/s^2]
+    max_alpha: float = MAX_ANGULAR_ACCEL  # [rad/s^2]
     max_substep_m: float = 0.02     # collision checks at least every ... of travel [m]
 
 
