@@ -31,6 +31,7 @@
   <depend>move_base_msgs</depend>
 
   <exec_depend>rospy</exec_depend>
+  <exec_depend>python3-rospkg</exec_depend>
   <exec_depend>tf2_ros</exec_depend>
   <exec_depend>actionlib</exec_depend>
   <exec_depend>std_srvs</exec_depend>

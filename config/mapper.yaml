@@ -5,6 +5,8 @@ insert_rate: 0.0                 # default: 0.0 [Hz] — insert at most this oft
 map_period: 2.0                  # default: 2.0 [s] — full /map at least this often (and on growth); else /map_updates
 tf_timeout: 0.2                  # default: 0.2 [s] — wait this long for the camera pose at the frame's stamp
 bumper_mark_radius: 0.08         # default: 0.08 [m] — a bumper contact marks the cells this close to its point
+checkpoint: ""                   # default: "" — file prefix of the map kept for a respawn; "": ROS_HOME/placard_discovery/<node name>
+checkpoint_period: 10.0          # default: 10.0 [s] — write the checkpoint this often (when frames came in); 0: no checkpoint
 resolution: 0.05                 # default: 0.05 [m] — voxel and grid cell size (paper: 0.05 m grid)
 sensor_model/max_range: 4.5      # default: 4.5 [m] — rays are cut here (Kinect range)
 sensor_model/min_range: 0.0      # default: 0.0 [m] — returns closer than this are dropped

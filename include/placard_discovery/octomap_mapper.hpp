@@ -127,6 +127,13 @@ class OctoMapper {
   double occupancyAt(double x, double y, double z) const;
   /// Writes the tree as an OctoMap binary file (.bt, readable by octovis).
   bool writeBinary(const std::string& path) const;
+  /// Writes the whole tree with its log-odds (.ot): what read() restores.
+  bool write(const std::string& path) const;
+  /// Replaces the map by a tree written with write() (same resolution): the tree, the
+  /// grid and the incremental projection's counts as if its frames had been inserted
+  /// here. False (the map unchanged) when the file cannot be read as an OcTree of this
+  /// resolution.
+  bool read(const std::string& path);
 
  private:
   InsertResult integrate(const void* cloud, const void* guard, const Eigen::Vector3d& origin_map);

@@ -144,5 +144,10 @@ PD_BINDING(octomap_mapper) {
       .def("occupancy_at", &OctoMapper::occupancyAt, py::arg("x"), py::arg("y"), py::arg("z"),
            "Occupancy probability of the voxel holding a map point [m]; -1 when unknown.")
       .def("write_binary", &OctoMapper::writeBinary, py::arg("path"),
-           "Write the tree as an OctoMap .bt file.");
+           "Write the tree as an OctoMap .bt file.")
+      .def("write", &OctoMapper::write, py::arg("path"),
+           "Write the whole tree with its log-odds (.ot); read() restores it.")
+      .def("read", &OctoMapper::read, py::arg("path"),
+           "Replace the map by a tree written with write() (same resolution): tree, grid and "
+           "incremental counts. False, the map unchanged, when the file is not such a tree.");
 }

@@ -504,4 +504,62 @@ bool OctoMapper::writeBinary(const std::string& path) const {
   return tree_->writeBinaryConst(path);
 }
 
+bool OctoMapper::write(const std::string& path) const { return tree_->write(path); }
+
+bool OctoMapper::read(const std::string& path) {
+  std::unique_ptr<octomap::AbstractOcTree> read_tree(octomap::AbstractOcTree::read(path));
+  auto* tree = dynamic_cast<octomap::OcTree*>(read_tree.get());
+  if (tree == nullptr || std::abs(tree->getResolution() - params_.resolution) > 1e-9) return false;
+  read_tree.release();
+  tree_.reset(tree);
+  tree_->setProbHit(params_.hit);
+  tree_->setProbMiss(params_.miss);
+  tree_->setClampingThresMin(params_.clamp_min);
+  tree_->setClampingThresMax(params_.clamp_max);
+  tree_->enableChangeDetection(true);
+  tree_->resetChangeDetection();
+  grid_ = Grid2D(0, 0, params_.resolution, 0.0, 0.0);
+  known_count_.clear();
+  occupied_count_.clear();
+  clamped_free_.clear();
+  key_x0_ = key_y0_ = 0;
+  if (params_.bounded()) initBoundedGrid();
+  // The band's lowest-level keys of every leaf: the grid that covers them, then the counts
+  // the incremental projection keeps (known and occupied band voxels per cell).
+  const unsigned depth_max = tree_->getTreeDepth();
+  struct Span {
+    int x0, y0, x1, y1, n_z;
+    bool occupied;
+  };
+  std::vector<Span> spans;
+  int kx0 = std::numeric_limits<int>::max(), ky0 = kx0, kx1 = -1, ky1 = -1;
+  for (auto it = tree_->begin_leafs(), end = tree_->end_leafs(); it != end; ++it) {
+    const unsigned diff = depth_max - it.getDepth();
+    const octomap::OcTreeKey k = it.getKey();
+    const int n = 1 << diff;
+    const int z0 = std::max((int(k[2]) >> diff) << diff, key_z_min_);
+    const int z1 = std::min(((int(k[2]) >> diff) << diff) + n - 1, key_z_max_);
+    if (z1 < z0) continue;
+    const int x0 = (int(k[0]) >> diff) << diff, y0 = (int(k[1]) >> diff) << diff;
+    spans.push_back({x0, y0, x0 + n - 1, y0 + n - 1, z1 - z0 + 1, tree_->isNodeOccupied(*it)});
+    kx0 = std::min(kx0, x0);
+    ky0 = std::min(ky0, y0);
+    kx1 = std::max(kx1, x0 + n - 1);
+    ky1 = std::max(ky1, y0 + n - 1);
+  }
+  if (spans.empty()) return true;
+  InsertResult ignored;
+  ensureGridCovers(kx0, ky0, kx1, ky1, ignored);
+  for (const Span& s : spans)
+    for (int y = std::max(s.y0 - key_y0_, 0); y <= std::min(s.y1 - key_y0_, grid_.height - 1); ++y)
+      for (int x = std::max(s.x0 - key_x0_, 0); x <= std::min(s.x1 - key_x0_, grid_.width - 1); ++x) {
+        const long i = grid_.index(x, y);
+        known_count_[i] += s.n_z;
+        if (s.occupied) occupied_count_[i] += s.n_z;
+      }
+  for (size_t i = 0; i < grid_.data.size(); ++i)
+    grid_.data[i] = occupied_count_[i] > 0 ? kOccupied : (known_count_[i] > 0 ? kFree : kUnknown);
+  return true;
+}
+
 }  // namespace placard_discovery

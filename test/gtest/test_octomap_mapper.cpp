@@ -381,3 +381,35 @@ TEST(OctoMapper, InvalidPixelsGuardTheirNearRay) {
   bad.invalid_guard_range = -0.1;
   EXPECT_THROW(OctoMapper{bad}, std::invalid_argument);
 }
+
+// A tree written and read back is the same map, and goes on updating as if its frames had
+// been inserted into the reader (a respawned mapper node resumes from its checkpoint).
+TEST(OctoMapper, WriteAndReadResumeTheMap) {
+  OctoMapper a;
+  std::vector<Eigen::Isometry3d> poses;
+  for (int i = 0; i < 6; ++i) poses.push_back(cameraPose(0.1 * (i % 3), 0.05 * i, 1.25, i * kPi / 3));
+  for (int i = 0; i < 3; ++i) {
+    const auto depth = boxRoomDepth(poses[i], 3.01, 2.01, 2.5);
+    a.insertDepth(depth.data(), kW, kH, kW, kinect(), poses[i]);
+  }
+  const std::string path = ::testing::TempDir() + "mapper_checkpoint.ot";
+  ASSERT_TRUE(a.write(path));
+  OctoMapper b;
+  ASSERT_TRUE(b.read(path));
+  EXPECT_EQ(b.grid().data, a.grid().data);
+  EXPECT_EQ(b.grid().origin_x, a.grid().origin_x);
+  EXPECT_EQ(b.projectFull().data, b.grid().data);
+  for (int i = 3; i < 6; ++i) {
+    const auto depth = boxRoomDepth(poses[i], 3.01, 2.01, 2.5);
+    a.insertDepth(depth.data(), kW, kH, kW, kinect(), poses[i]);
+    b.insertDepth(depth.data(), kW, kH, kW, kinect(), poses[i]);
+    ASSERT_EQ(b.grid().data, a.grid().data) << "frame " << i;
+    ASSERT_EQ(b.projectFull().data, b.grid().data) << "frame " << i;
+  }
+  OctoMapperParams coarse;
+  coarse.resolution = 0.1;
+  OctoMapper c(coarse);
+  EXPECT_FALSE(c.read(path));                       // another resolution: refused, unchanged
+  EXPECT_FALSE(c.read(path + ".missing"));
+  EXPECT_EQ(c.numLeaves(), 0u);
+}

@@ -43,6 +43,18 @@ class ContactLayer:
     def __len__(self) -> int:
         return len(self._xy)
 
+    def state(self) -> dict:
+        """The points and the robot's footprint at each, as plain arrays (a checkpoint)."""
+        return {"contact_xy": self._xy.copy(), "contact_robot": self._robot.copy()}
+
+    def set_state(self, state: dict) -> None:
+        """Take back what :meth:`state` gave; raises ValueError for arrays of another shape."""
+        xy = np.asarray(state["contact_xy"], float).reshape(-1, 2)
+        robot = np.asarray(state["contact_robot"], float).reshape(-1, 3)
+        if len(xy) != len(robot):
+            raise ValueError("contact_xy and contact_robot differ in length")
+        self._xy, self._robot = xy, robot
+
     def add(self, p_map: np.ndarray, robot_xy=None) -> None:
         """Add contact points ((N, 2) or (N, 3) map points [m]; z is dropped; a point
         within 1 cm of one already held is not added again). ``robot_xy``: where the robot

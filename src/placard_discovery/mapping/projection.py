@@ -4,11 +4,14 @@ over it (:mod:`placard_discovery.mapping.contacts`).
 :class:`ProjectedMap` is what the mapper node and the in-process runner hold: depth frames
 go into the OctoMap (``_core.OctoMapper``), bumper clouds into the contact layer, and each
 returns the cell box of the projection that changed, for an incremental ``map_updates``
-or costmap re-inflation.
+or costmap re-inflation. :meth:`ProjectedMap.save` and :meth:`ProjectedMap.restore` keep
+a checkpoint of both (the tree with its log-odds, the contact points), so that a mapper
+node that dies and is respawned goes on with the map it had.
 """
 
 from __future__ import annotations
 
+import os
 from typing import Optional, Tuple
 
 import numpy as np
@@ -44,3 +47,35 @@ class ProjectedMap:
     def grid(self) -> "_core.Grid2D":
         """The projection with every contact cell occupied."""
         return self.contacts.overlay(self.octomap.grid())
+
+    # -- checkpoint -------------------------------------------------------------------------
+    def save(self, prefix: str, run_id: str = "") -> None:
+        """Write the checkpoint: ``prefix.ot`` (the OctoMap with its log-odds) and
+        ``prefix.npz`` (the contact points and ``run_id``, which names the session it
+        belongs to), each written beside and renamed into place. Raises OSError."""
+        folder = os.path.dirname(os.path.abspath(prefix))
+        os.makedirs(folder, exist_ok=True)
+        if not self.octomap.write(prefix + ".ot.tmp"):
+            raise OSError(f"cannot write {prefix}.ot.tmp")
+        with open(prefix + ".npz.tmp", "wb") as f:
+            np.savez(f, run_id=np.array(run_id), resolution=np.array(self.params.resolution),
+                     **self.contacts.state())
+        os.replace(prefix + ".ot.tmp", prefix + ".ot")
+        os.replace(prefix + ".npz.tmp", prefix + ".npz")
+
+    def restore(self, prefix: str, run_id: str = "") -> bool:
+        """Load a checkpoint written by :meth:`save` with the same ``run_id`` and
+        resolution; False (the map unchanged) when there is none, it belongs to another
+        run, or it cannot be read."""
+        try:
+            with np.load(prefix + ".npz", allow_pickle=False) as z:
+                if str(z["run_id"]) != run_id or float(z["resolution"]) != self.params.resolution:
+                    return False
+                contacts = ContactLayer(self.mark_radius_m)
+                contacts.set_state({k: z[k] for k in z.files})
+        except (OSError, KeyError, ValueError):
+            return False
+        if not self.octomap.read(prefix + ".ot"):
+            return False
+        self.contacts = contacts
+        return True
