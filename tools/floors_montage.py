@@ -14,7 +14,7 @@ from placard_discovery.world import load_world
 from placard_discovery.world.draw import draw_world
 from placard_discovery.world.floorplan import floor_stats
 
-FLOORS = ("floor_t1", "floor_t2", "floor_t3", "floor_t4", "floor_d1", "floor_d2")
+FLOORS = ("floor_t1", "floor_t2", "floor_t3", "floor_t4", "floor_d1", "floor_d2", "floor_d3")
 TILE = (560, 460)   # width, height [px]
 
 

@@ -15,7 +15,7 @@ from placard_discovery.world.placement import robot_reachable
 
 WORLDS = Path(__file__).resolve().parents[2] / "worlds"
 FLOORS = {"floor_t1": 9001, "floor_t2": 9002, "floor_t3": 9003, "floor_t4": 9004,
-          "floor_d1": 5003, "floor_d2": 5004}
+          "floor_d1": 5003, "floor_d2": 5004, "floor_d3": 5009}
 CLI = [sys.executable, "-c", "import sys; from placard_discovery.cli import main; sys.exit(main())"]
 
 
