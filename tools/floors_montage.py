@@ -44,8 +44,9 @@ def main() -> int:
     ap.add_argument("--out", default="docs/images/floors.png")
     args = ap.parse_args()
     tiles = [tile(n) for n in FLOORS]
-    rows = [np.hstack(tiles[k:k + 3]) for k in (0, 3)]
-    img = np.vstack(rows)
+    cols = 4                                   # the test floors above, the development ones below
+    tiles += [np.full_like(tiles[0], 255)] * (-len(tiles) % cols)
+    img = np.vstack([np.hstack(tiles[k:k + cols]) for k in range(0, len(tiles), cols)])
     cv2.imwrite(args.out, img, [cv2.IMWRITE_PNG_COMPRESSION, 9])
     print(args.out)
     return 0
