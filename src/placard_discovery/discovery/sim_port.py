@@ -150,6 +150,9 @@ class SimDiscoveryPort:
         return self.sim.pose
 
     def costmap(self):
+        """The costmap's view, or None before the first map (as the ROS port)."""
+        if self.costmap_grid is None:
+            return None
         if self._view is None:
             self._view = CostmapView(self.costmap_grid)
         return self._view
