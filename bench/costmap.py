@@ -1,4 +1,4 @@
-"""Inflated costmap (issue 4): _core.inflate on a world's ground-truth grid, against the
+"""Inflated costmap: _core.inflate on a world's ground-truth grid, against the
 same costs computed from OpenCV's exact distance transform (cv2.distanceTransform,
 DIST_L2, DIST_MASK_PRECISE) and numpy: timings, and that the two agree cell for cell;
 _core.inflate_region on random 5 x 5 m boxes against a full inflate."""

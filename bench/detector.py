@@ -1,4 +1,4 @@
-"""The passive placard detector on frames of the test worlds gdc_3ne and gdc_4 (issue 7).
+"""The passive placard detector on frames of the test worlds gdc_3ne and gdc_4.
 
 Frames: rendered by placard_discovery.training.frames.test_set (half per
 world, fixed seeds; 60% aimed at a placard or distractor from 0.6-4.5 m and up to 70 deg
@@ -20,7 +20,7 @@ import time
 
 import numpy as np
 
-DESCRIPTION = "YOLOv2-style placard detector: AP50, recall, FP/100 frames, ms on gdc_3ne + gdc_4 (issue 7)"
+DESCRIPTION = "YOLOv2-style placard detector: AP50, recall, FP/100 frames, ms on gdc_3ne + gdc_4"
 
 
 def add_arguments(parser) -> None:

@@ -13,7 +13,7 @@ import time
 
 import numpy as np
 
-DESCRIPTION = "EWFD vs WFD frontier detection on a recorded exploration (issue 5)"
+DESCRIPTION = "EWFD vs WFD frontier detection on a recorded exploration"
 
 def add_arguments(parser) -> None:
     parser.add_argument("--world", default="gdc_4", help="world name or file (default: gdc_4)")

@@ -1,5 +1,5 @@
 """Which goal rule explores faster: the nearest blob centroid in a straight line (the
-paper's rule) or the blob nearest by path length on the map (issue 5's option).
+paper's rule) or the blob nearest by path length on the map (the option beside it).
 
 Both explore the same world from the same start with the recorder of
 placard_discovery.exploration.replay (2-D sensor 4.5 m / 58 deg ray cast in the ground

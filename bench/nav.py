@@ -1,4 +1,4 @@
-"""Navigation benchmark (issue 6): random reachable start/goal pairs driven with the
+"""Navigation benchmark: random reachable start/goal pairs driven with the
 ground-truth grid known; unreachable goals (inside walls, in rooms whose door is closed)
 must fail within 2 s.
 
@@ -29,7 +29,7 @@ def add_arguments(parser) -> None:
     parser.add_argument("--dt", type=float, default=0.1, help="control period [s] (default: 0.1)")
     parser.add_argument("--min-dist", type=float, default=3.0, help="least start-goal distance [m]")
     parser.add_argument("--simulator", choices=("mujoco", "kinematic"), default="mujoco",
-                        help="mujoco: issue 3's Simulator (default); kinematic: a unicycle on the grid")
+                        help="mujoco: the MuJoCo Simulator (default); kinematic: a unicycle on the grid")
     parser.add_argument("--inscribed-radius", type=float, default=0.30,
                         help="costmap inscribed radius: robot radius 0.25 + padding [m]")
     parser.add_argument("--inflation-radius", type=float, default=0.9, help="[m]")
@@ -219,12 +219,12 @@ def close_doors(world: dict, rng, n: int = 6):
 
 
 class KinematicSim:
-    """Stand-in for the MuJoCo simulator of issue 3 until it lands: a kinematic unicycle
+    """A kinematic stand-in for the MuJoCo simulator: a unicycle
     (radius 0.25 m, |v| <= 0.5 m/s, |w| <= 1.0 rad/s, acceleration limits) on the
     ground-truth grid; a motion that would bring the disc onto a wall cell is refused,
     stops the robot and counts a collision."""
 
-    name = "kinematic unicycle on the ground-truth grid (stand-in for issue 3's simulator)"
+    name = "kinematic unicycle on the ground-truth grid (stand-in for the MuJoCo simulator)"
 
     def __init__(self, grid, resolution, origin, radius_m=0.25, max_v=0.5, max_w=1.0,
                  max_accel=1.0, max_alpha=3.0):
@@ -276,7 +276,7 @@ class KinematicSim:
 
 
 class MujocoSim:
-    """The simulator of issue 3 (placard_discovery.sim.Simulator) behind the bench's small
+    """The MuJoCo simulator (placard_discovery.sim.Simulator) behind the bench's small
     interface: reset(pose), step(dt, v, w), pose, velocity, collisions."""
 
     name = "placard_discovery.sim.Simulator (MuJoCo world; diff drive, ground-truth collisions)"
@@ -305,7 +305,7 @@ class MujocoSim:
 
 
 def make_simulator(world: dict, kind: str = "mujoco", seed: int = 0):
-    """The MuJoCo simulator of issue 3 (default), or the kinematic stand-in on request."""
+    """The MuJoCo simulator (default), or the kinematic stand-in on request."""
     if kind == "kinematic":
         return KinematicSim(world["grid"], world["resolution"], world["origin"])
     if world.get("world") is None:

@@ -1,4 +1,4 @@
-"""OctoMap mapper on a scripted corridor tour of a world (issue 4).
+"""OctoMap mapper on a scripted corridor tour of a world.
 
 The tour: from the world's start, a look around, then the corridor side of every door
 (nearest first), each leg planned with the global planner on the inflated ground-truth

@@ -7,7 +7,7 @@ import time
 
 import numpy as np
 
-DESCRIPTION = "simulator render time: RGB + depth at 640x480 and 320x240, mask pass (issue 3)"
+DESCRIPTION = "simulator render time: RGB + depth at 640x480 and 320x240, mask pass"
 
 
 def add_arguments(parser) -> None:

@@ -1,5 +1,5 @@
 """Active scan on the test worlds: FCN mask, corners (both methods), C++ planar pose
-against cv2.solvePnP(SOLVEPNP_IPPE) on the same corners, OCR (issue 8)."""
+against cv2.solvePnP(SOLVEPNP_IPPE) on the same corners, OCR."""
 
 from __future__ import annotations
 
@@ -8,7 +8,7 @@ import time
 
 import numpy as np
 
-DESCRIPTION = "active scan on gdc_3ne + gdc_4 views: mask IoU, corner, pose and OCR errors, pose solver vs IPPE (issue 8)"
+DESCRIPTION = "active scan on gdc_3ne + gdc_4 views: mask IoU, corner, pose and OCR errors, pose solver vs IPPE"
 
 
 def add_arguments(parser) -> None:

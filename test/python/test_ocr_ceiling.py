@@ -1,6 +1,6 @@
 """The OCR ceiling: rendered placards, rectified with their ground-truth image corners,
-read by Tesseract. Views at 0.8-2.0 m and up to 40 deg off the placard normal (the
-issue's target: at least 95 % read exactly). Later issues' OCR works under this ceiling.
+read by Tesseract. Views at 0.8-2.0 m and up to 40 deg off the placard normal (target: at
+least 95 % read exactly). The scanner's OCR, on estimated corners, works under this ceiling.
 """
 
 import math
