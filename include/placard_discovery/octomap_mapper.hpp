@@ -138,6 +138,8 @@ class OctoMapper {
  private:
   InsertResult integrate(const void* cloud, const void* guard, const Eigen::Vector3d& origin_map);
   void ensureGridCovers(int kx0, int ky0, int kx1, int ky1, InsertResult& r);
+  void useTree(std::unique_ptr<octomap::OcTree> tree);  // with this mapper's sensor model
+  void clearProjection();                                // empty (or bounded, unknown) grid
   void initBoundedGrid();
 
   struct Workspace;  // per-insertion scratch: flat key sets, the key ray

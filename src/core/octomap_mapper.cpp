@@ -112,12 +112,7 @@ void OctoMapperParams::validate() const {
 OctoMapper::OctoMapper(const OctoMapperParams& params)
     : params_(params), ws_(std::make_unique<Workspace>()) {
   params_.validate();
-  tree_ = std::make_unique<octomap::OcTree>(params_.resolution);
-  tree_->setProbHit(params_.hit);
-  tree_->setProbMiss(params_.miss);
-  tree_->setClampingThresMin(params_.clamp_min);
-  tree_->setClampingThresMax(params_.clamp_max);
-  tree_->enableChangeDetection(true);
+  useTree(std::make_unique<octomap::OcTree>(params_.resolution));
   // Voxel keys whose centre lies in the band: centre z = (k - max_val + 0.5) * resolution.
   const int max_val = int(tree_->coordToKey(0.0));
   key_z_min_ = int(std::ceil(params_.occupancy_min_z / params_.resolution - 0.5)) + max_val;
@@ -128,9 +123,23 @@ OctoMapper::OctoMapper(const OctoMapperParams& params)
 
 OctoMapper::~OctoMapper() = default;
 
+void OctoMapper::useTree(std::unique_ptr<octomap::OcTree> tree) {
+  tree_ = std::move(tree);
+  tree_->setProbHit(params_.hit);
+  tree_->setProbMiss(params_.miss);
+  tree_->setClampingThresMin(params_.clamp_min);
+  tree_->setClampingThresMax(params_.clamp_max);
+  tree_->enableChangeDetection(true);
+  tree_->resetChangeDetection();
+}
+
 void OctoMapper::reset() {
   tree_->clear();
   tree_->resetChangeDetection();
+  clearProjection();
+}
+
+void OctoMapper::clearProjection() {
   grid_ = Grid2D(0, 0, params_.resolution, 0.0, 0.0);
   known_count_.clear();
   occupied_count_.clear();
@@ -511,19 +520,8 @@ bool OctoMapper::read(const std::string& path) {
   auto* tree = dynamic_cast<octomap::OcTree*>(read_tree.get());
   if (tree == nullptr || std::abs(tree->getResolution() - params_.resolution) > 1e-9) return false;
   read_tree.release();
-  tree_.reset(tree);
-  tree_->setProbHit(params_.hit);
-  tree_->setProbMiss(params_.miss);
-  tree_->setClampingThresMin(params_.clamp_min);
-  tree_->setClampingThresMax(params_.clamp_max);
-  tree_->enableChangeDetection(true);
-  tree_->resetChangeDetection();
-  grid_ = Grid2D(0, 0, params_.resolution, 0.0, 0.0);
-  known_count_.clear();
-  occupied_count_.clear();
-  clamped_free_.clear();
-  key_x0_ = key_y0_ = 0;
-  if (params_.bounded()) initBoundedGrid();
+  useTree(std::unique_ptr<octomap::OcTree>(tree));
+  clearProjection();
   // The band's lowest-level keys of every leaf: the grid that covers them, then the counts
   // the incremental projection keeps (known and occupied band voxels per cell).
   const unsigned depth_max = tree_->getTreeDepth();
