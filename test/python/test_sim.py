@@ -192,3 +192,35 @@ def test_seen_wall_cells_lie_on_the_walls_in_view(sim, world):
     # (a ray grazing a corner may end in the corner cell, which only touches free space
     # diagonally)
     assert sum(t in wc for t in map(tuple, cells)) >= 0.9 * len(cells)
+
+
+def test_contact_is_the_disc_against_the_wall_cells_squares(world):
+    # in_collision is the exact overlap of the robot's disc with a wall cell's square, not
+    # the distance between cell centres at the robot's cell (off by up to 3.5 cm)
+    from placard_discovery.sim.simulator import Simulator
+    s = Simulator(world, seed=0)
+    try:
+        res = world.resolution
+        rng = np.random.default_rng(3)
+        walls = np.argwhere(world.grid != 0)
+        checked = 0
+        for r, c in walls[rng.choice(len(walls), 60, replace=False)]:
+            cx = world.origin[0] + (c + 0.5) * res
+            cy = world.origin[1] + (r + 0.5) * res
+            for _ in range(5):
+                a, d = rng.uniform(0, 2 * np.pi), rng.uniform(0.2, 0.32)
+                x, y = cx + d * np.cos(a), cy + d * np.sin(a)
+                rr, cc = world.world_to_cell(x, y)
+                if not (3 <= rr < world.grid.shape[0] - 3 and 3 <= cc < world.grid.shape[1] - 3):
+                    continue
+                # brute force over every wall square of the grid
+                px = world.origin[0] + (walls[:, 1] + 0.5) * res
+                py = world.origin[1] + (walls[:, 0] + 0.5) * res
+                exact = np.sqrt(np.maximum(np.abs(px - x) - res / 2, 0) ** 2
+                                + np.maximum(np.abs(py - y) - res / 2, 0) ** 2).min()
+                assert s.wall_distance(x, y) == pytest.approx(exact, abs=1e-9)
+                assert s.in_collision(x, y) == (exact < s.robot.radius_m)
+                checked += 1
+        assert checked > 100
+    finally:
+        s.close()

@@ -197,14 +197,44 @@ class Simulator:
         """(N, 2) (row, col) of the ground-truth wall cells that border free space."""
         return self.world.wall_cells()
 
-    def in_collision(self, x: float, y: float) -> bool:
-        """True when a robot centred at (x, y) would overlap a wall cell."""
-        r, c = self.world.world_to_cell(x, y)
+    def wall_distance(self, x: float, y: float) -> float:
+        """Exact distance [m] from (x, y) to the nearest wall cell (a square of the grid:
+        occupied, unknown or the grid's border); 0 inside one or outside the grid. (The
+        distance between cell centres at the cell holding (x, y) is off by up to 3.5 cm:
+        it counted contacts where the disc was 1.6 cm clear of the wall, and missed
+        overlaps of about a centimetre.)"""
+        world = self.world
+        res = world.resolution
+        r, c = world.world_to_cell(x, y)
         h, w = self._clearance.shape
         if not (0 <= r < h and 0 <= c < w):
-            return True
-        # clearance is measured between cell centres; the wall face is half a cell closer
-        return self._clearance[r, c] - 0.5 * self.world.resolution < self.robot.radius_m
+            return 0.0
+        near = self.robot.radius_m + 2.0 * res
+        if self._clearance[r, c] - math.sqrt(2.0) * res >= near:
+            return float(self._clearance[r, c]) - math.sqrt(2.0) * res   # far: a lower bound
+        n = int(math.ceil(near / res)) + 1
+        r0, c0 = max(r - n, 0), max(c - n, 0)
+        win = world.grid[r0:r + n + 1, c0:c + n + 1] != 0
+        # the grid's outermost cells count as walls (as in the clearance map)
+        if r0 == 0:
+            win[0, :] = True
+        if c0 == 0:
+            win[:, 0] = True
+        if r + n + 1 >= h:
+            win[-1, :] = True
+        if c + n + 1 >= w:
+            win[:, -1] = True
+        rows, cols = np.nonzero(win)
+        if rows.size == 0:
+            return near
+        ox, oy = world.origin[0], world.origin[1]
+        dx = np.maximum(np.abs(ox + (cols + c0 + 0.5) * res - x) - 0.5 * res, 0.0)
+        dy = np.maximum(np.abs(oy + (rows + r0 + 0.5) * res - y) - 0.5 * res, 0.0)
+        return float(np.sqrt((dx * dx + dy * dy).min()))
+
+    def in_collision(self, x: float, y: float) -> bool:
+        """True when a robot centred at (x, y) would overlap a wall cell."""
+        return self.wall_distance(x, y) < self.robot.radius_m
 
     def set_pose(self, x: float, y: float, yaw: float, check: bool = True) -> None:
         """Teleport the robot (stops it). Raises ValueError on a colliding pose when ``check``."""
@@ -321,14 +351,8 @@ class Simulator:
     def _escaping(self, x, y, x2, y2) -> bool:
         """Moving from a colliding pose to one with more clearance is allowed (so that a
         robot teleported against a wall can back away)."""
-        if not self.in_collision(x, y):
-            return False
-        r1, c1 = self.world.world_to_cell(x, y)
-        r2, c2 = self.world.world_to_cell(x2, y2)
-        h, w = self._clearance.shape
-        if not (0 <= r2 < h and 0 <= c2 < w and 0 <= r1 < h and 0 <= c1 < w):
-            return False
-        return self._clearance[r2, c2] >= self._clearance[r1, c1]
+        here = self.wall_distance(x, y)
+        return here < self.robot.radius_m and self.wall_distance(x2, y2) >= here
 
     # ------------------------------------------------------------------ rendering
     def _cull_walls(self, T_map_cam: np.ndarray) -> None:
