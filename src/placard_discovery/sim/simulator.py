@@ -198,11 +198,12 @@ class Simulator:
         return self.world.wall_cells()
 
     def wall_distance(self, x: float, y: float) -> float:
-        """Exact distance [m] from (x, y) to the nearest wall cell (a square of the grid:
-        occupied, unknown or the grid's border); 0 inside one or outside the grid. (The
-        distance between cell centres at the cell holding (x, y) is off by up to 3.5 cm:
-        it counted contacts where the disc was 1.6 cm clear of the wall, and missed
-        overlaps of about a centimetre.)"""
+        """Distance [m] from (x, y) to the nearest wall cell (a square of the grid:
+        occupied, unknown or the grid's border), exact up to the robot's radius and two
+        cells; farther, a lower bound above that. 0 inside a wall cell or outside the
+        grid. (The distance between cell centres at the cell holding (x, y) is off by up
+        to 3.5 cm: it counted contacts where the disc was 1.6 cm clear of the wall, and
+        missed overlaps of about a centimetre.)"""
         world = self.world
         res = world.resolution
         r, c = world.world_to_cell(x, y)
