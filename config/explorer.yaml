@@ -5,6 +5,7 @@ move_base_action: move_base      # default: move_base — the MoveBaseAction ser
 frequency: 2.0                   # default: 2.0 [Hz] — loop: pose, results, next goal, status
 min_blob_cells: 10               # default: 10 [cells] — smaller frontier blobs are pruned (paper)
 blacklist_radius: 0.5            # default: 0.5 [m] — a failed goal blocks goals this close
+blacklist_overlap: 0.5           # default: 0.5 — ... and blobs with this fraction of their cells in a failed frontier's; 0: points only
 goal_rule: nearest               # default: nearest — nearest centroid (paper) | path (path length)
 gain_weight: 0.0                 # default: 0.0 [m/m] — rank by distance - gain_weight * frontier length (explore_lite: 1/3)
 goal_point: free_centroid        # default: free_centroid — free_centroid | centroid (paper) | closest

@@ -398,3 +398,56 @@ def test_goal_clearance_is_updated_incrementally_and_exactly():
         cells[y0:y0 + 8, x0:x0 + 8] = patch
         full = _core.inflate(_core.Grid2D(cells, RES), params).to_array()
         assert np.array_equal(e._clearance_costmap().to_array(), full)
+
+
+def test_a_failed_frontier_stays_blacklisted_when_its_goal_point_wanders():
+    # A ragged SLAM face: the left end's frontier (4 m) fails; then a wall is seen along
+    # its lower part and its goal point moves 0.75 m, beyond blacklist_radius_m. It is the
+    # same frontier (most of its cells failed before): still blocked. Matching points only
+    # (blacklist_overlap 0, a blacklist of goal points) sends it again as a new goal.
+    def tall():
+        cells = np.full((42, 60), 100, np.int8)
+        cells[1:41, :] = 0
+        cells[1:41, 0] = -1
+        cells[1:41, 59] = 100
+        return cells
+
+    for overlap, blocked in ((0.5, True), (0.0, False)):
+        cells = tall()
+        e = make(cells, (1.5, 2.0), retry_changed_cells=0, retry_distance_m=0.0,
+                 blacklist_overlap=overlap)
+        g = e.next_goal()
+        assert g.centroid == pytest.approx((0.15, 2.1))
+        e.on_goal_result(False, "no path")
+        cells[1:16, 0] = 100                   # the lower part is a wall: the face shrinks
+        e.set_map(cells, RES, 0.0, 0.0)
+        again = e.next_goal()
+        if blocked:
+            assert again is None and e.done and e.drops["blacklisted"] == 1
+        else:
+            assert again is not None and again.y - g.y > 0.5
+            e.on_goal_result(False, "no path")
+            assert len(e.entries) == 2            # a new entry for the same frontier
+
+
+def test_a_wandering_frontier_counts_its_failures_on_one_entry():
+    # Released (the robot moved to another side), the frontier fails again with its goal
+    # point moved: the failure is counted on its first entry, which moves to the new point.
+    cells = np.full((42, 60), 100, np.int8)
+    cells[1:41, :] = 0
+    cells[1:41, 0] = -1
+    e = make(cells, (1.5, 2.0), retry_changed_cells=0, retry_distance_m=3.0, max_failures=2)
+    g = e.next_goal()
+    e.on_goal_result(False)
+    cells[1:16, 0] = 100
+    e.set_map(cells, RES, 0.0, 0.0)
+    e.set_robot(4.8, 2.0)                       # 3.3 m from where it failed: released
+    again = e.next_goal()
+    assert again is not None and again.x < 1.0 and again.y - g.y > 0.5
+    e.on_goal_result(False)
+    assert len(e.entries) == 1 and e.entries[0].failures == 2 and e.goals_moved == 1
+    assert (e.entries[0].x, e.entries[0].y) == pytest.approx((again.x, again.y))
+    e.set_robot(1.5, 2.0)
+    assert e.next_goal() is None and e.done     # two failures: blacklisted for good
+    with pytest.raises(ValueError):
+        Explorer(blacklist_overlap=1.5)

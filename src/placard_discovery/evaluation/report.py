@@ -65,7 +65,8 @@ def write_run_report(out_dir: str, world, metrics: Dict, scores: PlacardScores,
         dropped = ", ".join(f"{n} {k.replace('_', ' ')}" for k, n in ex.get("dropped", {}).items() if n)
         lines += [f"Exploration {ex.get('state', '')}: {ex.get('reason') or 'no reason given'}. "
                   f"{ex.get('goals_sent', 0)} frontier goals, {ex.get('goals_failed', 0)} failed and "
-                  f"blacklisted ({ex.get('goals_retried', 0)} retried later, "
+                  f"blacklisted ({ex.get('goals_moved', 0)} of a frontier failed before with its goal "
+                  f"moved, {ex.get('goals_retried', 0)} retried later, "
                   f"{ex.get('blacklisted_for_good', 0)} for good), {ex.get('goals_invalidated', 0)} "
                   f"dropped as the map changed under them; blobs dropped at the end: {dropped or 'none'}.", ""]
     fates = metrics.get("placard_fates")

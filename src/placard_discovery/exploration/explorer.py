@@ -9,7 +9,13 @@ Frontier Exploration pauses it (``interrupt``) while a placard is scanned and go
 
 Beyond the paper, as explore_lite does: a goal whose navigation fails is blacklisted (no
 blob whose goal lies within ``blacklist_radius_m`` of it is chosen), so the robot does not
-retry an unreachable frontier over and over (m-explore issues #40 and #6); so is a goal
+retry an unreachable frontier over and over (m-explore issues #40 and #6). A blacklisting
+remembers the frontier as well as the goal point: the failed blob's cells within
+``retry_radius_m`` of the goal (the neighbourhood watched for a retry, below). A blob at least
+``blacklist_overlap`` of whose cells are among them is the same frontier, blocked (and its
+failures counted) wherever its goal point now lies: on a ragged SLAM face the goal point of
+one frontier wanders more than the radius from refresh to refresh, and a blacklist of points
+alone tries it again and again, each time as a new goal. So is a goal
 that was reached (the robot stands within that radius of it) but whose blob is, right
 after, again the best choice within that radius (the sensor cannot clear it from there;
 ``blacklist_uncleared``, on by default). Unlike explore_lite, a blacklisting is not for
@@ -90,17 +96,21 @@ class FrontierGoal:
 class BlacklistEntry:
     """A goal whose drive failed (or whose frontier the sensor could not clear from it)."""
     x: float
-    y: float
+    y: float                                 # the goal point that failed last [m]
     failures: int                            # times a goal here failed
     window: Optional[np.ndarray]             # the map around it at the last failure
     failed_from: List[Tuple[float, float]] = field(default_factory=list)  # robot positions [m]
     released: bool = False                   # may be tried again: blocks nothing until it fails again
+    cells: Optional[np.ndarray] = None       # the failed blobs' frontier cells near their goals
+                                             # (sorted map-cell keys, see Explorer._keys)
 
 
 @dataclass
 class ExplorerParams:
     min_blob_cells: int = 10          # blobs smaller than this are pruned [cells]
     blacklist_radius_m: float = 0.5   # a failed goal blocks goals this close to it [m]
+    blacklist_overlap: float = 0.5    # ... and blobs with at least this fraction of their cells
+                                      # in a failed blob's cells (the same frontier); 0: points only
     goal_rule: str = "nearest"        # "nearest" (straight line, the paper) or "path"
     goal_point: str = "free_centroid" # drive to the blob's "centroid" (the paper's, may lie in
                                       # unknown space), its "closest" cell to the centroid, or
@@ -140,6 +150,8 @@ class ExplorerParams:
             raise ValueError("min_blob_cells must be >= 1")
         if not self.blacklist_radius_m >= 0.0:
             raise ValueError("blacklist_radius_m must be >= 0")
+        if not 0.0 <= self.blacklist_overlap <= 1.0:
+            raise ValueError("blacklist_overlap must be in [0, 1]")
         if self.goal_rule not in GOAL_RULES:
             raise ValueError(f"goal_rule must be one of {GOAL_RULES}, not {self.goal_rule!r}")
         if self.goal_point not in GOAL_POINTS:
@@ -189,6 +201,8 @@ class Explorer:
         self.goals_retried = 0             # blacklisted goals tried again
         self.goals_invalidated = 0         # failed after the map changed under them: dropped
         self.goals_stuck = 0               # failed while the robot could not move: forgiven
+        self.goals_moved = 0               # failures of a frontier failed before, its goal point
+                                           # farther than blacklist_radius_m from the last one
         self.on_event: Optional[Callable[[str], None]] = None   # log sink (the driver's log)
         self._last_reached: Optional[Tuple[float, float]] = None
         self._clear_costmap = None         # the map inflated by goal_clearance_m
@@ -196,6 +210,7 @@ class Explorer:
         self._reach = None                 # path lengths over clear cells from the robot
         self._robot: Optional[Tuple[float, float]] = None
         self._goal_points: Dict[int, Optional[Tuple[float, float]]] = {}
+        self._goal_keys: Optional[np.ndarray] = None   # the current goal's frontier cells near it
         self._done_at = None               # (map version, robot's 20-cell block) when found done
         self._stuck: List[Tuple[float, float, Optional[BlacklistEntry]]] = []  # failures in a
                                            # row without moving: (robot x, y, entry added)
@@ -229,6 +244,35 @@ class Explorer:
     def _near(self, p: Tuple[float, float], q: Tuple[float, float]) -> bool:
         return (p[0] - q[0]) ** 2 + (p[1] - q[1]) ** 2 <= max(self.params.blacklist_radius_m, 1e-9) ** 2
 
+    def _keys(self, blob: Blob, near: Optional[Tuple[float, float]] = None) -> Optional[np.ndarray]:
+        """A blob's cells (those within retry_radius_m of ``near`` when given) as sorted keys
+        that keep their meaning when the grid grows (its origin moves by whole cells); None
+        when frontiers are matched by points only."""
+        if self.params.blacklist_overlap <= 0.0:
+            return None
+        grid = self.detector.grid
+        w, res = grid.width, grid.resolution
+        cx, cy = blob.cells % w, blob.cells // w
+        if near is not None:
+            dx = grid.origin_x + (cx + 0.5) * res - near[0]
+            dy = grid.origin_y + (cy + 0.5) * res - near[1]
+            keep = dx * dx + dy * dy <= self.params.retry_radius_m ** 2
+            cx, cy = cx[keep], cy[keep]
+        ox, oy = int(round(grid.origin_x / res)), int(round(grid.origin_y / res))
+        return np.unique((cy + oy) * (1 << 32) + (cx + ox))
+
+    def _same_frontier(self, e: BlacklistEntry, p: Tuple[float, float],
+                       keys: Optional[np.ndarray]) -> bool:
+        """Is a blob with goal point p and cells keys the frontier of entry e?"""
+        if self._near(p, (e.x, e.y)):
+            return True
+        if keys is None or e.cells is None or keys.size == 0 or e.cells.size == 0:
+            return False
+        if keys[-1] < e.cells[0] or keys[0] > e.cells[-1]:   # sorted by row: no shared row
+            return False
+        shared = np.count_nonzero(np.isin(keys, e.cells, assume_unique=True))
+        return shared >= self.params.blacklist_overlap * keys.size
+
     def _window(self, x: float, y: float) -> Optional[np.ndarray]:
         """A copy of the map within retry_radius_m of (x, y); None off the grid."""
         grid, cells = self.detector.grid, self.detector.cells
@@ -251,11 +295,18 @@ class Explorer:
             return now.size   # cut by a grid edge then or now: the grid grew there
         return int(np.count_nonzero(now != e.window))
 
-    def _blacklist_add(self, x: float, y: float, why: str) -> BlacklistEntry:
-        e = next((b for b in self.entries if self._near((x, y), (b.x, b.y))), None)
+    def _blacklist_add(self, x: float, y: float, why: str,
+                       keys: Optional[np.ndarray] = None) -> BlacklistEntry:
+        e = next((b for b in self.entries if self._same_frontier(b, (x, y), keys)), None)
         if e is None:
             e = BlacklistEntry(x=x, y=y, failures=0, window=None)
             self.entries.append(e)
+        elif not self._near((x, y), (e.x, e.y)):
+            self.goals_moved += 1
+            why += f"; the frontier that failed at ({e.x:.2f}, {e.y:.2f})"
+            e.x, e.y = x, y
+        if keys is not None:
+            e.cells = keys if e.cells is None else np.union1d(e.cells, keys)
         e.failures += 1
         e.released = False
         e.window = self._window(x, y)
@@ -292,8 +343,8 @@ class Explorer:
         self.goals_retried += 1
         return False
 
-    def _blacklisted(self, p: Tuple[float, float]) -> bool:
-        return any(self._near(p, (e.x, e.y)) and self._blocking(e) for e in self.entries)
+    def _blacklisted(self, p: Tuple[float, float], keys: Optional[np.ndarray] = None) -> bool:
+        return any(self._same_frontier(e, p, keys) and self._blocking(e) for e in self.entries)
 
     # ------------------------------------------------------------------ goal points
     def _clearance_costmap(self):
@@ -429,7 +480,7 @@ class Explorer:
             self._goal_points[id(b)] = point
             if point is None:
                 drops[why] += 1
-            elif self._blacklisted(point):
+            elif self.entries and self._blacklisted(point, self._keys(b)):
                 drops["blacklisted"] += 1
             else:
                 kept.append(b)
@@ -504,10 +555,11 @@ class Explorer:
                    and self._near(self._robot, self._last_reached))
         while ranked and reached and self._near(self._goal_point(ranked[0][1]), self._last_reached):
             gx, gy = self._goal_point(ranked[0][1])
-            self._blacklist_add(gx, gy, "reached, but its frontier stays")
+            self._blacklist_add(gx, gy, "reached, but its frontier stays",
+                                self._keys(ranked[0][1], (gx, gy)))
             self.goals_unclearable += 1
             ranked.pop(0)
-            gone = {id(b) for b in self.blobs if self._blacklisted(self._goal_point(b))}
+            gone = {id(b) for b in self.blobs if self._blacklisted(self._goal_point(b), self._keys(b))}
             self.drops["blacklisted"] += len(gone)
             self.blobs = [b for b in self.blobs if id(b) not in gone]
             ranked = [(d, b) for d, b in ranked if id(b) not in gone]
@@ -525,6 +577,7 @@ class Explorer:
         rx, ry = self._robot
         self.goal = FrontierGoal(x=gx, y=gy, yaw=math.atan2(gy - ry, gx - rx),
                                  centroid=blob.centroid, blob_size=blob.size, distance_m=dist)
+        self._goal_keys = self._keys(blob, (gx, gy))
         if self.state == ExplorerState.DONE:
             self.reason = ""
             self._event("a frontier is reachable again: exploring")
@@ -556,7 +609,8 @@ class Explorer:
                         f"the map changed there ({why or 'drive failed'})")
             self.goals_invalidated += 1
         elif not success:
-            entry = self._blacklist_add(self.goal.x, self.goal.y, why or "drive failed")
+            entry = self._blacklist_add(self.goal.x, self.goal.y, why or "drive failed",
+                                        self._goal_keys)
             self.goals_failed += 1
         else:
             self._last_reached = (self.goal.x, self.goal.y)
@@ -664,6 +718,7 @@ class Explorer:
         return {"goals_sent": self.goals_sent, "goals_failed": self.goals_failed,
                 "goals_invalidated": self.goals_invalidated, "goals_stuck": self.goals_stuck,
                 "goals_unclearable": self.goals_unclearable, "goals_retried": self.goals_retried,
+                "goals_moved": self.goals_moved,
                 "blacklisted": len(self.entries),
                 "blacklisted_for_good": sum(e.failures >= self.params.max_failures for e in self.entries),
                 "frontiers_left": len(self.blobs), "dropped": dict(self.drops),
