@@ -29,6 +29,7 @@ class Frame:
     mask: Optional[np.ndarray] = None                   # simulator: (H, W) int32 instance ids
     labels: Optional[Dict[int, dict]] = None            # simulator: id -> {"class", "id", "text"}
     depth_true: Optional[np.ndarray] = field(default=None, repr=False)  # simulator: noise-free
+    D: Optional[np.ndarray] = None    # plumb_bob distortion of rgb (camera_info.D); None: rectified
 
     @property
     def width(self) -> int:
@@ -42,7 +43,7 @@ class Frame:
         """The frame as a robot's camera gives it (what the strategies read): the
         simulator's pose, mask, labels and noise-free depth left out."""
         return Frame(stamp=self.stamp, rgb=self.rgb, depth=self.depth, K=self.K,
-                     T_map_camera=self.T_map_camera)
+                     T_map_camera=self.T_map_camera, D=self.D)
 
 
 @dataclass

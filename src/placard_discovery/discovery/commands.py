@@ -36,6 +36,10 @@ def register_group(p) -> None:
     p.add_argument("--replan-on-cleared-goal", action="store_true",
                    help="give up a frontier goal once its frontier was seen on the way, as "
                         "explore_lite re-plans (default: every goal driven to its end, the paper's)")
+    p.add_argument("--camera", choices=("ideal", "realistic"), default="ideal",
+                   help="the simulated camera: the renderer's pinhole frame (default) or a "
+                        "Kinect-class one with motion blur, auto-exposure, noise, lens distortion "
+                        "(rectified before perception), JPEG and Kinect depth, drawn per seed")
     p.add_argument("--no-progress", action="store_true", help="no progress bar")
     p.set_defaults(func=_run)
 
@@ -48,7 +52,7 @@ def _run(args) -> int:
     cfg = RunConfig(world=args.world, strategy=args.strategy, seed=args.seed, out_dir=args.out,
                     resume=args.resume, time_limit_s=args.time_limit, detector=args.detector,
                     detector_threshold=args.detector_threshold, detector_weights=args.detector_weights,
-                    verifier_weights=args.verifier_weights,
+                    verifier_weights=args.verifier_weights, camera=args.camera,
                     replan_on_cleared_goal=args.replan_on_cleared_goal, progress=not args.no_progress)
     if args.confirm_frames is not None:
         cfg.ife.confirm_frames = args.confirm_frames

@@ -18,6 +18,7 @@ if TYPE_CHECKING:
 _ROBOT = _core.InflationParams()   # the robot's costmap radii
 STRATEGIES = {"ife": InterruptableFrontierExploration, "wd": WallScanningDiscovery,
               "fe": FrontierExploration}
+CAMERAS = ("ideal", "realistic")
 
 
 @dataclass
@@ -47,6 +48,9 @@ class RunConfig:
     explorer: Optional["ExplorerParams"] = None   # None: the explorer's defaults
     ife: IFEParams = field(default_factory=IFEParams)
     wd: WallScanParams = field(default_factory=WallScanParams)
+    camera: str = "ideal"             # "ideal": the renderer's pinhole frame with 1-3 grey levels
+                                      # of noise; "realistic": sim.camera_model's, drawn per seed
+                                      # (blur, exposure, noise, lens, JPEG, Kinect depth)
     detector: str = "yolo"            # "yolo" (trained) or "oracle" (ground-truth boxes)
     detector_threshold: Optional[float] = None   # None: the model's operating threshold
     detector_weights: Optional[str] = None   # None: models/detector.pt

@@ -9,9 +9,12 @@ camera in a world built by :mod:`placard_discovery.sim.mjcf`.
 * Camera: 640 x 480, vertical field of view 45 deg (58 deg horizontal), 1.25 m above
   the floor on the robot, facing forward. One render pass gives RGB (rgb8) and depth
   (float32 metres along the optical axis, REP 118: NaN outside 0.5-4.5 m) with the
-  Kinect noise sigma(z) = 0.0012 + 0.0019 (z - 0.4)^2 m (Khoshelham & Elberink 2012,
-  as the issue specifies); a second pass gives the ground-truth instance mask only
-  when asked.
+  Kinect noise sigma(z) = 0.0012 + 0.0019 (z - 0.4)^2 m (Khoshelham & Elberink 2012);
+  a second pass gives the ground-truth instance mask only when asked. With
+  ``camera_model`` (:mod:`placard_discovery.sim.camera_model`) the frame is a real
+  camera's: motion blur, auto-exposure, shot and read noise, lens distortion (the frame's
+  ``D``), JPEG, Kinect depth quantization and dropouts; without it, the ideal pinhole
+  frame with 1-3 grey levels of noise.
 * Frames: T_map_camera is the pose of ``camera_rgb_optical_frame`` (REP 103 optical:
   z forward, x right, y down) in ``map``; K the 3x3 pinhole intrinsics.
 * Deterministic for a seed: the appearance (materials, lights, placard style) and the
@@ -93,7 +96,7 @@ class Simulator:
 
     def __init__(self, world: World, seed: int = 0, camera: Optional[CameraConfig] = None,
                  robot: Optional[RobotConfig] = None, start: Optional[Tuple[float, float, float]] = None,
-                 randomize: bool = True):
+                 randomize: bool = True, camera_model=None):
         import mujoco
         from placard_discovery.sim.appearance import Appearance, random_appearance
         from placard_discovery.sim.mjcf import ZFAR_M, ZNEAR_M, build_mjcf
@@ -173,6 +176,12 @@ class Simulator:
         self.bumper: Optional[str] = None   # the zone pressed by the last contact, until read
         self.v, self.omega = 0.0, 0.0
         self._pose = np.array(start if start is not None else world.start, float)
+        # a realistic camera (sim.camera_model.CameraModel) replaces the constant RGB noise
+        self.real_camera = None
+        if camera_model is not None:
+            from placard_discovery.sim.camera_model import RealisticCamera
+            self.real_camera = RealisticCamera(camera_model, self.camera.width, self.camera.height,
+                                                self.camera.K(), seed=self.seed)
 
     # ------------------------------------------------------------------ state
     @property
@@ -410,6 +419,7 @@ class Simulator:
         if w > cam.width or h > cam.height or w < 1 or h < 1:
             raise ValueError(f"render size {w}x{h} outside 1..{cam.width}x{cam.height}")
         self._gl.make_current()
+        still = pose is not None    # a view from elsewhere: a camera standing still there
         pose = self.pose if pose is None else tuple(float(v) for v in pose)
         T = self.T_map_camera(pose)
         rgb, zbuf = self._render_pass(T, w, h, segment=False)
@@ -431,7 +441,14 @@ class Simulator:
         # REP 118: NaN where there is no reading; a reading never leaves the valid range
         lo, hi = cam.min_range_m, cam.max_range_m
         depth[(depth_true < lo) | (depth_true > hi) | (depth < lo) | (depth > hi)] = np.nan
-        if noise and cam.rgb_noise and self._rgb_bank is not None:
+        D = None
+        real = self.real_camera if (noise and (w, h) == (cam.width, cam.height)) else None
+        if real is not None:
+            depth = real.depth(depth, depth_true, rgb)
+            rgb = real.rgb(rgb, depth_true, self.T_base_camera_link() @ self.T_camera_link_optical(),
+                           0.0 if still else self.v, 0.0 if still else self.omega, self.time)
+            D = real.D if real.model.distorted else None
+        elif noise and cam.rgb_noise and self._rgb_bank is not None:
             # signed noise as two saturating uint8 passes (OpenCV SIMD, ~10x numpy int16)
             off = int(self._rng_rgb.integers(0, self._rgb_bank.shape[1] - h * w * 3 + 1))
             pos = self._rgb_bank[0, off:off + h * w * 3].reshape(h, w * 3)
@@ -439,7 +456,7 @@ class Simulator:
             flat = cv2.subtract(cv2.add(rgb.reshape(h, w * 3), pos), neg)
             rgb = flat.reshape(h, w, 3)
         frame = Frame(rgb=rgb, depth=depth, K=cam.K(w, h), T_map_camera=T, stamp=self.time,
-                      pose=pose, depth_true=depth_true)
+                      pose=pose, depth_true=depth_true, D=D)
         if mask:
             frame.mask = self.render_mask(T, w, h)
             frame.labels = {k: dict(v) for k, v in self.labels.items()}
