@@ -14,6 +14,7 @@ frames:
   camera: camera_link      # default: camera_link
   optical: camera_rgb_optical_frame   # default: camera_rgb_optical_frame
 camera:
+  model: ideal             # default: ideal -- ideal | realistic (blur, exposure, noise, lens, JPEG, Kinect depth)
   width: 640               # default: 640 [px]
   height: 480              # default: 480 [px]
   fovy_deg: 45.0           # default: 45.0 [deg] vertical field of view (58 deg horizontal)

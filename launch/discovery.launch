@@ -8,6 +8,10 @@
   <arg name="depth_topic" default="/camera/depth/image"/>
   <arg name="depth_info_topic" default="/camera/depth/camera_info"/>
   <arg name="rgb_info_topic" default="/camera/rgb/camera_info"/>
+  <arg name="rectify" default="true"
+       doc="undistort rgb_topic with its camera_info's D (the rectify node, as image_proc); false: rgb_topic is rectified already"/>
+  <arg name="rgb_rect_topic" default="/camera/rgb/image_rect_color" doc="the rectify node's output"/>
+  <arg name="perception_rgb" value="$(eval arg('rgb_rect_topic') if arg('rectify') else arg('rgb_topic'))"/>
   <!-- bumper contacts as a point cloud (a Kobuki's: /mobile_base/sensors/bumper_pointcloud) -->
   <arg name="bumper_topic" default="/bumper_pointcloud"/>
   <arg name="use_builtin_navigator" default="true"/>        <!-- false: the robot's own move_base -->
@@ -32,13 +36,20 @@
     <rosparam command="load" file="$(find placard_discovery)/config/navigator.yaml"/>
   </node>
 
+  <node if="$(arg rectify)" pkg="placard_discovery" type="rectify" name="rectify" output="screen"
+        respawn="true">
+    <remap from="image_raw" to="$(arg rgb_topic)"/>
+    <remap from="camera_info" to="$(arg rgb_info_topic)"/>
+    <remap from="image_rect_color" to="$(arg rgb_rect_topic)"/>
+  </node>
+
   <node pkg="placard_discovery" type="detector" name="detector" output="screen" respawn="true">
     <param name="score_threshold" value="$(arg detector_threshold)"/>
-    <remap from="image" to="$(arg rgb_topic)"/>
+    <remap from="image" to="$(arg perception_rgb)"/>
   </node>
 
   <node pkg="placard_discovery" type="scanner" name="scanner" output="screen" respawn="true">
-    <remap from="camera/rgb/image_raw" to="$(arg rgb_topic)"/>
+    <remap from="camera/rgb/image_rect_color" to="$(arg perception_rgb)"/>
     <remap from="camera/rgb/camera_info" to="$(arg rgb_info_topic)"/>
     <remap from="camera/depth/image" to="$(arg depth_topic)"/>
   </node>

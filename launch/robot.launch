@@ -6,6 +6,7 @@
   <arg name="strategy" default="ife"/>
   <arg name="rgb_topic" default="/camera/rgb/image_raw"/>
   <arg name="rgb_info_topic" default="/camera/rgb/camera_info"/>
+  <arg name="rectify" default="true" doc="undistort rgb_topic with its camera_info (false: it is image_rect_color already)"/>
   <arg name="depth_topic" default="/camera/depth_registered/image"/>
   <arg name="depth_info_topic" default="/camera/depth_registered/camera_info"/>  <!-- 32FC1 metres (depth_image_proc) -->
   <arg name="use_builtin_navigator" default="true"/>
@@ -23,6 +24,7 @@
     <arg name="world" value="$(arg building)"/>
     <arg name="rgb_topic" value="$(arg rgb_topic)"/>
     <arg name="rgb_info_topic" value="$(arg rgb_info_topic)"/>
+    <arg name="rectify" value="$(arg rectify)"/>
     <arg name="depth_topic" value="$(arg depth_topic)"/>
     <arg name="depth_info_topic" value="$(arg depth_info_topic)"/>
     <arg name="bumper_topic" value="$(arg bumper_topic)"/>

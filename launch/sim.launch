@@ -6,6 +6,7 @@
   <arg name="seed" default="0"/>
   <arg name="real_time_factor" default="1.0"/>
   <arg name="camera_rate" default="10.0"/>   <!-- [Hz] simulated -->
+  <arg name="camera" default="ideal" doc="ideal (the renderer's pinhole frame) or realistic (blur, exposure, noise, lens, JPEG, Kinect depth)"/>
   <param name="/use_sim_time" value="true"/>
   <node pkg="placard_discovery" type="sim" name="sim" output="screen" required="true">
     <rosparam command="load" file="$(find placard_discovery)/config/sim.yaml"/>
@@ -13,6 +14,7 @@
     <param name="seed" value="$(arg seed)"/>
     <param name="real_time_factor" value="$(arg real_time_factor)"/>
     <param name="camera_rate" value="$(arg camera_rate)"/>
+    <param name="camera/model" value="$(arg camera)"/>
     <env name="MUJOCO_GL" value="egl"/>
   </node>
 </launch>

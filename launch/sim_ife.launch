@@ -6,6 +6,7 @@
   <arg name="strategy" default="ife"/>
   <arg name="real_time_factor" default="0.0"/>   <!-- 0: as fast as the CPU allows -->
   <arg name="camera_rate" default="10.0"/>       <!-- [Hz] simulated -->
+  <arg name="camera" default="ideal" doc="the simulated camera: ideal or realistic"/>
   <arg name="rviz" default="false"/>
   <arg name="out" default="$(env HOME)/.ros/placard_discovery/$(arg world)_$(arg strategy)_$(arg seed)"/>
   <arg name="time_limit" default="14400"/>       <!-- [s] simulated -->
@@ -16,6 +17,7 @@
     <arg name="seed" value="$(arg seed)"/>
     <arg name="real_time_factor" value="$(arg real_time_factor)"/>
     <arg name="camera_rate" value="$(arg camera_rate)"/>
+    <arg name="camera" value="$(arg camera)"/>
   </include>
   <include file="$(find placard_discovery)/launch/discovery.launch">
     <arg name="strategy" value="$(arg strategy)"/>

@@ -30,11 +30,12 @@ def depth_msg(depth: np.ndarray, header):
                  is_bigendian=0, step=d.shape[1] * 4, data=d.tobytes())
 
 
-def camera_info_msg(K: np.ndarray, width: int, height: int, header):
-    """sensor_msgs/CameraInfo of an ideal pinhole camera (no distortion)."""
+def camera_info_msg(K: np.ndarray, width: int, height: int, header, D=None):
+    """sensor_msgs/CameraInfo of a pinhole camera with plumb_bob distortion ``D`` (None:
+    none); the rectified image's P is K."""
     from sensor_msgs.msg import CameraInfo
     m = CameraInfo(header=header, width=int(width), height=int(height), distortion_model="plumb_bob")
-    m.D = [0.0] * 5
+    m.D = [0.0] * 5 if D is None else [float(v) for v in np.asarray(D).ravel()]
     m.K = [float(v) for v in np.asarray(K).reshape(-1)]
     m.R = [1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0]
     P = np.zeros((3, 4))
