@@ -7,7 +7,7 @@ import time
 
 import numpy as np
 
-DESCRIPTION = "simulator render time: RGB + depth at 640x480 and 320x240, mask pass"
+DESCRIPTION = "simulator render time: RGB + depth at 640x480 and 320x240, mask pass, realistic camera"
 
 
 def add_arguments(parser) -> None:
@@ -76,8 +76,24 @@ def run(args) -> dict:
         n_tri = int(sim.model.mesh_facenum.sum())
     finally:
         sim.close()
+    # the realistic camera (sim.camera_model) on the same poses, standing and turning at
+    # 0.8 rad/s (motion blur's sub-frames), the runner's rectification included
+    from placard_discovery.perception.rectify import Rectifier
+    from placard_discovery.sim.camera_model import CameraModel
+    rect = Rectifier()
+    real = {}
+    with Simulator(world, seed=args.seed, camera_model=CameraModel()) as rsim:
+        def frame(p, omega):
+            rsim.set_pose(*p, check=False)
+            rsim.omega = omega
+            f = rsim.render()
+            return rect.rectify(f.rgb, f.K, f.D) if f.D is not None else f.rgb
+        for name, omega in (("still", 0.0), ("turning", 0.8)):
+            real[name] = _median_ms(lambda p: frame(p, omega), poses, args.warmup)[0]
     return {"world": world.name, "n_frames": len(poses),
             "ms_640x480_median": round(full, 2), "ms_320x240_median": round(small, 2),
             "mask_ms_median": round(mask, 2), "ms_640x480_p90": round(full90, 2),
             "gl_pass_ms_640x480_median": round(raw, 2), "wall_mesh_triangles": n_tri,
-            "model_build_s": round(build_s, 2)}
+            "model_build_s": round(build_s, 2),
+            "realistic_ms_640x480_median": {k: round(v, 2) for k, v in real.items()},
+            "realistic_over_ideal": {k: round(v / full, 2) for k, v in real.items()}}

@@ -24,42 +24,6 @@ def add_arguments(parser) -> None:
                         help="visible share of the placard's image area for an unoccluded view (default: 0.97)")
 
 
-def active_views(sim, world, rng, n, dmin, dmax, amax_deg, max_tries=60, min_visible=0.97):
-    """n (frame, placard, gt corners) from free poses at dmin..dmax [m] and up to amax_deg
-    off the placard's normal, aimed at it, fully in view and unoccluded (visible pixels
-    >= min_visible of the projected quadrilateral's area)."""
-    import cv2
-    out, tries = [], 0
-    while len(out) < n and tries < max_tries * n:
-        tries += 1
-        p = world.placards[int(rng.integers(len(world.placards)))]
-        d = rng.uniform(dmin, dmax)
-        a = math.radians(rng.uniform(-amax_deg, amax_deg))
-        right = np.cross([0.0, 0.0, 1.0], p.normal)[:2]
-        direction = p.normal[:2] * math.cos(a) + right * math.sin(a)
-        dz = p.centre[2] - sim.camera.z_m
-        if d * d - dz * dz < 0.09:
-            continue
-        x, y = p.centre[:2] + direction * math.sqrt(d * d - dz * dz)
-        if sim.in_collision(x, y):
-            continue
-        yaw = math.atan2(p.centre[1] - y, p.centre[0] - x) + rng.uniform(-0.2, 0.2)
-        f = sim.render(pose=(x, y, yaw), mask=True)
-        vis = [v for v in sim.visible_signs(f) if v["id"] == p.id]
-        if not vis:
-            continue
-        # unoccluded: the visible pixels fill the projected quadrilateral (unoccluded views
-        # measure 0.98-1.04 of its area; a share estimated from d and a let 10-18 %
-        # occluded placards through, e.g. with the first digit behind a door frame)
-        c = np.array(vis[0]["corners_px"])
-        if vis[0]["pixels"] < min_visible * cv2.contourArea(np.float32(c)):
-            continue
-        if c[:, 0].min() < 2 or c[:, 1].min() < 2 or c[:, 0].max() > f.width - 3 or c[:, 1].max() > f.height - 3:
-            continue
-        out.append((f, p, c, d, math.degrees(a)))
-    return out
-
-
 def rot_err_deg(A, B):
     s = min(1.0, np.linalg.norm(A - B) / (2.0 * math.sqrt(2.0)))
     return math.degrees(2.0 * math.asin(s))
@@ -87,6 +51,7 @@ def run(args) -> dict:
     from placard_discovery.perception.ocr import PlacardReader
     from placard_discovery.perception.scanner import Scanner, ScannerParams
     from placard_discovery.perception.segmenter import Segmenter
+    from placard_discovery.evaluation.scan_views import active_views
     from placard_discovery.sim import Simulator
     from placard_discovery.world import load_world
 

@@ -257,14 +257,21 @@ class RealisticCamera:
         return self.exposure_s * self.gain
 
     def rgb(self, rgb: np.ndarray, depth_true: np.ndarray, T_base_cam: np.ndarray,
-            v: float, omega: float, stamp: float) -> np.ndarray:
+            v: float, omega: float, stamp: float,
+            exposure: Optional[Tuple[float, float]] = None) -> np.ndarray:
         """The raw colour image (uint8 rgb8) the camera gives for the ideal render ``rgb``
         (its noise-free depth ``depth_true`` for the blur's warp), the robot moving at
-        (v, omega) at ``stamp`` [s]."""
+        (v, omega) at ``stamp`` [s]. ``exposure``: (seconds, gain) instead of the
+        auto-exposure's (a bench's fixed setting)."""
         m = self.model
         lin = rgb_to_linear(rgb)
-        mean_lin = float(np.mean(lin.reshape(-1, 3)[::7] @ LUMA))   # the scene at the unit exposure
-        scale = self._expose(mean_lin, stamp) / m.unit_exposure_s
+        if exposure is None:
+            mean_lin = float(np.mean(lin.reshape(-1, 3)[::7] @ LUMA))   # the scene at the unit exposure
+            product = self._expose(mean_lin, stamp)
+        else:
+            self.exposure_s, self.gain = float(exposure[0]), float(exposure[1])
+            product = self.exposure_s * self.gain
+        scale = product / m.unit_exposure_s
         maps = self._maps
         flows = self._blur_flows(depth_true, T_base_cam, v, omega)
         if not flows:
