@@ -146,12 +146,19 @@ def camera_model_from_dict(d: dict) -> CameraModel:
 
 
 def rgb_to_linear(rgb: np.ndarray) -> np.ndarray:
-    return _SRGB_TO_LIN[rgb]
+    """8-bit sRGB -> linear float32 in [0, 1]."""
+    rgb = np.asarray(rgb, np.uint8)
+    if rgb.ndim == 0:
+        return _SRGB_TO_LIN[rgb]
+    return cv2.LUT(rgb, _SRGB_TO_LIN.reshape(256, 1))
 
 
 def linear_to_rgb(lin: np.ndarray) -> np.ndarray:
-    idx = np.clip(lin * (_LIN_STEPS - 1) + 0.5, 0, _LIN_STEPS - 1).astype(np.int32)
-    return _LIN_TO_SRGB[idx]
+    """Linear float -> 8-bit sRGB (through a 4096-step table)."""
+    y = lin * np.float32(_LIN_STEPS - 1)
+    y += np.float32(0.5)
+    np.clip(y, 0, _LIN_STEPS - 1, out=y)
+    return _LIN_TO_SRGB[y.astype(np.uint16)]
 
 
 def distortion_maps(K: np.ndarray, D, width: int, height: int) -> Tuple[np.ndarray, np.ndarray]:
@@ -200,12 +207,15 @@ def projector_shadow(depth: np.ndarray, fx: float, baseline_m: float, side: int 
     surface. Bool (h, w)."""
     if side < 0:
         return projector_shadow(depth[:, ::-1], fx, baseline_m, 1)[:, ::-1]
-    z = np.where(np.isfinite(depth) & (depth > 0), depth, np.inf).astype(np.float64)
-    s = np.arange(depth.shape[1], dtype=np.float64)[None, :] - fx * baseline_m / z
-    # the least projector column of the pixels beyond each one
-    beyond = np.minimum.accumulate(s[:, ::-1], axis=1)[:, ::-1]
-    beyond = np.concatenate([beyond[:, 1:], np.full((s.shape[0], 1), np.inf)], 1)
-    return np.isfinite(z) & (beyond <= s - 0.5)
+    surface = np.isfinite(depth) & (depth > 0)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        s = np.where(surface, np.float32(fx * baseline_m) / depth, np.float32(0.0)).astype(np.float32)
+    np.subtract(np.arange(depth.shape[1], dtype=np.float32)[None, :], s, out=s)
+    # the least projector column of the pixels beyond each one (none beyond the last)
+    beyond = np.minimum.accumulate(s[:, :0:-1], axis=1)[:, ::-1]
+    out = np.zeros(depth.shape, bool)
+    out[:, :-1] = surface[:, :-1] & (beyond <= s[:, :-1] - np.float32(0.5))
+    return out
 
 
 class RealisticCamera:
@@ -232,6 +242,7 @@ class RealisticCamera:
         self._coarse = (cu, cv)
         self.exposure_s = min(max(model.unit_exposure_s, model.exposure_min_s), model.exposure_max_s)
         self.gain = 1.0
+        self._dark_luma = int(np.searchsorted(_SRGB_TO_LIN, model.dark_luminance))  # 8-bit level
         self._ae = None          # the auto-exposure's exposure-times-gain [s], log-smoothed
         self._stamp = None
 
@@ -266,7 +277,7 @@ class RealisticCamera:
         m = self.model
         lin = rgb_to_linear(rgb)
         if exposure is None:
-            mean_lin = float(np.mean(lin.reshape(-1, 3)[::7] @ LUMA))   # the scene at the unit exposure
+            mean_lin = float(np.dot(cv2.mean(lin)[:3], LUMA))   # the scene at the unit exposure
             product = self._expose(mean_lin, stamp)
         else:
             self.exposure_s, self.gain = float(exposure[0]), float(exposure[1])
@@ -337,8 +348,8 @@ class RealisticCamera:
         if m.projector_shadow and m.baseline_m > 0:
             out = np.where(projector_shadow(depth_true, fx, m.baseline_m, m.projector_side), np.nan, out)
         if m.dark_dropout > 0:
-            lum = rgb_to_linear(rgb_ideal) @ LUMA
-            dark = lum < m.dark_luminance
+            # the sRGB luma of the ideal image against the threshold's sRGB value
+            dark = cv2.cvtColor(np.ascontiguousarray(rgb_ideal), cv2.COLOR_RGB2GRAY) < self._dark_luma
             if dark.any():
                 drop = dark & (self._rng.random(dark.shape, dtype=np.float32) < m.dark_dropout)
                 out = np.where(drop, np.nan, out)
