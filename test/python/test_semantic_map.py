@@ -102,3 +102,23 @@ def test_invalid_observation_is_rejected():
         obs("x", 1.0, float("nan"), 0.0)
     with pytest.raises(ValueError):
         Observation(text="x", confidence=1.0, position=[0, 0, 0], normal=[0, 0, 0])
+
+
+def test_the_floor_prior_votes_another_floors_reading_for_this_floors_room():
+    from placard_discovery.discovery.semantic_map import FLOOR_PRIOR_WEIGHT
+    normal = [0.0, -1.0, 0.0]
+    smap = SemanticMap(floor="4")
+    p = smap.add(Observation(text="1.414B", confidence=0.9, position=[1.0, 2.0, 1.5], normal=normal))
+    assert p.text == "4.414B" and p.observations[0].text == "1.414B"   # what was read is kept
+    assert p.text_confidence == pytest.approx(FLOOR_PRIOR_WEIGHT)
+    smap.add(Observation(text="4.414B", confidence=0.6, position=[1.0, 2.0, 1.5], normal=normal))
+    assert p.text == "4.414B" and smap.find("4.414B") is p
+    # without the prior the misread wins; a reading of this floor is never changed
+    plain = SemanticMap()
+    q = plain.add(Observation(text="1.414B", confidence=0.9, position=[0.0, 0.0, 1.5], normal=normal))
+    plain.add(Observation(text="4.414B", confidence=0.6, position=[0.0, 0.0, 1.5], normal=normal))
+    assert q.text == "1.414B"
+    assert SemanticMap(floor="4").add(Observation(text="EXIT", confidence=0.5, position=[0, 0, 1.5],
+                                                  normal=normal)).text == "EXIT"
+    with pytest.raises(ValueError):
+        SemanticMap(floor="4.1")

@@ -40,6 +40,10 @@ def register_group(p) -> None:
                    help="the simulated camera: the renderer's pinhole frame (default) or a "
                         "Kinect-class one with motion blur, auto-exposure, noise, lens distortion "
                         "(rectified before perception), JPEG and Kinect depth, drawn per seed")
+    p.add_argument("--floor", default=None, metavar="F",
+                   help="the floor the robot is on (the room numbers' part before the period, "
+                        "e.g. 4): a reading of another floor's room votes, at half weight, for "
+                        "this floor's (default: no prior)")
     p.add_argument("--no-progress", action="store_true", help="no progress bar")
     p.set_defaults(func=_run)
 
@@ -52,7 +56,7 @@ def _run(args) -> int:
     cfg = RunConfig(world=args.world, strategy=args.strategy, seed=args.seed, out_dir=args.out,
                     resume=args.resume, time_limit_s=args.time_limit, detector=args.detector,
                     detector_threshold=args.detector_threshold, detector_weights=args.detector_weights,
-                    verifier_weights=args.verifier_weights, camera=args.camera,
+                    verifier_weights=args.verifier_weights, camera=args.camera, floor=args.floor,
                     replan_on_cleared_goal=args.replan_on_cleared_goal, progress=not args.no_progress)
     if args.confirm_frames is not None:
         cfg.ife.confirm_frames = args.confirm_frames

@@ -45,6 +45,8 @@ class RunConfig:
     # reads "EXIT" or "JWT" is a sign, not a placard. A placard read wrongly once is
     # retried (IFE's bounded attempts).
     register_off_pattern: bool = False
+    floor: Optional[str] = None       # the semantic map's floor prior ("4": readings of another
+                                      # floor's rooms vote for this floor's); None: none
     explorer: Optional["ExplorerParams"] = None   # None: the explorer's defaults
     ife: IFEParams = field(default_factory=IFEParams)
     wd: WallScanParams = field(default_factory=WallScanParams)

@@ -60,7 +60,7 @@ class Trial:
         self.world = load_world(config.world)
         out = config.out_dir        # a bad semantic map file fails before the slow set-up
         self.semantic_map = SemanticMap.open(os.path.join(out, "semantic_map.yaml") if out else None,
-                                             resume=config.resume)
+                                             resume=config.resume, floor=config.floor)
         if config.camera not in CAMERAS:
             raise ValueError(f"camera must be one of {CAMERAS}, got {config.camera!r}")
         self.camera_model = camera_model_for_seed(config.seed) if config.camera == "realistic" else None

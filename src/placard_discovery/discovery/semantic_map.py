@@ -4,7 +4,10 @@ Each active scan yields observations (text, text confidence, position and facing
 in the ``map`` frame). Observations of the same placard -- within ``merge_radius_m`` of
 a registered placard and facing the same way -- are fused: the position is the
 confidence-weighted mean, the text the confidence-weighted vote. Every observation is
-kept. After every change the map is written atomically (temporary file, fsync, rename)
+kept. A robot knows its floor: with ``floor`` (e.g. ``"4"``; none by default) a reading of
+another floor's room (``1.414B`` on floor 4: the floor digit is the character misread
+most) votes for this floor's (``4.414B``) at ``FLOOR_PRIOR_WEIGHT`` of its confidence; the
+observation keeps what was read. After every change the map is written atomically (temporary file, fsync, rename)
 so that a crash never loses a registered placard; ``SemanticMap.load`` reads it back.
 
 File format (YAML, ``format_version: 1``)::
@@ -32,6 +35,7 @@ from __future__ import annotations
 
 import math
 import os
+import re
 import time
 from collections import defaultdict
 from dataclasses import dataclass, field
@@ -45,6 +49,8 @@ from placard_discovery.geometry import quaternion_from_matrix
 from placard_discovery.records import Observation
 
 FORMAT_VERSION = 1
+FLOOR_PRIOR_WEIGHT = 0.5            # a reading of another floor's room, as this floor's
+_FLOOR_PART = re.compile(r"^([^.]+)\.(.+)$")   # "4.414B" -> ("4", "414B")
 PLACARD_WIDTH_M = 0.151
 PLACARD_HEIGHT_M = 0.051
 
@@ -61,6 +67,7 @@ class RegisteredPlacard:
     observations: List[Observation] = field(default_factory=list)
     width: float = PLACARD_WIDTH_M
     height: float = PLACARD_HEIGHT_M
+    floor: Optional[str] = None       # the floor prior (SemanticMap's)
 
     # Weight of an observation in the position average: a zero-confidence reading
     # still says where the placard is, so it keeps a small weight.
@@ -85,8 +92,16 @@ class RegisteredPlacard:
         votes: Dict[str, float] = defaultdict(float)
         for o in self.observations:
             if o.text:
-                votes[o.text] += o.confidence
+                text, weight = self._vote(o)
+                votes[text] += weight
         return votes
+
+    def _vote(self, o: Observation):
+        """(text, weight) of an observation's vote, after the floor prior."""
+        m = _FLOOR_PART.match(o.text) if self.floor else None
+        if m and m.group(1) != self.floor:
+            return f"{self.floor}.{m.group(2)}", o.confidence * FLOOR_PRIOR_WEIGHT
+        return o.text, o.confidence
 
     @property
     def text(self) -> str:
@@ -94,7 +109,7 @@ class RegisteredPlacard:
         if not votes:
             return ""
         # Highest total confidence; ties go to the text seen first (stable).
-        order = {o.text: i for i, o in reversed(list(enumerate(self.observations)))}
+        order = {self._vote(o)[0]: i for i, o in reversed(list(enumerate(self.observations)))}
         return max(votes, key=lambda t: (votes[t], -order[t]))
 
     @property
@@ -155,11 +170,16 @@ class SemanticMap:
         merge_radius_m: observations closer than this to a placard are fused into it [m].
         max_normal_angle_deg: ... and only if their normals differ by less than this [deg].
         frame_id: frame of every position (REP 105: ``map``).
+        floor: the floor prior (module doc); None or "": none.
     """
 
     def __init__(self, path: Optional[str] = None, merge_radius_m: float = 0.3,
-                 max_normal_angle_deg: float = 60.0, frame_id: str = "map"):
+                 max_normal_angle_deg: float = 60.0, frame_id: str = "map",
+                 floor: Optional[str] = None):
         self.path = path
+        self.floor = str(floor).strip() if floor not in (None, "") else None
+        if self.floor is not None and (not self.floor or "." in self.floor):
+            raise ValueError(f"floor must be the part of a room number before its period, not {floor!r}")
         self.merge_radius_m = float(merge_radius_m)
         self.cos_max_angle = math.cos(math.radians(max_normal_angle_deg))
         self.frame_id = frame_id
@@ -189,7 +209,7 @@ class SemanticMap:
         persist the map. Returns the placard it went to."""
         placard = self.match(obs.position, obs.normal)
         if placard is None:
-            placard = RegisteredPlacard(id=f"placard_{self._next_id}")
+            placard = RegisteredPlacard(id=f"placard_{self._next_id}", floor=self.floor)
             self._next_id += 1
             self.placards.append(placard)
         placard.observations.append(obs)
@@ -246,7 +266,8 @@ class SemanticMap:
                 raise SemanticMapError(f"{where}.observations must be a non-empty list")
             placard = RegisteredPlacard(id=str(entry.get("id", f"placard_{i}")),
                                         width=float(entry.get("width", PLACARD_WIDTH_M)),
-                                        height=float(entry.get("height", PLACARD_HEIGHT_M)))
+                                        height=float(entry.get("height", PLACARD_HEIGHT_M)),
+                                        floor=smap.floor)
             for j, o in enumerate(entry["observations"]):
                 try:
                     placard.observations.append(Observation(
