@@ -60,6 +60,14 @@ struct OctoMapperParams {
   /// (which graze them); they keep their state. 0: off (octomap_server). Default: a
   /// Kinect-class camera's minimum range.
   double invalid_guard_range = 0.5;
+  /// sensor_model/guard_frustum_edge: the outermost sampled pixels' rays are guarded the
+  /// same way up to invalid_guard_range: a voxel the image's edge cuts through may hold a
+  /// surface just outside the image (a post beside the robot), which the rays through its
+  /// part inside the image would clear.
+  bool guard_frustum_edge = true;
+  /// sensor_model/guard_frustum_edge_from: ... from this distance on [m] (nearer is the
+  /// robot itself: the footprint's radius for a camera above the base's centre).
+  double guard_frustum_edge_from = 0.25;
   bool discretize = false;          ///< merge endpoints in one voxel before ray casting
   bool reference_insert = false;    ///< use octomap's own insertPointCloud (slower, same map)
   /// Keep only the voxels of the projected band (one voxel margin) in the tree: the grid is
@@ -87,7 +95,7 @@ struct InsertResult {
   long points_hit = 0;    ///< rays that ended on a return inside max_range
   long rays_free = 0;     ///< rays without a return, cleared up to max_range
   long points_dropped = 0;///< sampled pixels dropped (NaN, -inf, <= 0, closer than min_range)
-  long rays_guarded = 0;  ///< dropped pixels whose near ray guarded voxels (invalid_guard_range)
+  long rays_guarded = 0;  ///< rays whose near part guarded voxels (dropped pixels, the image's edge)
   long voxels_changed = 0;///< leaf voxels created or changed occupied/free state
   double update_ms = 0.0; ///< time spent ray casting and updating the tree [ms]
   double project_ms = 0.0;///< time spent on the incremental 2-D projection [ms]

@@ -70,6 +70,8 @@ PD_BINDING(octomap_mapper) {
       .def_readwrite("no_return_clears", &OctoMapperParams::no_return_clears)
       .def_readwrite("nan_is_no_return", &OctoMapperParams::nan_is_no_return)
       .def_readwrite("invalid_guard_range", &OctoMapperParams::invalid_guard_range)
+      .def_readwrite("guard_frustum_edge", &OctoMapperParams::guard_frustum_edge)
+      .def_readwrite("guard_frustum_edge_from", &OctoMapperParams::guard_frustum_edge_from)
       .def_readwrite("discretize", &OctoMapperParams::discretize)
       .def_readwrite("reference_insert", &OctoMapperParams::reference_insert)
       .def_readwrite("band_only", &OctoMapperParams::band_only)

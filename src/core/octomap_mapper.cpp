@@ -12,6 +12,11 @@ namespace placard_discovery {
 
 namespace {
 
+// Guarded parts of rays (from -> to, map frame): their voxels are not cleared this frame.
+struct GuardRays {
+  octomap::Pointcloud from, to;
+};
+
 void require(bool ok, const char* what) {
   if (!ok) throw std::invalid_argument(std::string("OctoMapper: ") + what);
 }
@@ -102,6 +107,8 @@ void OctoMapperParams::validate() const {
   require(finite(invalid_guard_range) && invalid_guard_range >= 0.0 &&
               invalid_guard_range < max_range,
           "sensor_model/invalid_guard_range must lie in [0, max_range)");
+  require(finite(guard_frustum_edge_from) && guard_frustum_edge_from >= 0.0,
+          "sensor_model/guard_frustum_edge_from must be >= 0");
   require(pixel_stride >= 1, "pixel_stride must be >= 1");
   require(finite(bound_min_x) && finite(bound_min_y) && finite(bound_max_x) &&
               finite(bound_max_y),
@@ -225,24 +232,37 @@ InsertResult OctoMapper::insertDepth(const float* depth, int width, int height, 
   const double max_range = params_.max_range, min_range = params_.min_range;
   const double no_return_range = max_range + 2.0 * params_.resolution;  // cut to max_range
   const double guard_range = params_.invalid_guard_range;
-  octomap::Pointcloud cloud, guard;  // returns / no-return rays; ends of guarded near rays
+  octomap::Pointcloud cloud;  // returns / no-return rays
+  GuardRays guard;            // guarded near parts of rays
   cloud.reserve(size_t((width + stride - 1) / stride) * size_t((height + stride - 1) / stride));
   long hits = 0, free_rays = 0, dropped = 0;
+  // the part of a pixel's ray from `from` to guard_range [m from the camera]
+  auto guard_ray = [&](double rx, double ry, double ray_norm, double from) {
+    const double s0 = from / ray_norm, s1 = guard_range / ray_norm;
+    const Eigen::Vector3d p0 = R * Eigen::Vector3d(rx * s0, ry * s0, s0) + t;
+    const Eigen::Vector3d p1 = R * Eigen::Vector3d(rx * s1, ry * s1, s1) + t;
+    guard.from.push_back(float(p0.x()), float(p0.y()), float(p0.z()));
+    guard.to.push_back(float(p1.x()), float(p1.y()), float(p1.z()));
+  };
   // A pixel without a valid reading: dropped, and its near ray guarded when asked.
   auto drop = [&](double rx, double ry, double ray_norm) {
     ++dropped;
-    if (guard_range <= 0.0) return;
-    const double s = guard_range / ray_norm;
-    const Eigen::Vector3d p = R * Eigen::Vector3d(rx * s, ry * s, s) + t;
-    guard.push_back(float(p.x()), float(p.y()), float(p.z()));
+    if (guard_range > 0.0) guard_ray(rx, ry, ray_norm, 0.0);
   };
-  for (int v = stride / 2; v < height; v += stride) {
+  const int u_first = stride / 2, v_first = stride / 2;
+  const int u_last = u_first + (width - 1 - u_first) / stride * stride;
+  const int v_last = v_first + (height - 1 - v_first) / stride * stride;
+  const double edge_from = params_.guard_frustum_edge_from;
+  const bool edge_guard = params_.guard_frustum_edge && guard_range > edge_from;
+  for (int v = v_first; v < height; v += stride) {
     const float* row = depth + long(v) * row_stride;
     const double ry = (v - K.cy) / K.fy;
-    for (int u = stride / 2; u < width; u += stride) {
+    for (int u = u_first; u < width; u += stride) {
       const double rx = (u - K.cx) / K.fx;
       const float d = row[u];
       const double ray_norm = std::sqrt(rx * rx + ry * ry + 1.0);  // range per metre of depth
+      if (edge_guard && (u == u_first || u == u_last || v == v_first || v == v_last))
+        guard_ray(rx, ry, ray_norm, edge_from);  // the image's edge: see guard_frustum_edge
       double scale;  // metres of depth along the pixel ray
       if (std::isfinite(d) && d > 0.0f) {
         const double range = d * ray_norm;
@@ -275,7 +295,7 @@ InsertResult OctoMapper::insertDepth(const float* depth, int width, int height, 
     }
   }
   InsertResult r = integrate(&cloud, &guard, t);
-  r.rays_guarded = long(guard.size());
+  r.rays_guarded = long(guard.to.size());
   r.points_hit = hits;
   r.rays_free = free_rays;
   r.points_dropped = dropped;
@@ -407,7 +427,7 @@ void OctoMapper::setClampedFree(const void* key_ptr, bool on) {
 void OctoMapper::rayCastUpdate(const void* cloud_ptr, const void* guard_ptr,
                                const Eigen::Vector3d& origin_map) {
   const auto& input = *static_cast<const octomap::Pointcloud*>(cloud_ptr);
-  const auto* guard = static_cast<const octomap::Pointcloud*>(guard_ptr);
+  const auto* guard = static_cast<const GuardRays*>(guard_ptr);
   Workspace& ws = *ws_;
   ws.free_keys.clear();
   ws.occupied_keys.clear();
@@ -447,11 +467,11 @@ void OctoMapper::rayCastUpdate(const void* cloud_ptr, const void* guard_ptr,
   }
   // The near rays of pixels without a reading: their voxels (end voxel included) are not
   // cleared by this frame's other rays.
-  const bool guarding = guard != nullptr && guard->size() > 0;
+  const bool guarding = guard != nullptr && guard->to.size() > 0;
   if (guarding)
-    for (size_t i = 0; i < guard->size(); ++i) {
-      const octomap::point3d& p = (*guard)[i];
-      if (!tree_->computeRayKeys(origin, p, ws.ray)) continue;
+    for (size_t i = 0; i < guard->to.size(); ++i) {
+      const octomap::point3d &a = guard->from[i], &p = guard->to[i];
+      if (!tree_->computeRayKeys(a, p, ws.ray)) continue;
       for (const octomap::OcTreeKey& k : ws.ray)
         if (inZ(k)) ws.guarded_keys.insert(packKey(k));
       octomap::OcTreeKey key;

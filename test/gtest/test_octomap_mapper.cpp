@@ -252,6 +252,7 @@ TEST(OctoMapper, SameTreeAsOctomapInsertPointCloud) {
     OctoMapperParams p;
     p.discretize = discretize;
     p.band_only = false;  // the whole 3-D map, as insertPointCloud keeps it
+    p.guard_frustum_edge = false;  // octomap's ray casting alone (no pixel here lacks a reading)
     p.pixel_stride = 4;
     OctoMapper fast(p);
     p.reference_insert = true;
@@ -380,6 +381,36 @@ TEST(OctoMapper, InvalidPixelsGuardTheirNearRay) {
   OctoMapperParams bad;
   bad.invalid_guard_range = -0.1;
   EXPECT_THROW(OctoMapper{bad}, std::invalid_argument);
+}
+
+// A post just outside the image's left edge, 0.47 m away: no pixel sees it, but the image's
+// edge cuts through its voxel and the rays through the part inside the image clear it.
+// With the edge guard (the outermost sampled rays guard their first 0.5 m) it stays
+// unknown; without it a robot turning past would hold the post's cell free.
+TEST(OctoMapper, TheImageEdgeGuardsVoxelsItCutsThrough) {
+  const Eigen::Isometry3d T = cameraPose(0, 0, 0.5, 0);
+  const PinholeIntrinsics K = kinect();
+  const double wall_x = 2.01;
+  const double edge_y = 0.40 * (K.cx + 0.5) / K.fx;  // 0.2217: the edge at x = 0.40
+  ASSERT_GT(edge_y, 0.20);
+  ASSERT_LT(edge_y, 0.225);                          // post at y 0.225..0.24: outside the image
+  std::vector<float> depth(size_t(kW) * kH);
+  for (int v = 0; v < kH; ++v)
+    for (int u = 0; u < kW; ++u) depth[size_t(v) * kW + u] = float(wall_x);  // the wall ahead
+  for (bool edge : {false, true}) {
+    OctoMapperParams p;
+    p.guard_frustum_edge = edge;
+    OctoMapper mapper(p);
+    mapper.insertDepth(depth.data(), kW, kH, kW, K, T);
+    const Grid2D& g = mapper.grid();
+    int x, y;
+    ASSERT_TRUE(g.worldToCell(0.41, 0.23, x, y));    // the post's cell
+    EXPECT_EQ(g.at(x, y), edge ? kUnknown : kFree) << "edge guard " << edge;
+    ASSERT_TRUE(g.worldToCell(0.41, 0.0, x, y));     // straight ahead, as near: cleared
+    EXPECT_EQ(g.at(x, y), kFree) << "edge guard " << edge;
+    ASSERT_TRUE(g.worldToCell(0.9, 0.45, x, y));     // beside the edge farther on: cleared
+    EXPECT_EQ(g.at(x, y), kFree) << "edge guard " << edge;
+  }
 }
 
 // A tree written and read back is the same map, and goes on updating as if its frames had

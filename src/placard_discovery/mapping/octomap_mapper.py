@@ -33,6 +33,8 @@ PARAM_NAMES: Dict[str, str] = {
     "no_return_clears": "no_return_clears",
     "nan_is_no_return": "nan_is_no_return",
     "sensor_model/invalid_guard_range": "invalid_guard_range",
+    "sensor_model/guard_frustum_edge": "guard_frustum_edge",
+    "sensor_model/guard_frustum_edge_from": "guard_frustum_edge_from",
     "discretize": "discretize",
     "reference_insert": "reference_insert",
     "band_only": "band_only",
