@@ -18,7 +18,6 @@ if TYPE_CHECKING:
 _ROBOT = _core.InflationParams()   # the robot's costmap radii
 STRATEGIES = {"ife": InterruptableFrontierExploration, "wd": WallScanningDiscovery,
               "fe": FrontierExploration}
-CAMERAS = ("ideal", "realistic")
 
 
 @dataclass

@@ -27,20 +27,19 @@ collisions, the files) is :class:`~placard_discovery.evaluation.trial_record.Tri
 from __future__ import annotations
 
 import copy
-import dataclasses
 import os
 import time
 from typing import Dict, Optional
 
 from placard_discovery import _core
 from placard_discovery.discovery.semantic_map import SemanticMap
-from placard_discovery.discovery.run_config import CAMERAS, STRATEGIES, RunConfig
+from placard_discovery.discovery.run_config import STRATEGIES, RunConfig
 from placard_discovery.discovery.sim_port import NavigatorBase, SimDiscoveryPort, frame_detector
 from placard_discovery.exploration.driver import ExplorationDriver, Owner
 from placard_discovery.exploration.look_around import LookAround
 from placard_discovery.mapping.projection import ProjectedMap
 from placard_discovery.perception.rectify import Rectifier
-from placard_discovery.sim.camera_model import camera_model_for_seed
+from placard_discovery.sim.camera_model import camera_for, describe
 
 
 class Trial:
@@ -61,12 +60,9 @@ class Trial:
         out = config.out_dir        # a bad semantic map file fails before the slow set-up
         self.semantic_map = SemanticMap.open(os.path.join(out, "semantic_map.yaml") if out else None,
                                              resume=config.resume, floor=config.floor)
-        if config.camera not in CAMERAS:
-            raise ValueError(f"camera must be one of {CAMERAS}, got {config.camera!r}")
-        self.camera_model = camera_model_for_seed(config.seed) if config.camera == "realistic" else None
         self.sim = Simulator(self.world, seed=config.seed,
                              start=trial_start(self.world, config.seed, config.random_start),
-                             camera_model=self.camera_model)
+                             camera_model=camera_for(config.camera, config.seed))
         self.rectifier = Rectifier()   # what image_proc's rectify does for the ROS graph
         self.record = TrialRecord(self.world, self.sim, out, resume=config.resume)
         self.log = self.record.log
@@ -159,10 +155,7 @@ class Trial:
 
     def _render(self):
         t0 = time.perf_counter()
-        frame = self.sim.render()
-        if frame.D is not None:     # perception works on the rectified image (P = K)
-            frame.rgb = self.rectifier.rectify(frame.rgb, frame.K, frame.D)
-            frame.D = None
+        frame = self.rectifier.frame(self.sim.render())   # perception: the rectified image
         self.timing["render"] += time.perf_counter() - t0
         return frame
 
@@ -244,8 +237,7 @@ class Trial:
              "rtf": round(t / wall_s, 2) if wall_s > 0 else 0.0,
              "registration_times": [round(r, 1) for r in self.port.registrations],
              "ended": reason, "timing_s": {k: round(v, 1) for k, v in self.timing.items()},
-             "camera": {"model": cfg.camera, **({} if self.camera_model is None
-                                                else dataclasses.asdict(self.camera_model))}}
+             "camera": describe(self.sim.camera_model)}
         models = model_paths(cfg.detector_weights, cfg.verifier_weights, cfg.segmenter_weights,
                              use_detector=cfg.detector == "yolo", use_segmenter=self.scanner is not None)
         m = self.record.finish(m, [(p.position, p.text) for p in self.semantic_map.placards],

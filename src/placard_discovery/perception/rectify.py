@@ -51,6 +51,13 @@ class Rectifier:
             self._key = key
         return self._maps
 
+    def frame(self, frame):
+        """A records.Frame with its colour image rectified (camera matrix K) and no D."""
+        if frame.D is not None:
+            frame.rgb = self.rectify(frame.rgb, frame.K, frame.D)
+            frame.D = None
+        return frame
+
     def rectify(self, image: np.ndarray, K, D, R=None, P=None,
                 interpolation: int = cv2.INTER_LINEAR) -> np.ndarray:
         """The rectified image (same size, camera matrix P or K); the image itself when D

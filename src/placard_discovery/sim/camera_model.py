@@ -37,7 +37,7 @@ reflectance). Specular dropouts are not modelled (the renderer has no gloss).
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, fields, replace
+from dataclasses import asdict, dataclass, fields, replace
 from typing import Dict, Optional, Tuple
 
 import cv2
@@ -132,6 +132,23 @@ def camera_model_for_seed(seed: int, base: Optional[CameraModel] = None) -> Came
                                float(rng.uniform(*r["p"])), float(rng.uniform(*r["p"])), 0.0),
                    jpeg_quality=int(rng.integers(r["jpeg_quality"][0], r["jpeg_quality"][1] + 1))
                    if base.jpeg_quality else 0)
+
+
+CAMERAS = ("ideal", "realistic")
+
+
+def camera_for(name: str, seed: int) -> Optional[CameraModel]:
+    """The camera a run asks for by name: None for "ideal" (the renderer's frame), the
+    seed's realistic camera for "realistic"."""
+    if name not in CAMERAS:
+        raise ValueError(f"camera must be one of {CAMERAS}, got {name!r}")
+    return camera_model_for_seed(seed) if name == "realistic" else None
+
+
+def describe(model: Optional[CameraModel]) -> dict:
+    """The camera a run used, for its metrics: {"model": "ideal"} or the realistic one's
+    fields."""
+    return {"model": "ideal"} if model is None else {"model": "realistic", **asdict(model)}
 
 
 def camera_model_from_dict(d: dict) -> CameraModel:

@@ -185,6 +185,11 @@ class Simulator:
 
     # ------------------------------------------------------------------ state
     @property
+    def camera_model(self):
+        """The realistic camera's CameraModel, or None for the ideal camera."""
+        return None if self.real_camera is None else self.real_camera.model
+
+    @property
     def pose(self) -> Tuple[float, float, float]:
         """Robot (x [m], y [m], yaw [rad]) in map (= odom: odometry is ground truth)."""
         return (float(self._pose[0]), float(self._pose[1]), float(self._pose[2]))
