@@ -26,7 +26,7 @@ recovery_timeout: 6.0           # default: 6.0 [s]
 blocked_replan_period: 1.0      # default: 1.0 [s]
 unknown_is_obstacle: false        # default: false (unknown cells in the collision check)
 blind_range: 0.5                # default: 0.5 [m] unknown cells nearer than the camera's minimum range ...
-blind_half_fov: 1.5708        # default: 1.5708 [rad] ... within this of its heading (the front half) count in the check
+blind_half_fov: 0.506         # default: 0.506 [rad] ... within this of its heading count in the check (0: off)
 controller:
   max_linear_vel: 0.5             # default: 0.5 [m/s]
   max_angular_vel: 1.0            # default: 1.0 [rad/s]

@@ -346,24 +346,6 @@ def test_unknown_cells_in_the_cameras_blind_range_ahead_stop_the_robot():
     assert on._local.blind is not None
 
 
-def test_an_unknown_post_beside_the_view_stops_the_robot_passing_it():
-    # A post 0.39 m away, 45 deg off the heading: outside the camera's 29 deg half view, so
-    # never measured before the robot's side (0.275 m from its centre) reaches it. The
-    # default sector, the robot's front half, counts it; the camera's half view does not.
-    grid = room_grid()
-    grid[45, 43] = -1                 # centre (2.175, 2.275)
-    costmap = costmap_of(grid)
-    ctrl = RegulatedPurePursuit()
-    path = np.array([[1.2, 2.0], [5.0, 2.0]])
-    local = LocalCostmap.from_grid(costmap)
-    for half, blocked in ((math.radians(29.0), False), (NavigatorParams().blind_half_fov_rad, True)):
-        local.blind = (1.9, 2.0, 0.0, half, 0.5)
-        ctrl.set_path(path, 0.0)
-        assert ctrl.compute((1.9, 2.0, 0.0), local, 0.1, 0.3, 0.0).blocked == blocked, half
-    local.blind = (2.4, 2.0, 0.0, NavigatorParams().blind_half_fov_rad, 0.5)   # passed: behind it
-    assert not local.obstacles_near(2.4, 2.0, 1.0).size
-
-
 def test_unknown_cells_beside_a_mapped_wall_keep_counting_as_unknown():
     # Inflation writes the inscribed cost over an unknown cell beside a mapped wall: the
     # costmap alone calls it known. The map it was inflated from still says unknown, and

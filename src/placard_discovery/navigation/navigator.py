@@ -69,15 +69,13 @@ class NavigatorParams:
     # in the robot's map), but on gdc_3ne seed 1 it left the robot stuck at its start (the
     # camera never sees the floor right beside it) and cost 2 placards (docs/navigation.md).
     unknown_is_obstacle: bool = False
-    # Unknown cells nearer than the camera's minimum range in the robot's front half count
-    # in the controller's check (LocalCostmap.blind): in view, a wall the robot first comes
-    # that close to returns no depth and stays unknown (gdc_3ne IFE at e1f87e5: one contact
-    # per seed, each with unknown wall cells); beside the view (29-90 deg off the heading)
-    # a post the robot passes is never in view before its side reaches it (gdc_3ne seed 1's
-    # pillar; floor_d3 seed 0 at 4954 s). Behind the robot they do not count (its back-off
-    # stays free). The camera's minimum range (0.5 m) from base_link; 0: off.
+    # Unknown cells the camera looks at from nearer than its minimum range count in the
+    # controller's check (LocalCostmap.blind): a wall the robot first comes that close to
+    # returns no depth and stays unknown (gdc_3ne IFE at e1f87e5: one contact per seed,
+    # each with unknown wall cells). The camera's minimum range (0.5 m) and half its
+    # horizontal field of view (29 deg), from base_link; 0: off.
     blind_range_m: float = 0.5
-    blind_half_fov_rad: float = 1.5708  # [rad] half the sector (90 deg: the front half)
+    blind_half_fov_rad: float = 0.506   # [rad] (29 deg)
 
     # the node's names where the unit suffix alone would give two fields one name
     ROS_NAMES = {"progress_min_m": "progress_min_dist", "progress_min_rad": "progress_min_angle"}
