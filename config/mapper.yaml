@@ -21,7 +21,7 @@ pixel_stride: 8                  # default: 8 [px] — use every 8th pixel along
 no_return_clears: true           # default: true — +inf or beyond-range depth clears free space up to max_range
 nan_is_no_return: false          # default: false — NaN depth clears like +inf (the simulator's NaN also means "too near")
 sensor_model/invalid_guard_range: 0.5  # default: 0.5 [m] — a pixel without a reading guards its ray's first 0.5 m from the frame's other rays; 0: off
-sensor_model/guard_frustum_edge: true  # default: true — the image's outermost sampled rays guard their near part too ...
+sensor_model/guard_frustum_edge: true  # default: true — the image's side columns' rays guard their near part too ...
 sensor_model/guard_frustum_edge_from: 0.25  # default: 0.25 [m] — ... from here to invalid_guard_range (nearer: the robot itself)
 discretize: false                # default: false — one endpoint per voxel before ray casting (octomap's discretize)
 reference_insert: false          # default: false — use octomap's OcTree::insertPointCloud itself (slower, whole 3-D map, same grid)

@@ -60,10 +60,11 @@ struct OctoMapperParams {
   /// (which graze them); they keep their state. 0: off (octomap_server). Default: a
   /// Kinect-class camera's minimum range.
   double invalid_guard_range = 0.5;
-  /// sensor_model/guard_frustum_edge: the outermost sampled pixels' rays are guarded the
-  /// same way up to invalid_guard_range: a voxel the image's edge cuts through may hold a
-  /// surface just outside the image (a post beside the robot), which the rays through its
-  /// part inside the image would clear.
+  /// sensor_model/guard_frustum_edge: the rays of the first and last sampled column are
+  /// guarded the same way up to invalid_guard_range: a voxel the image's side edge cuts
+  /// through may hold a surface just outside the image (a post beside the robot), which the
+  /// rays through its part inside the image would clear. (Not the top and bottom rows: they
+  /// cut the same voxels ahead of a standing robot whatever its yaw, which then stay unknown.)
   bool guard_frustum_edge = true;
   /// sensor_model/guard_frustum_edge_from: ... from this distance on [m] (nearer is the
   /// robot itself: the footprint's radius for a camera above the base's centre).

@@ -261,8 +261,8 @@ InsertResult OctoMapper::insertDepth(const float* depth, int width, int height, 
       const double rx = (u - K.cx) / K.fx;
       const float d = row[u];
       const double ray_norm = std::sqrt(rx * rx + ry * ry + 1.0);  // range per metre of depth
-      if (edge_guard && (u == u_first || u == u_last || v == v_first || v == v_last))
-        guard_ray(rx, ry, ray_norm, edge_from);  // the image's edge: see guard_frustum_edge
+      if (edge_guard && (u == u_first || u == u_last))
+        guard_ray(rx, ry, ray_norm, edge_from);  // the image's side edges: see guard_frustum_edge
       double scale;  // metres of depth along the pixel ray
       if (std::isfinite(d) && d > 0.0f) {
         const double range = d * ray_norm;
