@@ -65,14 +65,18 @@ def test_the_start_turn_comes_first_and_the_goal_after_it():
     assert len(base.sent) == 1 and d.owner == Owner.EXPLORER
 
 
-def test_interrupt_cancels_the_goal_and_resume_restarts_an_interrupted_start_turn():
+def test_interrupt_cancels_the_goal_and_waits_for_the_start_turn():
     d, e, base = make(start_turn=True)
     d.start(0.0)
-    assert d.interrupt("placard")
-    assert d.owner == Owner.NONE and e.state == ExplorerState.INTERRUPTED
-    d.step(1.0, (1.5, 1.0))
-    assert base.sent == []                 # interrupted: nothing is sent
-    assert d.resume(2.0) and d.owner == Owner.LOOK   # the start turn was owed
+    # the robot has not seen around its start yet: an interrupt waits for the turn
+    assert not d.interrupt("placard") and d.owner == Owner.LOOK
+    assert e.state != ExplorerState.INTERRUPTED
+    d.take()                               # another client taking the base owes the turn
+    assert d.owner == Owner.STRATEGY
+    d.release()
+    assert d.resume(2.0) is False          # (not interrupted)
+    d.start(2.0)
+    assert d.owner == Owner.LOOK           # the start turn was owed
     assert d.turn_rate(9.0) is None
     d.step(9.0, (1.5, 1.0))
     assert d.owner == Owner.EXPLORER

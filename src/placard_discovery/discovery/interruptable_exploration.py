@@ -166,8 +166,10 @@ class InterruptableFrontierExploration(Strategy):
                               f"({plane.centre[0]:.2f}, {plane.centre[1]:.2f}), normal "
                               f"({plane.normal[0]:.2f}, {plane.normal[1]:.2f}) (search {attempt.searches})")
                 continue
-            attempt.count += 1
-            self._interrupt(attempt, viewpoint)
+            if self._interrupt(attempt, viewpoint):
+                attempt.count += 1
+            else:                     # refused (the start turn first) or failed: later
+                attempt.retry_at = frame.stamp + 1.0
             return
 
     def on_drive_result(self, success: bool, reason: str = "") -> None:
@@ -277,11 +279,13 @@ class InterruptableFrontierExploration(Strategy):
                 best, best_d = a, d
         return best
 
-    def _interrupt(self, attempt: Attempt, viewpoint: Viewpoint) -> None:
+    def _interrupt(self, attempt: Attempt, viewpoint: Viewpoint) -> bool:
+        """Interrupt exploration and drive to the viewpoint; False when the interrupt was
+        refused or failed (not held, so no drive)."""
         x, y = viewpoint.placard_xy
         reason = f"placard at ({x:.2f}, {y:.2f})"
         if not self.port.interrupt_exploration(reason):
-            return  # the call failed (the ROS graph): not held, so no drive
+            return False
         self.n_interrupts += 1
         self._target, self._viewpoint = attempt, viewpoint
         self.state = "approaching"
@@ -289,3 +293,4 @@ class InterruptableFrontierExploration(Strategy):
                       f"{viewpoint.describe()}")
         self._drive_from = self.port.robot_pose()[:2]
         self.port.drive_to(viewpoint.x, viewpoint.y, viewpoint.yaw)
+        return True

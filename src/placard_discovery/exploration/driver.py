@@ -161,7 +161,13 @@ class ExplorationDriver:
     # ------------------------------------------------------------------ who holds the base
     def interrupt(self, reason: str = "") -> bool:
         """Pause exploration (done or not: Explorer.interrupt): a frontier goal or a turn
-        in progress is abandoned."""
+        in progress is abandoned. Refused (False) while the start turn runs: until it
+        ends the robot has not seen around its start, and a drive from there meets
+        unmapped cells on every side (floor_d3 IFE seed 0: a placard seen in the first
+        frames, its viewpoint drives failed four times in a row)."""
+        if self.owner == Owner.LOOK and self.look is not None and self.look.goal is None:
+            self.log(f"interrupt ({reason}) refused: the start turn first")
+            return False
         if not self.explorer.interrupt(reason):
             return False
         self.cancel()
