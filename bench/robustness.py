@@ -35,6 +35,7 @@ import numpy as np
 DESCRIPTION = "perception vs camera imperfections: detector AP50/recall/FP and scan corners/position/OCR per strength"
 
 EXPOSURE_S = 0.033
+MAX_KEPT_CAMERAS = 24   # > the fixed degradations' levels (16)
 
 
 def degradations():
@@ -82,11 +83,20 @@ class _Apply:
         from placard_discovery.perception.rectify import Rectifier
         self.K, self.T = K, T_base_cam
         self.rectifier = Rectifier()
+        # the fixed degradations' cameras, built once (lens maps, noise bank); the realistic
+        # row's differ per frame and are not kept
+        self._cameras = {}
 
     def __call__(self, model, motion, exposure, clean_rgb, depth_true, depth, seed):
         from placard_discovery.sim.camera_model import RealisticCamera
         h, w = depth_true.shape
-        cam = RealisticCamera(model, w, h, self.K, seed=seed)
+        key = repr(model)
+        cam = self._cameras.get(key)
+        if cam is None:
+            cam = RealisticCamera(model, w, h, self.K, seed=seed)
+            if len(self._cameras) < MAX_KEPT_CAMERAS:
+                self._cameras[key] = cam
+        cam.reset()
         if exposure is None:     # settle the auto-exposure on this view first
             cam.rgb(clean_rgb, depth_true, self.T, 0.0, 0.0, 0.0)
         rgb = cam.rgb(clean_rgb, depth_true, self.T, motion[0], motion[1], 10.0, exposure=exposure)

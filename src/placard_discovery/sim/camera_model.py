@@ -263,6 +263,11 @@ class RealisticCamera:
         self._ae = None          # the auto-exposure's exposure-times-gain [s], log-smoothed
         self._stamp = None
 
+    def reset(self) -> None:
+        """Forget the auto-exposure's state (a camera switched on afresh)."""
+        self._ae = None
+        self._stamp = None
+
     @property
     def D(self) -> np.ndarray:
         return np.asarray(self.model.distortion, float)
