@@ -2,23 +2,21 @@
   <!-- Everything but the simulator: mapper, explorer, navigator, detector, scanner,
        discovery strategy, semantic map. Copy and adjust: remap the camera topics to your
        robot's, pick the strategy, and edit config/*.yaml (every line is a default). -->
-  <arg name="strategy" default="ife"/>                      <!-- ife | wd | fe -->
-  <arg name="world" default="office_small"/>                <!-- only names the output files -->
-  <arg name="rgb_topic" default="/camera/rgb/image_raw"/>
-  <arg name="depth_topic" default="/camera/depth/image"/>
-  <arg name="depth_info_topic" default="/camera/depth/camera_info"/>
-  <arg name="rgb_info_topic" default="/camera/rgb/camera_info"/>
+  <arg name="strategy" default="ife" doc="the discovery strategy: ife (interrupted frontier exploration), wd (wall following, the paper's baseline) or fe (frontier exploration alone)"/>
+  <arg name="world" default="office_small" doc="the building's name; it only names the semantic map file"/>
+  <arg name="rgb_topic" default="/camera/rgb/image_raw" doc="the colour image (sensor_msgs/Image, bgr8 or rgb8)"/>
+  <arg name="depth_topic" default="/camera/depth/image" doc="the depth image registered to the colour camera (32FC1 metres or 16UC1 millimetres)"/>
+  <arg name="depth_info_topic" default="/camera/depth/camera_info" doc="the depth image's camera_info"/>
+  <arg name="rgb_info_topic" default="/camera/rgb/camera_info" doc="the colour image's camera_info (K, D and P)"/>
   <arg name="rectify" default="true"
        doc="undistort rgb_topic with its camera_info's D (the rectify node, as image_proc); false: rgb_topic is rectified already"/>
   <arg name="rgb_rect_topic" default="/camera/rgb/image_rect_color" doc="the rectify node's output"/>
   <arg name="perception_rgb" value="$(eval arg('rgb_rect_topic') if arg('rectify') else arg('rgb_topic'))"/>
-  <!-- bumper contacts as a point cloud (a Kobuki's: /mobile_base/sensors/bumper_pointcloud) -->
-  <arg name="bumper_topic" default="/bumper_pointcloud"/>
-  <arg name="use_builtin_navigator" default="true"/>        <!-- false: the robot's own move_base -->
-  <arg name="semantic_map_file" default="$(env HOME)/.ros/placard_discovery/$(arg world)_semantic_map.yaml"/>
-  <arg name="resume" default="false"/>                      <!-- reload the semantic map file -->
-  <!-- detector score threshold; -1: the model's operating threshold (the verifier's) -->
-  <arg name="detector_threshold" default="-1.0"/>
+  <arg name="bumper_topic" default="/bumper_pointcloud" doc="bumper contacts as a sensor_msgs/PointCloud2 (a Kobuki's: /mobile_base/sensors/bumper_pointcloud); a topic nobody publishes is harmless"/>
+  <arg name="use_builtin_navigator" default="true" doc="true: start our move_base-compatible navigator; false: the robot's own move_base serves the move_base action"/>
+  <arg name="semantic_map_file" default="$(env HOME)/.ros/placard_discovery/$(arg world)_semantic_map.yaml" doc="where the semantic map (every registered placard) is written, and read back with resume:=true"/>
+  <arg name="resume" default="false" doc="true: reload semantic_map_file and go on from its placards"/>
+  <arg name="detector_threshold" default="-1.0" doc="the detector's score threshold; -1: the model's own operating threshold (its verifier's)"/>
 
   <node pkg="placard_discovery" type="mapper" name="mapper" output="screen" respawn="true">
     <rosparam command="load" file="$(find placard_discovery)/config/mapper.yaml"/>

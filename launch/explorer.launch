@@ -2,10 +2,10 @@
   <!-- Frontier exploration (EWFD) sending goals to a move_base action server.
        Copy and adjust: remap the map topics to your mapper's, point move_base_action at
        your navigation stack, and edit config/explorer.yaml (every line is a default). -->
-  <arg name="map_topic" default="/map"/>
-  <arg name="map_updates_topic" default="/map_updates"/>
-  <arg name="move_base_action" default="move_base"/>
-  <arg name="robot_base_frame" default="base_link"/>
+  <arg name="map_topic" default="/map" doc="the occupancy grid to find frontiers on (nav_msgs/OccupancyGrid)"/>
+  <arg name="map_updates_topic" default="/map_updates" doc="its partial updates (map_msgs/OccupancyGridUpdate)"/>
+  <arg name="move_base_action" default="move_base" doc="the move_base action server the frontier goals go to"/>
+  <arg name="robot_base_frame" default="base_link" doc="the robot's base frame (REP 105)"/>
 
   <node pkg="placard_discovery" type="explorer" name="explorer" output="screen">
     <rosparam command="load" file="$(find placard_discovery)/config/explorer.yaml"/>

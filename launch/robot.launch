@@ -3,18 +3,17 @@
        own localization publishes map -> odom (and odom -> base_link), tf has base_link ->
        the camera's optical frame. Copy and adjust the remaps; use_builtin_navigator:=false
        sends goals to the robot's own move_base instead of ours. -->
-  <arg name="strategy" default="ife"/>
-  <arg name="rgb_topic" default="/camera/rgb/image_raw"/>
-  <arg name="rgb_info_topic" default="/camera/rgb/camera_info"/>
+  <arg name="strategy" default="ife" doc="the discovery strategy: ife, wd or fe"/>
+  <arg name="rgb_topic" default="/camera/rgb/image_raw" doc="the camera driver's colour image"/>
+  <arg name="rgb_info_topic" default="/camera/rgb/camera_info" doc="the colour image's camera_info (K, D and P)"/>
   <arg name="rectify" default="true" doc="undistort rgb_topic with its camera_info (false: it is image_rect_color already)"/>
-  <arg name="depth_topic" default="/camera/depth_registered/image"/>
-  <arg name="depth_info_topic" default="/camera/depth_registered/camera_info"/>  <!-- 32FC1 metres (depth_image_proc) -->
-  <arg name="use_builtin_navigator" default="true"/>
-  <!-- the bumpers as a cloud (kobuki_bumper2pc); a topic nobody publishes is harmless -->
-  <arg name="bumper_topic" default="/mobile_base/sensors/bumper_pointcloud"/>
-  <arg name="cmd_vel_topic" default="/cmd_vel"/>
-  <arg name="building" default="building"/>
-  <arg name="resume" default="false"/>
+  <arg name="depth_topic" default="/camera/depth_registered/image" doc="the depth image registered to the colour camera (32FC1 metres, as depth_image_proc writes it, or 16UC1 millimetres)"/>
+  <arg name="depth_info_topic" default="/camera/depth_registered/camera_info" doc="the registered depth image's camera_info"/>
+  <arg name="use_builtin_navigator" default="true" doc="true: start our move_base-compatible navigator; false: send goals to the robot's own move_base"/>
+  <arg name="bumper_topic" default="/mobile_base/sensors/bumper_pointcloud" doc="the bumpers as a sensor_msgs/PointCloud2 (kobuki_bumper2pc); a topic nobody publishes is harmless"/>
+  <arg name="cmd_vel_topic" default="/cmd_vel" doc="where our navigator's velocity commands go (the robot base's input)"/>
+  <arg name="building" default="building" doc="the building's name; it names the semantic map file"/>
+  <arg name="resume" default="false" doc="true: reload this building's semantic map file and go on from its placards"/>
   <param name="/use_sim_time" value="false"/>
   <!-- our navigator publishes /cmd_vel; point it at the robot's base -->
   <remap from="/cmd_vel" to="$(arg cmd_vel_topic)"/>

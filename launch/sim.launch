@@ -2,10 +2,10 @@
   <!-- The MuJoCo simulator on the ROS graph: /clock, /odom, tf, RGB-D camera, /cmd_vel.
        Copy and adjust: pick the world and seed, edit config/sim.yaml (every line is a
        default). Every node of the graph must run with /use_sim_time true. -->
-  <arg name="world" default="office_small"/>
-  <arg name="seed" default="0"/>
-  <arg name="real_time_factor" default="1.0"/>
-  <arg name="camera_rate" default="10.0"/>   <!-- [Hz] simulated -->
+  <arg name="world" default="office_small" doc="a world of worlds/ by name, or a path to a world file"/>
+  <arg name="seed" default="0" doc="picks the start pose and the per-seed variations (clutter, camera)"/>
+  <arg name="real_time_factor" default="1.0" doc="simulated over wall seconds; 0: as fast as the CPU allows"/>
+  <arg name="camera_rate" default="10.0" doc="frames per simulated second [Hz]"/>
   <arg name="camera" default="ideal" doc="ideal (the renderer's pinhole frame) or realistic (blur, exposure, noise, lens, JPEG, Kinect depth)"/>
   <param name="/use_sim_time" value="true"/>
   <node pkg="placard_discovery" type="sim" name="sim" output="screen" required="true">

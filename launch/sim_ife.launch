@@ -1,16 +1,16 @@
 <launch>
   <!-- IFE in the simulator: sim + the whole stack + the evaluator; rviz:=true opens rviz.
        roslaunch placard_discovery sim_ife.launch world:=gdc_3ne seed:=0 -->
-  <arg name="world" default="office_small"/>
-  <arg name="seed" default="0"/>
-  <arg name="strategy" default="ife"/>
-  <arg name="real_time_factor" default="0.0"/>   <!-- 0: as fast as the CPU allows -->
-  <arg name="camera_rate" default="10.0"/>       <!-- [Hz] simulated -->
+  <arg name="world" default="office_small" doc="a world of worlds/ by name, or a path to a world file"/>
+  <arg name="seed" default="0" doc="picks the start pose and the per-seed variations"/>
+  <arg name="strategy" default="ife" doc="ife, wd or fe"/>
+  <arg name="real_time_factor" default="0.0" doc="simulated over wall seconds; 0: as fast as the CPU allows"/>
+  <arg name="camera_rate" default="10.0" doc="frames per simulated second [Hz]"/>
   <arg name="camera" default="ideal" doc="the simulated camera: ideal or realistic"/>
-  <arg name="rviz" default="false"/>
-  <arg name="out" default="$(env HOME)/.ros/placard_discovery/$(arg world)_$(arg strategy)_$(arg seed)"/>
-  <arg name="time_limit" default="14400"/>       <!-- [s] simulated -->
-  <arg name="evaluator_required" default="true"/> <!-- its end ends the launch (false in rostests) -->
+  <arg name="rviz" default="false" doc="true: open rviz with config/placard_discovery.rviz"/>
+  <arg name="out" default="$(env HOME)/.ros/placard_discovery/$(arg world)_$(arg strategy)_$(arg seed)" doc="the run folder: metrics.json, semantic_map.yaml, trajectory.csv, map.png, report.md"/>
+  <arg name="time_limit" default="14400" doc="simulated seconds before the evaluator ends the run [s]"/>
+  <arg name="evaluator_required" default="true" doc="true: the evaluator's end ends the launch (false in rostests)"/>
 
   <include file="$(find placard_discovery)/launch/sim.launch">
     <arg name="world" value="$(arg world)"/>

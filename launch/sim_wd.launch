@@ -1,13 +1,13 @@
 <launch>
   <!-- WD in the simulator: sim + the whole stack + the evaluator; rviz:=true opens rviz.
        roslaunch placard_discovery sim_wd.launch world:=gdc_3ne seed:=0 -->
-  <arg name="world" default="office_small"/>
-  <arg name="seed" default="0"/>
-  <arg name="strategy" default="wd"/>
-  <arg name="real_time_factor" default="0.0"/>   <!-- 0: as fast as the CPU allows -->
-  <arg name="rviz" default="false"/>
-  <arg name="out" default="$(env HOME)/.ros/placard_discovery/$(arg world)_$(arg strategy)_$(arg seed)"/>
-  <arg name="time_limit" default="57600"/>       <!-- [s] simulated -->
+  <arg name="world" default="office_small" doc="a world of worlds/ by name, or a path to a world file"/>
+  <arg name="seed" default="0" doc="picks the start pose and the per-seed variations"/>
+  <arg name="strategy" default="wd" doc="wd by default; ife or fe also run here"/>
+  <arg name="real_time_factor" default="0.0" doc="simulated over wall seconds; 0: as fast as the CPU allows"/>
+  <arg name="rviz" default="false" doc="true: open rviz with config/placard_discovery.rviz"/>
+  <arg name="out" default="$(env HOME)/.ros/placard_discovery/$(arg world)_$(arg strategy)_$(arg seed)" doc="the run folder: metrics.json, semantic_map.yaml, trajectory.csv, map.png, report.md"/>
+  <arg name="time_limit" default="57600" doc="simulated seconds before the evaluator ends the run [s] (WD drives every wall, hence 16 h)"/>
 
   <include file="$(find placard_discovery)/launch/sim.launch">
     <arg name="world" value="$(arg world)"/>

@@ -182,3 +182,15 @@ def test_the_yaml_values_of_core_parameters_are_the_core_defaults():
                     wrong.append("%s: %s is %r, the default %r" % (path.name, name, listed[name], value))
             assert dataclasses.is_dataclass(cls)
     assert not wrong, "\n".join(wrong)
+
+
+def test_every_launch_arg_a_user_can_set_has_a_doc():
+    """roslaunch --ros-args prints each arg's doc=; an arg with a default is one a user can
+    set, so it must say what it is (an arg with value= is derived and cannot be set)."""
+    import xml.etree.ElementTree as ET
+    undocumented = []
+    for launch in sorted((ROOT / "launch").glob("*.launch")):
+        for arg in ET.parse(launch).getroot().findall("arg"):
+            if "value" not in arg.attrib and not arg.get("doc", "").strip():
+                undocumented.append(f"{launch.name}: {arg.get('name')}")
+    assert not undocumented, undocumented
