@@ -8,7 +8,8 @@ import time
 
 import numpy as np
 
-DESCRIPTION = "active scan on gdc_3ne + gdc_4 views: mask IoU, corner, pose and OCR errors, pose solver vs IPPE"
+DESCRIPTION = ("active scan on gdc_3ne + gdc_4 views: mask IoU, corner, pose and OCR errors, pose solver vs IPPE, "
+               "the scanner's depth pose vs its homography pose, partly hidden placards")
 
 
 def add_arguments(parser) -> None:
@@ -22,6 +23,8 @@ def add_arguments(parser) -> None:
     parser.add_argument("--threads", type=int, default=1, help="torch threads (default: 1)")
     parser.add_argument("--min-visible", type=float, default=0.97,
                         help="visible share of the placard's image area for an unoccluded view (default: 0.97)")
+    parser.add_argument("--cut-views", type=int, default=80,
+                        help="views of placards cut by the image's edge (visible share 0.3-0.9, 0.6-1.6 m) in all (default: 80)")
 
 
 def rot_err_deg(A, B):
@@ -59,14 +62,22 @@ def run(args) -> dict:
     seg = Segmenter(args.weights, threads=args.threads)
     reader = PlacardReader()
     scanner = Scanner(segmenter=seg, reader=reader, params=ScannerParams())
+    # the same scanner keeping the homography's pose: the baseline of the depth pose
+    homography = Scanner(segmenter=seg, reader=reader, params=ScannerParams(depth_pose=False))
+    scanners = {"depth": scanner, "homography": homography}
     worlds = [w.strip() for w in args.worlds.split(",") if w.strip()]
     per_world = int(math.ceil(args.views / len(worlds)))
     model = _core.placard_model_corners()
     obj = np.c_[model, np.zeros(4)]
     opts = scanner.pose_options
     rec = {k: [] for k in ("iou", "corner", "corner_paper", "pos", "rot", "pos_ippe", "rot_ippe",
-                           "ocr", "us", "us_ippe", "valid", "scan_found", "scan_ocr",
+                           "ocr", "us", "us_ippe", "valid",
                            "corner_free", "ocr_ms", "scan_ms")}
+    # per scanner pose: position and normal errors of its observation of the placard; on
+    # partly hidden placards what became of each (read right, misread, nothing kept)
+    pose_rec = {k: {"pos": [], "normal": [], "found": [], "read": []} for k in scanners}
+    cut_rec = {k: {"read": 0, "misread": 0, "none": 0} for k in scanners}
+    per_world_cut = int(math.ceil(args.cut_views / len(worlds))) if args.cut_views > 0 else 0
     misses = []
     n_views = 0
     for wname in worlds:
@@ -130,16 +141,37 @@ def run(args) -> dict:
                     if reading.text != p.text:
                         misses.append((wname, p.text, reading.text, round(d, 2), round(a)))
                 # the whole Scanner on the frame (segmenter, corners, pose, depth check, OCR)
-                t0 = time.perf_counter()
-                obs = scanner.scan(f.rgb, f.depth, f.K, f.T_map_camera, mask=mask)
-                rec["scan_ms"].append(1000.0 * (time.perf_counter() - t0))
-                near = [o for o in obs if np.linalg.norm(o.position - p.centre) < 0.15]
-                rec["scan_found"].append(bool(near))
-                rec["scan_ocr"].append(bool(near) and near[0].text == p.text)
+                for name, sc in scanners.items():
+                    t0 = time.perf_counter()
+                    obs = sc.scan(f.rgb, f.depth, f.K, f.T_map_camera, mask=mask)
+                    if sc is scanner:
+                        rec["scan_ms"].append(1000.0 * (time.perf_counter() - t0))
+                    near = [o for o in obs if np.linalg.norm(o.position - p.centre) < 0.15]
+                    r = pose_rec[name]
+                    r["found"].append(bool(near))
+                    r["read"].append(bool(near) and near[0].text == p.text)
+                    if near:
+                        r["pos"].append(float(np.linalg.norm(near[0].position - p.centre)))
+                        r["normal"].append(math.degrees(math.acos(min(1.0, float(near[0].normal @ p.normal)))))
+            if per_world_cut:
+                cut = active_views(sim, world, rng, per_world_cut, args.min_distance, 1.6, args.max_angle,
+                                   min_visible=0.3, max_visible=0.9, at_image_edge=True)
+                for f, p, gt, d, a in tqdm(cut, desc=f"cut {wname}", unit="view"):
+                    mask = seg(f.rgb)
+                    for name, sc in scanners.items():
+                        near = [o for o in sc.scan(f.rgb, f.depth, f.K, f.T_map_camera, mask=mask)
+                                if np.linalg.norm(o.position - p.centre) < 0.15]
+                        cut_rec[name]["none" if not near else "read" if near[0].text == p.text else "misread"] += 1
 
     def med(k):
         v = np.asarray(rec[k], float)
         return round(float(np.median(v)), 4) if v.size else None
+
+    def q(v, pct):
+        return round(float(np.percentile(v, pct)), 4) if len(v) else None
+
+    def share(v):
+        return round(float(np.mean(v)), 4) if len(v) else None
 
     us, us_ippe = med("us"), med("us_ippe")
     out = {
@@ -162,8 +194,14 @@ def run(args) -> dict:
         "corner_method_default": DEFAULT_METHOD,
         "corner_failures": int(np.sum(~np.isfinite(np.asarray(rec["corner"], float)))),
         "corner_failures_paper_method": int(np.sum(~np.isfinite(np.asarray(rec["corner_paper"], float)))),
-        "scanner_found_share": round(float(np.mean(rec["scan_found"])), 4) if rec["scan_found"] else None,
-        "scanner_ocr_exact": round(float(np.mean(rec["scan_ocr"])), 4) if rec["scan_ocr"] else None,
+        "scanner_found_share": share(pose_rec["depth"]["found"]),
+        "scanner_ocr_exact": share(pose_rec["depth"]["read"]),
+        "scanner_pose": {name: {
+            "found_share": share(r["found"]), "ocr_exact": share(r["read"]),
+            "pos_err_m_median": q(r["pos"], 50), "pos_err_m_p90": q(r["pos"], 90),
+            "normal_err_deg_median": q(r["normal"], 50), "normal_err_deg_p90": q(r["normal"], 90),
+            "normal_err_deg_max": q(r["normal"], 100)} for name, r in pose_rec.items()},
+        "cut_views": {"n": sum(cut_rec["depth"].values()), **cut_rec},
         "ocr_ms_median": med("ocr_ms"),
         "scan_ms_median": med("scan_ms"),
         "ocr_misses": misses[:40],

@@ -195,3 +195,37 @@ def test_scanner_on_rendered_views_with_ground_truth_mask():
     assert n >= 3
     assert n_ok == n
     assert n_text >= n - 1
+
+
+def _wall_depth(R, t):
+    """Depth [m] of the infinite plane through the placard (normal R[:, 2], point t)."""
+    u, v = np.meshgrid(np.arange(640.0), np.arange(480.0))
+    rays = np.linalg.inv(K) @ np.vstack([u.ravel(), v.ravel(), np.ones(u.size)])
+    n = R[:, 2]
+    return ((n @ t) / (n @ rays)).reshape(480, 640).astype(np.float32)
+
+
+# the optical frame of a camera looking along map +x, level (x right, y down, z ahead)
+T_MAP_CAMERA = np.eye(4)
+T_MAP_CAMERA[:3, :3] = np.array([[0.0, 0.0, 1.0], [-1.0, 0.0, 0.0], [0.0, -1.0, 0.0]])
+
+
+def test_depth_plane_pose_gives_the_wall_normal_and_the_placard_size():
+    from placard_discovery.perception.scanner import depth_plane_pose
+    rng = np.random.default_rng(3)
+    for R, t, corners in _views(20, seed=2):
+        depth = _wall_depth(R, t) + rng.normal(0.0, 0.002, (480, 640)).astype(np.float32)
+        depth[rng.random((480, 640)) < 0.2] = np.nan            # dropout
+        # corners with half a pixel of noise, as the corner extraction gives them
+        T, size = depth_plane_pose(depth, corners + rng.normal(0, 0.5, (4, 2)), K, T_MAP_CAMERA)
+        assert np.degrees(np.arccos(np.clip(T[:3, 2] @ R[:, 2], -1, 1))) < 2.0
+        assert np.linalg.norm(T[:3, 3] - t) < 0.01
+        assert np.all(size > 0.9 * np.array([0.151, 0.051]))    # min_size_ratio
+        assert np.allclose(size, [0.151, 0.051], rtol=0.12)
+        assert T[:3, 0] @ R[:, 0] > 0.99 and T[:3, 1] @ R[:, 1] > 0.99   # x along the width, y up
+        # the right fifth hidden behind an occluder: the visible part measures short
+        cut = corners.copy()
+        cut[[1, 2]] = corners[[0, 3]] + 0.8 * (corners[[1, 2]] - corners[[0, 3]])
+        assert depth_plane_pose(depth, cut, K, T_MAP_CAMERA)[1][0] < 0.151 * 0.85
+    # no depth inside the quadrilateral: nothing to say
+    assert depth_plane_pose(np.full((480, 640), np.nan, np.float32), corners, K, T_MAP_CAMERA) is None

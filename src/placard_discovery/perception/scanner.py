@@ -7,6 +7,20 @@ is kept only when the solver calls it valid and the depth image agrees with it (
 median depth inside the placard's quadrilateral within ``max_depth_disagreement_m`` of
 the solver's placard depth), which rejects false segments of the right shape but the
 wrong size.
+
+With ``depth_pose`` (the default) the pose kept is the depth image's, not the
+homography's: from four corners of a placard 15 cm wide the homography's normal is off by
+up to 35 degrees at 1 m (its position stays within a few cm), while the wall's plane in
+the depth image is flat to millimetres. The plane is fitted to the depth pixels inside
+the quadrilateral (made vertical: placards hang on vertical walls), the corners' rays are
+cut with it, and the four 3-D corners give the centre, the width direction and the
+placard's measured size. A quadrilateral narrower or lower than ``min_size_ratio`` of
+the known size is not a whole placard (cut by an occluder, such as a door leaf standing
+out of the wall, or by the image's edge: its corners would give a tilted pose and a crop
+that misses a character) and is rejected, so that the placard is looked at again from
+another view. One that measures larger is kept: at 2-2.5 m the corners of a whole placard
+overshoot by up to 4 cm, and its crop still holds the whole text. With fewer than ``min_depth_pixels`` valid depth pixels in the
+quadrilateral the homography's pose is kept.
 """
 
 from __future__ import annotations
@@ -33,6 +47,9 @@ class ScannerParams:
     max_depth_disagreement_m: float = 0.25  # |median depth - pose depth| allowed [m]
     box_margin_px: float = 8.0              # a detection box is grown by this [px]
     vertical_sides: bool = True             # short sides through the vertical vanishing point
+    depth_pose: bool = True                 # the pose from the depth image's plane (module doc)
+    min_size_ratio: float = 0.9             # measured / known width or height below: cut (depth_pose)
+    min_depth_pixels: int = 30              # fewer valid depth pixels: the homography's pose
     read_text: bool = True
 
 
@@ -131,6 +148,17 @@ class Scanner:
             if np.isfinite(d) and abs(d - T_cp[2, 3]) > self.params.max_depth_disagreement_m:
                 self.rejected.append((corners, f"depth {d:.2f} m, pose {T_cp[2, 3]:.2f} m"))
                 continue
+            if self.params.depth_pose:
+                fit = depth_plane_pose(depth, corners, K, T_map_camera, self.params.min_depth_pixels)
+                if fit is not None:
+                    T_depth, size = fit
+                    known = np.array([self.params.width_m, self.params.height_m])
+                    if np.any(size < self.params.min_size_ratio * known):
+                        self.rejected.append((corners, "measures %.1f x %.1f cm, not %.1f x %.1f cm: cut "
+                                              "by an occluder or the image edge"
+                                              % tuple(100.0 * np.r_[size, known])))
+                        continue
+                    T_cp = T_depth
             reading, crop = (self.reader.read(rgb, corners) if self.reader is not None
                              else (Reading("", "", 0.0, False), None))
             out.append(ScanObservation(
@@ -149,3 +177,53 @@ class Scanner:
         v = depth[m > 0]
         v = v[np.isfinite(v)]
         return float(np.median(v)) if v.size else float("nan")
+
+
+def depth_plane_pose(depth: Optional[np.ndarray], corners: np.ndarray, K: np.ndarray,
+                     T_map_camera: np.ndarray, min_pixels: int = 30):
+    """The placard's pose from the depth image: ``(T_camera_placard (4, 4), (width, height)
+    [m])``, or None with fewer than ``min_pixels`` valid depth pixels inside the corners'
+    quadrilateral (TL, TR, BR, BL [px]).
+
+    The plane is the least-squares plane of those pixels' points (one pass dropping
+    points more than 3 robust sigmas or 1 cm off it), its normal made horizontal in map
+    (a vertical wall) and turned towards the camera; the corners' rays are cut with it."""
+    if depth is None:
+        return None
+    corners = np.asarray(corners, float).reshape(4, 2)
+    m = np.zeros(depth.shape[:2], np.uint8)
+    cv2.fillConvexPoly(m, np.round(corners).astype(np.int32), 1)
+    v, u = np.nonzero(m)
+    z = depth[v, u].astype(float)
+    ok = np.isfinite(z) & (z > 0)
+    if int(ok.sum()) < min_pixels:
+        return None
+    Kinv = np.linalg.inv(np.asarray(K, float).reshape(3, 3))
+    pts = (Kinv @ np.vstack([u[ok], v[ok], np.ones(int(ok.sum()))])).T * z[ok, None]
+    for _ in range(2):
+        c = pts.mean(axis=0)
+        n = np.linalg.svd(pts - c, full_matrices=False)[2][2]
+        r = np.abs((pts - c) @ n)
+        keep = r <= max(3.0 * 1.4826 * float(np.median(r)), 0.01)
+        if keep.all() or keep.sum() < min_pixels:
+            break
+        pts = pts[keep]
+    R_mc = np.asarray(T_map_camera, float).reshape(4, 4)[:3, :3]
+    n_map = R_mc @ n
+    n_map[2] = 0.0
+    if np.linalg.norm(n_map) < 1e-6:        # a horizontal plane: not a wall
+        return None
+    n = R_mc.T @ (n_map / np.linalg.norm(n_map))
+    if n @ c > 0:                           # out of the wall, towards the camera
+        n = -n
+    rays = (Kinv @ np.c_[corners, np.ones(4)].T).T
+    P = rays * ((n @ c) / (rays @ n))[:, None]
+    width = 0.5 * (np.linalg.norm(P[1] - P[0]) + np.linalg.norm(P[2] - P[3]))
+    height = 0.5 * (np.linalg.norm(P[3] - P[0]) + np.linalg.norm(P[2] - P[1]))
+    x = (P[1] - P[0]) + (P[2] - P[3])
+    x -= (x @ n) * n
+    x /= np.linalg.norm(x)
+    T = np.eye(4)
+    T[:3, 0], T[:3, 1], T[:3, 2] = x, np.cross(n, x), n
+    T[:3, 3] = P.mean(axis=0)
+    return T, np.array([width, height])
