@@ -76,7 +76,10 @@ def run(args) -> dict:
     # per scanner pose: position and normal errors of its observation of the placard; on
     # partly hidden placards what became of each (read right, misread, nothing kept)
     pose_rec = {k: {"pos": [], "normal": [], "found": [], "read": []} for k in scanners}
-    cut_rec = {k: {"read": 0, "misread": 0, "none": 0} for k in scanners}
+    # misread: a wrong text of the room-number pattern (the strategies register it);
+    # off_pattern: a text they drop
+    cut_rec = {k: {"read": 0, "misread": 0, "off_pattern": 0, "none": 0} for k in scanners}
+    cut_misreads = {k: [] for k in scanners}
     per_world_cut = int(math.ceil(args.cut_views / len(worlds))) if args.cut_views > 0 else 0
     misses = []
     n_views = 0
@@ -161,7 +164,12 @@ def run(args) -> dict:
                     for name, sc in scanners.items():
                         near = [o for o in sc.scan(f.rgb, f.depth, f.K, f.T_map_camera, mask=mask)
                                 if np.linalg.norm(o.position - p.centre) < 0.15]
-                        cut_rec[name]["none" if not near else "read" if near[0].text == p.text else "misread"] += 1
+                        o = near[0] if near else None
+                        fate = ("none" if o is None else "read" if o.text == p.text
+                                else "misread" if o.matches_pattern else "off_pattern")
+                        cut_rec[name][fate] += 1
+                        if fate == "misread":
+                            cut_misreads[name].append((wname, p.text, o.text, round(d, 2)))
 
     def med(k):
         v = np.asarray(rec[k], float)
@@ -201,7 +209,7 @@ def run(args) -> dict:
             "pos_err_m_median": q(r["pos"], 50), "pos_err_m_p90": q(r["pos"], 90),
             "normal_err_deg_median": q(r["normal"], 50), "normal_err_deg_p90": q(r["normal"], 90),
             "normal_err_deg_max": q(r["normal"], 100)} for name, r in pose_rec.items()},
-        "cut_views": {"n": sum(cut_rec["depth"].values()), **cut_rec},
+        "cut_views": {"n": sum(cut_rec["depth"].values()), **cut_rec, "misreads": cut_misreads},
         "ocr_ms_median": med("ocr_ms"),
         "scan_ms_median": med("scan_ms"),
         "ocr_misses": misses[:40],
