@@ -23,11 +23,16 @@ Detector (the shipped net + verifier at its operating threshold): ap50, recall_w
 fp_per_100_frames (placard_discovery.evaluation.detector_metrics). Active scan (views at
 0.6-2.5 m, up to 50 deg off the normal, unoccluded): the Scanner's corner error against
 the true corners [px, median], position error [m, median] and OCR exact share of the
-views where it registered the placard, and the share registered at all.
+views where it registered the placard, and the share registered at all. OCR compared
+(``--readers``): Tesseract (the Scanner's reader) and the CRNN-class recogniser
+(:mod:`placard_discovery.perception.crnn_reader`) on the same rectified crop of each view
+and degradation, cut with the true corners so that only the recogniser differs: exact
+share and median ms per read of each.
 """
 
 from __future__ import annotations
 
+import time
 from dataclasses import replace
 
 import numpy as np
@@ -69,6 +74,8 @@ def add_arguments(parser) -> None:
     parser.add_argument("--views", type=int, default=120, help="active-scan views in all (default: 120)")
     parser.add_argument("--threads", type=int, default=1, help="torch threads (default: 1)")
     parser.add_argument("--figure", default=None, metavar="PNG", help="also plot each metric per strength")
+    parser.add_argument("--readers", default="tesseract,crnn",
+                        help="OCR readers compared on the true-corner crops (default: %(default)s; '' for none)")
 
 
 def models(args) -> dict:
@@ -129,6 +136,7 @@ def run(args) -> dict:
     from placard_discovery.evaluation.detector_metrics import detections_at_floor, evaluate
     from placard_discovery.evaluation.scan_views import active_views
     from placard_discovery.perception.detector import Detector
+    from placard_discovery.perception.ocr import rectify
     from placard_discovery.perception.scanner import Scanner
     from placard_discovery.perception.segmenter import Segmenter
     from placard_discovery.sim import Simulator
@@ -143,6 +151,8 @@ def run(args) -> dict:
     det_images = {i: [] for i in range(len(variants))}
     det_rows = []
     scan = {i: {"found": [], "corner": [], "pos": [], "ocr": []} for i in range(len(variants))}
+    readers = _readers(args.readers, args.threads)
+    ocr = {i: {name: {"exact": [], "ms": []} for name in readers} for i in range(len(variants))}
     spec = RenderSpec(input_size=(640, 480))
     n_det = [args.frames // len(worlds)] * len(worlds)
     n_det[0] += args.frames - sum(n_det)
@@ -179,6 +189,12 @@ def run(args) -> dict:
                             model, motion = _realistic(k)[0], (0.0, 0.0)
                         rgb, depth = apply(model, motion, exposure, clean.rgb, clean.depth_true, f.depth, k)
                     obs = scanner.scan(rgb, depth, f.K, f.T_map_camera)
+                    crop = rectify(rgb, np.asarray(gt, float), scanner.reader.params)
+                    for rname, reader in readers.items():
+                        t0 = time.perf_counter()
+                        text = reader.read_crop(crop).text
+                        ocr[i][rname]["ms"].append(1000.0 * (time.perf_counter() - t0))
+                        ocr[i][rname]["exact"].append(text == p.text)
                     near = [o for o in obs if np.linalg.norm(o.position - p.centre) < 0.15]
                     rec = scan[i]
                     rec["found"].append(bool(near))
@@ -200,11 +216,28 @@ def run(args) -> dict:
                       "scan_found": _r4(np.mean(s["found"])) if s["found"] else None,
                       "corner_err_px_median": _r4(np.median(s["corner"])) if s["corner"] else None,
                       "pos_err_m_median": _r4(np.median(s["pos"])) if s["pos"] else None,
-                      "ocr_exact": _r4(np.mean(s["ocr"])) if s["ocr"] else None})
+                      "ocr_exact": _r4(np.mean(s["ocr"])) if s["ocr"] else None,
+                      **{f"ocr_true_corners_{rname}": _r4(np.mean(r["exact"])) if r["exact"] else None
+                         for rname, r in ocr[i].items()},
+                      **{f"ocr_ms_{rname}": _r4(np.median(r["ms"])) if r["ms"] else None
+                         for rname, r in ocr[i].items()}})
     if args.figure:
         _figure(args.figure, table)
     return {"worlds": worlds, "frames": len(det_rows), "views": len(scan[0]["found"]),
             "threshold": detector.score_threshold, "table": table}
+
+
+def _readers(names: str, threads: int) -> dict:
+    """{name: reader} of the comma-separated names (tesseract, crnn)."""
+    from placard_discovery.perception.crnn_reader import CrnnReader
+    from placard_discovery.perception.ocr import PlacardReader
+    known = {"tesseract": lambda: PlacardReader(), "crnn": lambda: CrnnReader(threads=threads)}
+    out = {}
+    for name in (n.strip() for n in names.split(",") if n.strip()):
+        if name not in known:
+            raise SystemExit(f"bench robustness: --readers: unknown reader {name!r} (tesseract, crnn)")
+        out[name] = known[name]()
+    return out
 
 
 def _rows(sim, frame) -> np.ndarray:
@@ -230,6 +263,8 @@ def _figure(path, table) -> None:
     metrics = [("recall_within_3m", "detector recall within 3 m"), ("fp_per_100_frames", "detector FP / 100 frames"),
                ("corner_err_px_median", "scan corner error [px]"), ("ocr_exact", "scan OCR exact"),
                ("scan_found", "scan registered share")]
+    metrics += [(k, "OCR exact, true corners: " + k.rsplit("_", 1)[1]) for k in table[0]
+                if k.startswith("ocr_true_corners_")]
     names = []
     for r in table:
         if r["degradation"] not in names:
@@ -239,9 +274,9 @@ def _figure(path, table) -> None:
     for ax, (key, title) in zip(axes, metrics):
         for name in names[1:]:
             rows = [r for r in table if r["degradation"] == name]
-            ys = [r[key] if r[key] is not None else np.nan for r in rows]
+            ys = [r[key] if r.get(key) is not None else np.nan for r in rows]
             ax.plot(range(1, len(rows) + 1), ys, "o-", label=name)
-        if base[key] is not None:
+        if base.get(key) is not None:
             ax.axhline(base[key], color="k", ls="--", lw=1, label="ideal")
         ax.set_title(title, fontsize=9)
         ax.set_xlabel("strength (1 = mildest)")

@@ -51,7 +51,7 @@ else
 fi
 
 # --- 2. The virtual environment for PyPI packages, from Debian's Python (not pyenv's)
-stamp_of() { cat requirements.txt constraints.txt | sha256sum | cut -d' ' -f1; }
+stamp_of() { cat requirements.txt requirements-nodeps.txt constraints.txt | sha256sum | cut -d' ' -f1; }
 if [ ! -x "$VENV/bin/python3" ]; then
   log "creating $VENV from /usr/bin/python3 --system-site-packages"
   /usr/bin/python3 -m venv --system-site-packages "$VENV"
@@ -59,12 +59,13 @@ fi
 if [ "$(cat "$VENV/.requirements.sha256" 2>/dev/null)" != "$(stamp_of)" ]; then
   log "installing PyPI packages (requirements.txt, constraints.txt keeps Debian's numpy and cv2)"
   "$VENV/bin/pip" install -q --disable-pip-version-check -r requirements.txt -c constraints.txt
+  "$VENV/bin/pip" install -q --disable-pip-version-check --no-deps -r requirements-nodeps.txt
   stamp_of > "$VENV/.requirements.sha256"
 else
   log "virtual environment: up to date"
 fi
-"$VENV/bin/python3" -c "import numpy, cv2, rospy; assert numpy.__version__.startswith('1.'), numpy.__version__" \
-  || { echo "[setup] error: the virtual environment does not see Debian's numpy 1.x, cv2 and rospy" >&2; exit 1; }
+"$VENV/bin/python3" -c "import numpy, cv2, rospy, onnxruntime, rapidocr_onnxruntime; assert numpy.__version__.startswith('1.'), numpy.__version__" \
+  || { echo "[setup] error: the virtual environment does not see Debian's numpy 1.x, cv2, rospy and onnxruntime" >&2; exit 1; }
 
 [ "${1:-}" = "--no-build" ] && exit 0
 

@@ -141,10 +141,15 @@ def _warp_texture(text, corners):
     return img
 
 
-def test_ocr_reads_warped_placards():
-    pytest.importorskip("pytesseract")
-    from placard_discovery.perception.ocr import PlacardReader
-    reader = PlacardReader()
+@pytest.mark.parametrize("name", ["tesseract", "crnn"])
+def test_ocr_reads_warped_placards(name):
+    if name == "tesseract":
+        pytest.importorskip("pytesseract")
+        from placard_discovery.perception.ocr import PlacardReader
+        reader = PlacardReader()
+    else:   # tools/setup.sh installs rapidocr_onnxruntime: no skip
+        from placard_discovery.perception.crnn_reader import CrnnReader
+        reader = CrnnReader()
     texts = ["3.414B", "2.104", "4.202A"]
     for text, (R, t, c) in zip(texts, _views(3, seed=11)):
         c = _project(R, np.array([0.0, 0.0, 1.0]))  # 1 m away, readable
