@@ -74,13 +74,15 @@ def add_arguments(parser) -> None:
     parser.add_argument("--views", type=int, default=120, help="active-scan views in all (default: 120)")
     parser.add_argument("--threads", type=int, default=1, help="torch threads (default: 1)")
     parser.add_argument("--figure", default=None, metavar="PNG", help="also plot each metric per strength")
+    parser.add_argument("--segmenter-weights", default=None, metavar="F",
+                        help="the scan's segmenter (default: models/segmenter.pt)")
     parser.add_argument("--readers", default="tesseract,crnn",
                         help="OCR readers compared on the true-corner crops (default: %(default)s; '' for none)")
 
 
 def models(args) -> dict:
     from placard_discovery.evaluation.provenance import model_paths
-    return model_paths(None, "default", None)
+    return model_paths(None, "default", args.segmenter_weights)
 
 
 class _Apply:
@@ -124,11 +126,8 @@ def _variants():
 
 def _realistic(k: int):
     from placard_discovery.sim.camera_model import camera_model_for_seed
-    rng = np.random.default_rng([k, 0x2B])
-    kind = rng.integers(3)
-    motion = (0.0, 0.0) if kind == 0 else ((rng.uniform(0.1, 0.5), 0.0) if kind == 1
-                                          else (0.0, rng.uniform(-0.8, 0.8)))
-    return camera_model_for_seed(1000 + k), motion
+    from placard_discovery.training.frames import realistic_motion
+    return camera_model_for_seed(1000 + k), realistic_motion(np.random.default_rng([k, 0x2B]))
 
 
 def run(args) -> dict:
@@ -146,7 +145,7 @@ def run(args) -> dict:
     worlds = [w.strip() for w in args.worlds.split(",") if w.strip()]
     rng = np.random.default_rng(args.seed)
     detector = Detector.load(None, threads=args.threads, verifier="default")
-    scanner = Scanner(segmenter=Segmenter(None, threads=args.threads))
+    scanner = Scanner(segmenter=Segmenter(args.segmenter_weights, threads=args.threads))
     variants = _variants()
     det_images = {i: [] for i in range(len(variants))}
     det_rows = []

@@ -413,3 +413,30 @@ def test_set(n_frames: int, seed: int, cache_dir: Optional[Path] = None,
     if path is not None:
         fs.save(path)
     return fs
+
+
+def realistic_motion(rng: np.random.Generator) -> Tuple[float, float]:
+    """A robot's (v [m/s], omega [rad/s]) during an exposure, drawn as the robustness bench
+    draws it: a third each still, driving up to 0.5 m/s, turning up to 0.8 rad/s."""
+    kind = int(rng.integers(3))
+    if kind == 0:
+        return 0.0, 0.0
+    return (float(rng.uniform(0.1, 0.5)), 0.0) if kind == 1 else (0.0, float(rng.uniform(-0.8, 0.8)))
+
+
+def realistic_view(model, clean_rgb: np.ndarray, depth_true: np.ndarray, K: np.ndarray,
+                   T_base_cam: np.ndarray, motion: Tuple[float, float] = (0.0, 0.0), seed: int = 0,
+                   rectifier=None) -> np.ndarray:
+    """The colour image a freshly switched-on realistic camera (``model``, a
+    :class:`~placard_discovery.sim.camera_model.CameraModel`) gives of a noise-free render:
+    its auto-exposure settled on the view, the frame taken at ``motion``, rectified
+    (P = K) as the perception path sees it."""
+    from placard_discovery.perception.rectify import Rectifier
+    from placard_discovery.sim.camera_model import RealisticCamera
+    h, w = depth_true.shape
+    cam = RealisticCamera(model, w, h, K, seed=seed)
+    cam.rgb(clean_rgb, depth_true, T_base_cam, 0.0, 0.0, 0.0)
+    rgb = cam.rgb(clean_rgb, depth_true, T_base_cam, motion[0], motion[1], 10.0)
+    if model.distorted:
+        rgb = (rectifier or Rectifier()).rectify(rgb, K, cam.D)
+    return rgb

@@ -5,8 +5,12 @@ never ``gdc_3ne`` or ``gdc_4``, which the benchmarks use): views aimed at placar
 at distractor signs (negatives: their pixels are background in the target), from 0.5 to
 3.0 m and up to 60 deg off the sign's normal, with the sign anywhere in the image, plus
 some views down the free space. The ground-truth mask is the simulator's instance mask
-reduced to the placard class. Loss: binary cross-entropy plus soft Dice. Seeded;
-progress bars; writes the weights, a loss-curve PNG and a JSON log.
+reduced to the placard class. A share of the views (``--realistic-share``) is seen
+through a realistic camera drawn per view (:func:`~placard_discovery.sim.camera_model.
+camera_model_for_seed`: light level, lens, JPEG; auto-exposure settled on the view, the
+robot still, driving or turning), rectified as at run time, so the net learns the camera
+the robot has as well as the renderer's. Loss: binary cross-entropy plus soft Dice.
+Seeded; progress bars; writes the weights, a loss-curve PNG and a JSON log.
 """
 
 from __future__ import annotations
@@ -38,6 +42,8 @@ def add_arguments(p) -> None:
     p.add_argument("--width", type=int, default=16, help="channels of the first layer")
     p.add_argument("--threads", type=int, default=2, help="torch threads")
     p.add_argument("--seed", type=int, default=0)
+    p.add_argument("--realistic-share", type=float, default=0.5,
+                   help="share of the views seen through a realistic camera (default: %(default)s)")
 
 
 def load_training_world(spec: str):
@@ -54,9 +60,15 @@ def load_training_world(spec: str):
     return world
 
 
-def sample_views(sim, world, rng: np.random.Generator, n: int, max_tries: int = 40
-                 ) -> List[Tuple[np.ndarray, np.ndarray]]:
-    """n (rgb, placard mask) pairs: 70 % aimed at placards, 20 % at distractors, 10 % random."""
+def sample_views(sim, world, rng: np.random.Generator, n: int, max_tries: int = 40,
+                 realistic_share: float = 0.0) -> List[Tuple[np.ndarray, np.ndarray]]:
+    """n (rgb, placard mask) pairs: 70 % aimed at placards, 20 % at distractors, 10 % random;
+    ``realistic_share`` of them through a realistic camera drawn per view."""
+    from placard_discovery.perception.rectify import Rectifier
+    from placard_discovery.sim.camera_model import camera_model_for_seed
+    from placard_discovery.training.frames import realistic_motion, realistic_view
+    rectifier = Rectifier()
+    T_base_cam = sim.T_base_camera_link() @ sim.T_camera_link_optical()
     signs_p = list(world.placards)
     signs_d = list(world.distractors)
     out = []
@@ -90,11 +102,17 @@ def sample_views(sim, world, rng: np.random.Generator, n: int, max_tries: int = 
         f = sim.render(pose=(x, y, yaw), mask=True)
         placard_ids = [k for k, v in f.labels.items() if v.get("class") == "placard"]
         target = np.isin(f.mask, placard_ids).astype(np.uint8)
-        out.append((f.rgb, target))
+        rgb = f.rgb
+        if rng.random() < realistic_share:
+            clean = sim.render(pose=(x, y, yaw), noise=False)
+            k = int(rng.integers(1 << 30))
+            rgb = realistic_view(camera_model_for_seed(k), clean.rgb, clean.depth_true, f.K, T_base_cam,
+                                 realistic_motion(rng), seed=k, rectifier=rectifier)
+        out.append((rgb, target))
     return out
 
 
-def render_dataset(specs: List[str], views_per_world: int, seed: int):
+def render_dataset(specs: List[str], views_per_world: int, seed: int, realistic_share: float = 0.0):
     from tqdm import tqdm
     from placard_discovery.sim import Simulator
     rgbs, masks = [], []
@@ -102,7 +120,7 @@ def render_dataset(specs: List[str], views_per_world: int, seed: int):
     for spec in tqdm(specs, desc="worlds", unit="world"):
         world = load_training_world(spec)
         with Simulator(world, seed=int(rng.integers(1 << 30))) as sim:
-            for rgb, m in sample_views(sim, world, rng, views_per_world):
+            for rgb, m in sample_views(sim, world, rng, views_per_world, realistic_share=realistic_share):
                 rgbs.append(rgb)
                 masks.append(m)
     return rgbs, masks
@@ -160,7 +178,10 @@ def main(args) -> int:
             print(f"train segmenter: {s} is a test world, refusing to train on it")
             return 2
     t0 = time.time()
-    rgbs, masks = render_dataset(specs, args.views_per_world, args.seed)
+    if not 0.0 <= args.realistic_share <= 1.0:
+        print("train segmenter: --realistic-share must be in [0, 1]")
+        return 2
+    rgbs, masks = render_dataset(specs, args.views_per_world, args.seed, args.realistic_share)
     X, Y = to_tensors(rgbs, masks)
     n = len(X)
     rng = np.random.default_rng(args.seed)
@@ -203,7 +224,7 @@ def main(args) -> int:
     out = Path(args.out)
     out.parent.mkdir(parents=True, exist_ok=True)
     config = {"width": args.width, "input_size": [320, 240], "seed": args.seed, "worlds": specs,
-              "views": n, "epochs": args.epochs}
+              "views": n, "epochs": args.epochs, "realistic_share": args.realistic_share}
     torch.save({"state_dict": net.state_dict(), "config": config}, str(out))
     log.update(config=config, seconds=round(time.time() - t0, 1))
     out.with_suffix(".json").write_text(json.dumps(log, indent=2) + "\n")
