@@ -155,3 +155,19 @@ def test_one_camera_per_seed_within_its_ranges():
         camera_model_from_dict({"blur_frames": 3})
     with pytest.raises(ValueError):
         camera_model_from_dict({"distortion": [0.1, 0.0]})
+
+
+def test_a_training_view_is_exposed_settled_and_rectified():
+    """training/frames.realistic_view: a fresh camera's frame after its auto-exposure has
+    settled on the view, rectified back onto the render's pixels."""
+    from placard_discovery.training.frames import realistic_view
+    model = CameraModel.ideal()
+    model.distortion = (0.15, -0.2, 0.001, -0.001, 0.0)
+    model.ae_target, model.exposure_min_s, model.exposure_max_s = 0.18, 0.001, 0.2
+    p = (560.0, 420.0)
+    img = dot_image(*p)
+    img[..., 1:] = 90                    # a dim scene: the exposure goes up to mid-grey
+    out = realistic_view(model, img, FLAT, K, T_BASE_CAM, seed=3)
+    assert out.shape == img.shape and out.dtype == np.uint8
+    assert float(np.dot(cv2.mean(rgb_to_linear(out))[:3], [0.2126, 0.7152, 0.0722])) == pytest.approx(0.18, rel=0.05)
+    assert centroid(out) == pytest.approx(p, abs=0.5)
