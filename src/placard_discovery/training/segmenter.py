@@ -42,6 +42,8 @@ def add_arguments(p) -> None:
     p.add_argument("--width", type=int, default=16, help="channels of the first layer")
     p.add_argument("--threads", type=int, default=2, help="torch threads")
     p.add_argument("--seed", type=int, default=0)
+    p.add_argument("--looks-per-world", type=int, default=3,
+                   help="appearance seeds (wall, placard style, lights) each world is rendered in (default: %(default)s)")
     p.add_argument("--realistic-share", type=float, default=0.5,
                    help="share of the views seen through a realistic camera (default: %(default)s)")
 
@@ -112,17 +114,24 @@ def sample_views(sim, world, rng: np.random.Generator, n: int, max_tries: int = 
     return out
 
 
-def render_dataset(specs: List[str], views_per_world: int, seed: int, realistic_share: float = 0.0):
+def render_dataset(specs: List[str], views_per_world: int, seed: int, realistic_share: float = 0.0,
+                   looks_per_world: int = 1):
+    """The views of every world, split over ``looks_per_world`` appearance seeds (the
+    placard style, wall colours and lights a seed draws: a net that sees one look per
+    world misses styles it never saw, e.g. a light placard on a grey wall)."""
     from tqdm import tqdm
     from placard_discovery.sim import Simulator
     rgbs, masks = [], []
     rng = np.random.default_rng(seed)
+    looks = max(1, int(looks_per_world))
     for spec in tqdm(specs, desc="worlds", unit="world"):
         world = load_training_world(spec)
-        with Simulator(world, seed=int(rng.integers(1 << 30))) as sim:
-            for rgb, m in sample_views(sim, world, rng, views_per_world, realistic_share=realistic_share):
-                rgbs.append(rgb)
-                masks.append(m)
+        for look in range(looks):
+            n = views_per_world // looks + (1 if look < views_per_world % looks else 0)
+            with Simulator(world, seed=int(rng.integers(1 << 30))) as sim:
+                for rgb, m in sample_views(sim, world, rng, n, realistic_share=realistic_share):
+                    rgbs.append(rgb)
+                    masks.append(m)
     return rgbs, masks
 
 
@@ -181,7 +190,8 @@ def main(args) -> int:
     if not 0.0 <= args.realistic_share <= 1.0:
         print("train segmenter: --realistic-share must be in [0, 1]")
         return 2
-    rgbs, masks = render_dataset(specs, args.views_per_world, args.seed, args.realistic_share)
+    rgbs, masks = render_dataset(specs, args.views_per_world, args.seed, args.realistic_share,
+                                 args.looks_per_world)
     X, Y = to_tensors(rgbs, masks)
     n = len(X)
     rng = np.random.default_rng(args.seed)
@@ -224,7 +234,8 @@ def main(args) -> int:
     out = Path(args.out)
     out.parent.mkdir(parents=True, exist_ok=True)
     config = {"width": args.width, "input_size": [320, 240], "seed": args.seed, "worlds": specs,
-              "views": n, "epochs": args.epochs, "realistic_share": args.realistic_share}
+              "views": n, "epochs": args.epochs, "realistic_share": args.realistic_share,
+              "looks_per_world": args.looks_per_world}
     torch.save({"state_dict": net.state_dict(), "config": config}, str(out))
     log.update(config=config, seconds=round(time.time() - t0, 1))
     out.with_suffix(".json").write_text(json.dumps(log, indent=2) + "\n")
