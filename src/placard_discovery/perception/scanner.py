@@ -10,17 +10,19 @@ wrong size.
 
 With ``depth_pose`` (the default) the pose kept is the depth image's, not the
 homography's: from four corners of a placard 15 cm wide the homography's normal is off by
-up to 35 degrees at 1 m (its position stays within a few cm), while the wall's plane in
-the depth image is flat to millimetres. The plane is fitted to the depth pixels inside
-the quadrilateral (made vertical: placards hang on vertical walls), the corners' rays are
-cut with it, and the four 3-D corners give the centre, the width direction and the
-placard's measured size. A quadrilateral narrower or lower than ``min_size_ratio`` of
-the known size is not a whole placard (cut by an occluder, such as a door leaf standing
-out of the wall, or by the image's edge: its corners would give a tilted pose and a crop
-that misses a character) and is rejected, so that the placard is looked at again from
-another view. One that measures larger is kept: at 2-2.5 m the corners of a whole placard
-overshoot by up to 4 cm, and its crop still holds the whole text. With fewer than ``min_depth_pixels`` valid depth pixels in the
-quadrilateral the homography's pose is kept.
+1.8 degrees in the median and up to 98 degrees (views of the development worlds, FCN
+corners; its position stays within a few cm), while the wall's plane in the depth image
+is flat to millimetres. The plane is fitted to the depth pixels inside the quadrilateral
+(made vertical: placards hang on vertical walls), the corners' rays are cut with it, and
+the four 3-D corners give the centre, the width direction and the placard's measured
+size. A quadrilateral narrower or lower than ``min_size_ratio`` of the known size is not
+a whole placard (cut by an occluder, such as a door leaf standing out of the wall, or by
+the image's edge: its corners would give a tilted pose and a crop that misses a
+character) and is rejected, so that the placard is looked at again from another view.
+One that measures larger is kept: at 2-2.5 m the corners of a whole placard overshoot by
+up to 4 cm, and its crop still holds the whole text. With fewer than
+``min_depth_pixels`` valid depth pixels in the quadrilateral the homography's pose is
+kept.
 """
 
 from __future__ import annotations
@@ -200,14 +202,11 @@ def depth_plane_pose(depth: Optional[np.ndarray], corners: np.ndarray, K: np.nda
         return None
     Kinv = np.linalg.inv(np.asarray(K, float).reshape(3, 3))
     pts = (Kinv @ np.vstack([u[ok], v[ok], np.ones(int(ok.sum()))])).T * z[ok, None]
-    for _ in range(2):
-        c = pts.mean(axis=0)
-        n = np.linalg.svd(pts - c, full_matrices=False)[2][2]
-        r = np.abs((pts - c) @ n)
-        keep = r <= max(3.0 * 1.4826 * float(np.median(r)), 0.01)
-        if keep.all() or keep.sum() < min_pixels:
-            break
-        pts = pts[keep]
+    c, n = _plane(pts)
+    r = np.abs((pts - c) @ n)
+    keep = r <= max(3.0 * 1.4826 * float(np.median(r)), 0.01)
+    if not keep.all() and keep.sum() >= min_pixels:
+        c, n = _plane(pts[keep])
     R_mc = np.asarray(T_map_camera, float).reshape(4, 4)[:3, :3]
     n_map = R_mc @ n
     n_map[2] = 0.0
@@ -227,3 +226,9 @@ def depth_plane_pose(depth: Optional[np.ndarray], corners: np.ndarray, K: np.nda
     T[:3, 0], T[:3, 1], T[:3, 2] = x, np.cross(n, x), n
     T[:3, 3] = P.mean(axis=0)
     return T, np.array([width, height])
+
+
+def _plane(pts: np.ndarray):
+    """(centroid, unit normal) of the least-squares plane of (N, 3) points."""
+    c = pts.mean(axis=0)
+    return c, np.linalg.svd(pts - c, full_matrices=False)[2][2]
