@@ -16,8 +16,9 @@
   <build_depend>message_generation</build_depend>
   <build_depend>pybind11-dev</build_depend>
   <build_depend>eigen</build_depend>
-  <build_depend>octomap</build_depend>
-  <build_depend>libopencv-dev</build_depend>
+  <!-- _core links OctoMap and OpenCV: needed to build and at run time -->
+  <depend>octomap</depend>
+  <depend>libopencv-dev</depend>
   <build_export_depend>message_runtime</build_export_depend>
   <exec_depend>message_runtime</exec_depend>
 
@@ -33,9 +34,11 @@
   <exec_depend>rospy</exec_depend>
   <exec_depend>python3-rospkg</exec_depend>
   <exec_depend>tf2_ros</exec_depend>
+  <exec_depend>tf2_geometry_msgs</exec_depend>
+  <exec_depend>message_filters</exec_depend>
+  <exec_depend>rosgraph_msgs</exec_depend>
   <exec_depend>actionlib</exec_depend>
   <exec_depend>std_srvs</exec_depend>
-  <exec_depend>cv_bridge</exec_depend>
   <exec_depend>python3-yaml</exec_depend>
   <exec_depend>python3-numpy</exec_depend>
   <exec_depend>python3-opencv</exec_depend>
