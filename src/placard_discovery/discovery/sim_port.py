@@ -202,6 +202,8 @@ class SimDiscoveryPort:
         t0 = time.perf_counter()
         found = self.scanner.scan(frame.rgb, frame.depth, frame.K, frame.T_map_camera, box=box)
         self.timing["scan"] = self.timing.get("scan", 0.0) + time.perf_counter() - t0
+        for _, why in self.scanner.rejected:
+            self.log(f"scan: a quadrilateral rejected: {why}")
         self.hold_until_s = self.sim.time + self.scan_time_s
         return [o.to_observation(stamp=frame.stamp) for o in found
                 if o.matches_pattern or self.register_off_pattern]
