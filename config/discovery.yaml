@@ -27,6 +27,7 @@ confirm_frames: 1                # default: 1 — frames that must see a placard
 confirm_window: 2.0              # default: 2.0 [s] — ... within this long
 unmoved: 0.1                     # default: 0.1 [m] — a failed drive that moved the robot less is no attempt
 viewpoint_retry: 3.0             # default: 3.0 [s] — no free viewpoint yet (not an attempt): look again after
+retry_view_change: 0.3           # default: 0.3 [m] — a retry after a scan that read nothing: this far from its viewpoint
 oblique_angles: [15.0, 30.0]     # default: [15, 30] [deg] — nothing free along the normal: directions turned this far
 map_normal: true                 # default: true — still nothing: search along the normal of the mapped wall at the placard
 sweep: true                      # default: true — exploration done: visit placards seen but never scanned

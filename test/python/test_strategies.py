@@ -98,6 +98,30 @@ def test_ife_bounded_attempts_when_the_scan_reads_nothing():
     assert sum(c[0] == "scan" for c in port.calls) == 2
 
 
+def test_ife_retries_an_unread_placard_from_another_viewpoint():
+    """A scan that read nothing (a placard half hidden, rejected as cut) is retried from a
+    viewpoint at least retry_view_change_m away from the first, not from the same spot."""
+    port = ScriptedPort(scan_text="")
+    ife = InterruptableFrontierExploration(port, IFEParams(max_attempts=2, retry_view_change_m=0.3))
+    drives = []
+    for _ in range(2):
+        ife.on_detections(frame_facing_wall(), [Detection.from_box(PLACARD_BOX, 0.9)])
+        drives.append([c for c in port.calls if c[0] == "drive"][-1])
+        ife.on_drive_result(True)
+    (_, x0, y0, _), (_, x1, y1, _) = drives
+    assert math.isclose(x0, WALL_X - 0.8, abs_tol=0.03)            # the first: nearest along the normal
+    assert math.hypot(x1 - x0, y1 - y0) >= 0.3 - 1e-6                # the retry: elsewhere
+    assert ife.n_interrupts == 2
+    # with no other free viewpoint the retry waits (no attempt is spent on the same view)
+    port2 = ScriptedPort(scan_text="")
+    port2.is_free = lambda x, y: abs(x - (WALL_X - 0.8)) < 0.05 and abs(y) < 0.05
+    ife2 = InterruptableFrontierExploration(port2, IFEParams(max_attempts=2, oblique_deg=(), map_normal=False))
+    ife2.on_detections(frame_facing_wall(), [Detection.from_box(PLACARD_BOX, 0.9)])
+    ife2.on_drive_result(True)
+    ife2.on_detections(frame_facing_wall(stamp=1.0), [Detection.from_box(PLACARD_BOX, 0.9)])
+    assert ife2.n_interrupts == 1 and ife2.state == "exploring"
+
+
 def test_ife_no_free_viewpoint_is_not_an_attempt_and_is_retried_later():
     port = ScriptedPort()
     mapped = {"yet": False}

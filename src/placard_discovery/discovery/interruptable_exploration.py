@@ -11,7 +11,11 @@ Beyond the paper, so that the robot does not loop on one placard:
 - a detection whose plane lies within ``revisit_radius_m`` of a registered placard does
   not interrupt again;
 - nor does one near a placard already attempted ``max_attempts`` times (a failed drive or
-  an unreadable scan may be retried once from a later, different view);
+  an unreadable scan may be retried once from a later, different view: the retry's
+  viewpoint lies at least ``retry_view_change_m`` from every viewpoint a scan of it read
+  nothing from, further along the normal or turned from it; on floor_d3, seed 0, at
+  aa76e4d, 2.101C, half hidden by a door leaf, was rejected as cut and retried 0.1 s later
+  from the same spot, which spent both attempts);
 - a placard for which no viewpoint is free yet (seen from afar, the space in front of it
   not mapped yet) is not an attempt: it is looked at again ``viewpoint_retry_s`` later,
   when the robot has come nearer (counting it as an attempt lost 5 of 25 placards on
@@ -41,7 +45,7 @@ Beyond the paper, so that the robot does not loop on one placard:
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from typing import List, Optional, Tuple
 
 import numpy as np
@@ -63,6 +67,7 @@ class IFEParams:
     confirm_frames: int = 1          # frames that must see a placard (within revisit_radius_m)
     confirm_window_s: float = 2.0    # ... within this time before it interrupts [s]
     viewpoint_retry_s: float = 3.0   # no free or reachable viewpoint yet: look again after [s]
+    retry_view_change_m: float = 0.3  # a retry after a scan that read nothing: this far from it [m]
     unmoved_m: float = 0.1           # a failed drive that moved the robot less is no attempt [m]
     sweep: bool = True               # exploration done: visit placards seen but never scanned
     # no viewpoint free along the normal: try directions turned this far from it [deg]
@@ -85,6 +90,7 @@ class Attempt:
     plane: Optional[PlaneFit] = None  # the latest plane fit of its detections
     scanned: bool = False            # a scan was made from one of its viewpoints
     far_only: bool = False           # seen only beyond max_range_m so far: no interrupt yet
+    unread_from: List[Tuple[float, float]] = field(default_factory=list)  # viewpoints whose scan read nothing
 
 
 class InterruptableFrontierExploration(Strategy):
@@ -158,7 +164,7 @@ class InterruptableFrontierExploration(Strategy):
                 self.attempts.append(attempt)
             attempt.plane = plane
             attempt.far_only = False
-            viewpoint = self._find_viewpoint(plane)
+            viewpoint = self._find_viewpoint(plane, attempt)
             if viewpoint is None:
                 attempt.searches += 1
                 attempt.retry_at = frame.stamp + p.viewpoint_retry_s
@@ -182,6 +188,8 @@ class InterruptableFrontierExploration(Strategy):
             near = [o for o in observations
                     if np.linalg.norm(o.position - target.position) < self.params.revisit_radius_m]
             target.registered = bool(near)
+            if not near:
+                target.unread_from.append((self._viewpoint.x, self._viewpoint.y))
             self.port.log(f"ife: scanned: {[o.text for o in observations]}"
                           + ("" if near else " (not the placard that interrupted)"))
         else:
@@ -213,18 +221,25 @@ class InterruptableFrontierExploration(Strategy):
         self._sightings.append((stamp, centre.copy()))
         return len(frames - {stamp}) + 1 >= p.confirm_frames
 
-    def _find_viewpoint(self, plane: PlaneFit) -> Optional[Viewpoint]:
+    def _find_viewpoint(self, plane: PlaneFit, attempt: Optional[Attempt] = None) -> Optional[Viewpoint]:
         """GetWaypoint's search along the fitted normal (and turned from it); when none
-        is free, along the mapped wall's normal (``map_normal``)."""
+        is free, along the mapped wall's normal (``map_normal``). A viewpoint within
+        ``retry_view_change_m`` of one the attempt's scans read nothing from is not free."""
         p = self.params
-        viewpoint = choose_viewpoint(plane, self.port.is_free, p.min_dist_m, p.max_dist_m, p.oblique_deg)
+        unread = attempt.unread_from if attempt is not None else []
+
+        def is_free(x: float, y: float) -> bool:
+            return (all(math.hypot(x - ux, y - uy) >= p.retry_view_change_m for ux, uy in unread)
+                    and self.port.is_free(x, y))
+
+        viewpoint = choose_viewpoint(plane, is_free, p.min_dist_m, p.max_dist_m, p.oblique_deg)
         if viewpoint is not None or not p.map_normal:
             return viewpoint
         costmap = self.port.costmap()
         mapped = with_map_normal(plane, costmap) if costmap is not None else None
         if mapped is None:
             return None
-        viewpoint = choose_viewpoint(mapped, self.port.is_free, p.min_dist_m, p.max_dist_m, p.oblique_deg)
+        viewpoint = choose_viewpoint(mapped, is_free, p.min_dist_m, p.max_dist_m, p.oblique_deg)
         if viewpoint is not None:
             self.port.log(f"ife: no free viewpoint along the fitted normal ({plane.normal[0]:.2f}, "
                           f"{plane.normal[1]:.2f}) of the placard at ({plane.centre[0]:.2f}, "
@@ -244,7 +259,7 @@ class InterruptableFrontierExploration(Strategy):
                    and a.plane is not None and not self._near_any(a.position, registered)]
         pending.sort(key=lambda a: math.hypot(a.position[0] - x, a.position[1] - y))
         for attempt in pending:
-            viewpoint = self._find_viewpoint(attempt.plane)
+            viewpoint = self._find_viewpoint(attempt.plane, attempt)
             if viewpoint is None:
                 attempt.count = p.max_attempts
                 n = attempt.plane.normal
