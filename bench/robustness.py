@@ -188,7 +188,7 @@ def run(args) -> dict:
                             model, motion = _realistic(k)[0], (0.0, 0.0)
                         rgb, depth = apply(model, motion, exposure, clean.rgb, clean.depth_true, f.depth, k)
                     obs = scanner.scan(rgb, depth, f.K, f.T_map_camera)
-                    crop = rectify(rgb, np.asarray(gt, float), scanner.reader.params)
+                    crop = rectify(rgb, np.asarray(gt, float), scanner.reader.params) if readers else None
                     for rname, reader in readers.items():
                         t0 = time.perf_counter()
                         text = reader.read_crop(crop).text

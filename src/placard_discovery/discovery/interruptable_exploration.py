@@ -164,7 +164,7 @@ class InterruptableFrontierExploration(Strategy):
                 self.attempts.append(attempt)
             attempt.plane = plane
             attempt.far_only = False
-            viewpoint = self._find_viewpoint(plane, attempt)
+            viewpoint = self._find_viewpoint(attempt)
             if viewpoint is None:
                 attempt.searches += 1
                 attempt.retry_at = frame.stamp + p.viewpoint_retry_s
@@ -221,12 +221,12 @@ class InterruptableFrontierExploration(Strategy):
         self._sightings.append((stamp, centre.copy()))
         return len(frames - {stamp}) + 1 >= p.confirm_frames
 
-    def _find_viewpoint(self, plane: PlaneFit, attempt: Optional[Attempt] = None) -> Optional[Viewpoint]:
-        """GetWaypoint's search along the fitted normal (and turned from it); when none
-        is free, along the mapped wall's normal (``map_normal``). A viewpoint within
+    def _find_viewpoint(self, attempt: Attempt) -> Optional[Viewpoint]:
+        """GetWaypoint's search along the attempt's fitted normal (and turned from it); when
+        none is free, along the mapped wall's normal (``map_normal``). A viewpoint within
         ``retry_view_change_m`` of one the attempt's scans read nothing from is not free."""
         p = self.params
-        unread = attempt.unread_from if attempt is not None else []
+        plane, unread = attempt.plane, attempt.unread_from
 
         def is_free(x: float, y: float) -> bool:
             return (all(math.hypot(x - ux, y - uy) >= p.retry_view_change_m for ux, uy in unread)
@@ -259,7 +259,7 @@ class InterruptableFrontierExploration(Strategy):
                    and a.plane is not None and not self._near_any(a.position, registered)]
         pending.sort(key=lambda a: math.hypot(a.position[0] - x, a.position[1] - y))
         for attempt in pending:
-            viewpoint = self._find_viewpoint(attempt.plane, attempt)
+            viewpoint = self._find_viewpoint(attempt)
             if viewpoint is None:
                 attempt.count = p.max_attempts
                 n = attempt.plane.normal

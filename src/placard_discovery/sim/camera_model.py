@@ -260,12 +260,11 @@ class RealisticCamera:
         self.exposure_s = min(max(model.unit_exposure_s, model.exposure_min_s), model.exposure_max_s)
         self.gain = 1.0
         self._dark_luma = int(np.searchsorted(_SRGB_TO_LIN, model.dark_luminance))  # 8-bit level
-        self._ae = None          # the auto-exposure's exposure-times-gain [s], log-smoothed
-        self._stamp = None
+        self.reset()
 
     def reset(self) -> None:
         """Forget the auto-exposure's state (a camera switched on afresh)."""
-        self._ae = None
+        self._ae = None          # the auto-exposure's exposure-times-gain [s], log-smoothed
         self._stamp = None
 
     @property
