@@ -128,6 +128,11 @@ class OctoMapper {
   /// Forgets everything (empty tree, empty or all-unknown grid).
   void reset();
 
+  /// octomap_server's clear_bbx: every leaf voxel inside the axis-aligned box [min, max]
+  /// (map frame [m]) is set free at the clamping minimum (unknown space stays unknown),
+  /// and the projection is rebuilt. Returns the number of leaves changed.
+  long clearBox(const Eigen::Vector3d& min, const Eigen::Vector3d& max);
+
   const OctoMapperParams& params() const { return params_; }
   const octomap::OcTree& tree() const { return *tree_; }
   /// Number of leaf nodes in the tree.
@@ -150,6 +155,7 @@ class OctoMapper {
   void useTree(std::unique_ptr<octomap::OcTree> tree);  // with this mapper's sensor model
   void clearProjection();                                // empty (or bounded, unknown) grid
   void initBoundedGrid();
+  void rebuildProjection();                              // the grid and counts from the tree
 
   struct Workspace;  // per-insertion scratch: flat key sets, the key ray
   void rayCastUpdate(const void* cloud, const void* guard, const Eigen::Vector3d& origin_map);

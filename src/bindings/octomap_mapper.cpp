@@ -141,6 +141,9 @@ PD_BINDING(octomap_mapper) {
           },
           "A fresh projection of the whole tree onto the current grid geometry.")
       .def("reset", &OctoMapper::reset, "Forget everything.")
+      .def("clear_box", &OctoMapper::clearBox, py::arg("min"), py::arg("max"),
+           "octomap_server's clear_bbx: every leaf inside the box [min, max] (map frame [m]) "
+           "set free at the clamping minimum, the projection rebuilt; the leaves changed.")
       .def_property_readonly("params", &OctoMapper::params)
       .def("num_leaves", &OctoMapper::numLeaves)
       .def("occupancy_at", &OctoMapper::occupancyAt, py::arg("x"), py::arg("y"), py::arg("z"),

@@ -541,6 +541,30 @@ bool OctoMapper::read(const std::string& path) {
   if (tree == nullptr || std::abs(tree->getResolution() - params_.resolution) > 1e-9) return false;
   read_tree.release();
   useTree(std::unique_ptr<octomap::OcTree>(tree));
+  rebuildProjection();
+  return true;
+}
+
+long OctoMapper::clearBox(const Eigen::Vector3d& min, const Eigen::Vector3d& max) {
+  if (!(min.array() <= max.array()).all() || !min.allFinite() || !max.allFinite())
+    throw std::invalid_argument("clearBox: min must be finite and <= max on every axis");
+  const float free_log = octomap::logodds(params_.clamp_min);
+  long changed = 0;
+  const octomap::point3d lo(float(min.x()), float(min.y()), float(min.z()));
+  const octomap::point3d hi(float(max.x()), float(max.y()), float(max.z()));
+  for (auto it = tree_->begin_leafs_bbx(lo, hi), end = tree_->end_leafs_bbx(); it != end; ++it) {
+    if (it->getLogOdds() == free_log) continue;
+    it->setLogOdds(free_log);
+    ++changed;
+  }
+  if (changed == 0) return 0;
+  tree_->updateInnerOccupancy();
+  tree_->resetChangeDetection();
+  rebuildProjection();
+  return changed;
+}
+
+void OctoMapper::rebuildProjection() {
   clearProjection();
   // The band's lowest-level keys of every leaf: the grid that covers them, then the counts
   // the incremental projection keeps (known and occupied band voxels per cell).
@@ -565,7 +589,7 @@ bool OctoMapper::read(const std::string& path) {
     kx1 = std::max(kx1, x0 + n - 1);
     ky1 = std::max(ky1, y0 + n - 1);
   }
-  if (spans.empty()) return true;
+  if (spans.empty()) return;
   InsertResult ignored;
   ensureGridCovers(kx0, ky0, kx1, ky1, ignored);
   for (const Span& s : spans)
@@ -577,7 +601,6 @@ bool OctoMapper::read(const std::string& path) {
       }
   for (size_t i = 0; i < grid_.data.size(); ++i)
     grid_.data[i] = occupied_count_[i] > 0 ? kOccupied : (known_count_[i] > 0 ? kFree : kUnknown);
-  return true;
 }
 
 }  // namespace placard_discovery

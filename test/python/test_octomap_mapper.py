@@ -150,3 +150,35 @@ def test_a_contact_stays_occupied_whatever_the_camera_clears():
     point = ContactLayer(mark_radius_m=0.0)           # only the point's own cell
     point.add(p)
     assert np.count_nonzero(point.overlay(mapper.grid()).to_array() != mapper.grid().to_array()) == 1
+
+
+def test_clear_box_frees_the_known_voxels_inside_it_and_nothing_else():
+    """octomap_server's clear_bbx: the east wall inside the box becomes free in the
+    projection (as a full projection says), the wall outside and unknown space stay, the
+    next frame maps it again; a box with min > max is refused."""
+    from placard_discovery.mapping.projection import ProjectedMap
+    m = ProjectedMap()
+    T = camera_pose(0.1, 0.0, 0.5, 0.0)
+    m.insert_depth(box_room_depth(T, 2.01, 1.51, 2.5), K, T)
+    g = m.grid()
+    cell = lambda x, y: g.to_array()[g.world_to_cell(x, y)[1], g.world_to_cell(x, y)[0]]
+    assert cell(2.01, 0.0) == 100 and cell(2.01, 0.6) == 100 and cell(2.5, 0.0) == -1
+    T_base = np.eye(4)
+    T_base[:3, 3] = (0.5, 0.0, 0.0)
+    m.add_contacts(T_base, np.array([[0.27, 0.0, 0.2], [0.27, 0.9, 0.2]]))
+    leaves, contacts = m.clear_box((0.7, -0.2, -1.0), (2.6, 0.2, 3.0))
+    assert leaves > 0 and contacts == 1 and len(m.contacts) == 1
+    g = m.grid()
+    assert cell(2.01, 0.0) == 0 and cell(0.77, 0.0) == 0        # the wall and the contact: free
+    assert cell(2.01, 0.6) == 100 and cell(0.77, 0.9) == 100    # outside the box: kept
+    assert cell(2.5, 0.0) == -1                                 # unknown stays unknown
+    assert np.array_equal(m.octomap.project_full().to_array(), m.octomap.grid_array())
+    assert m.clear_box((0.7, -0.2, -1.0), (2.6, 0.2, 3.0)) == (0, 0)   # nothing left to clear
+    for _ in range(4):                                          # seen again: a wall again
+        m.insert_depth(box_room_depth(T, 2.01, 1.51, 2.5), K, T)
+    g = m.grid()
+    assert cell(2.01, 0.0) == 100
+    with pytest.raises(ValueError):
+        m.clear_box((1.0, 0.0, 0.0), (0.0, 1.0, 1.0))
+    with pytest.raises(ValueError):
+        m.clear_box((np.nan, 0.0, 0.0), (1.0, 1.0, 1.0))

@@ -72,6 +72,13 @@ class ContactLayer:
                 self._xy = np.vstack([self._xy, q])
                 self._robot = np.vstack([self._robot, rb])
 
+    def remove_in_box(self, x0: float, y0: float, x1: float, y1: float) -> int:
+        """Forget the contact points inside [x0, x1] x [y0, y1] (map frame [m]); how many."""
+        inside = ((self._xy[:, 0] >= x0) & (self._xy[:, 0] <= x1) &
+                  (self._xy[:, 1] >= y0) & (self._xy[:, 1] <= y1))
+        self._xy, self._robot = self._xy[~inside], self._robot[~inside]
+        return int(inside.sum())
+
     def _cells(self, grid, xy: np.ndarray, robot: Optional[np.ndarray] = None
                ) -> Tuple[np.ndarray, np.ndarray]:
         """Cells (x, y) on ``grid`` whose centres lie within mark_radius_m of a point (and

@@ -44,6 +44,15 @@ class ProjectedMap:
         grid = self.octomap.grid()
         return p_map, (self.contacts.box(grid, p_map) if grid.width > 0 else None)
 
+    def clear_box(self, lo, hi) -> Tuple[int, int]:
+        """octomap_server's clear_bbx: the OctoMap's leaves inside the box [lo, hi] (x, y, z
+        in the map frame [m]) set free, and the contact points inside its x-y extent
+        forgotten. Returns (leaves changed, contacts removed); ValueError for a box with
+        lo > hi or a non-finite corner."""
+        lo, hi = np.asarray(lo, float).reshape(3), np.asarray(hi, float).reshape(3)
+        leaves = self.octomap.clear_box(lo, hi)
+        return leaves, self.contacts.remove_in_box(lo[0], lo[1], hi[0], hi[1])
+
     def grid(self) -> "_core.Grid2D":
         """The projection with every contact cell occupied."""
         return self.contacts.overlay(self.octomap.grid())
