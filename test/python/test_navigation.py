@@ -431,3 +431,32 @@ def test_the_robot_radius_is_one_value():
     robot, ctrl = RobotConfig(), ControllerParams()
     assert (robot.max_v, robot.max_omega, robot.max_acc, robot.max_alpha) == (
         ctrl.max_linear_vel, ctrl.max_angular_vel, ctrl.max_linear_accel, ctrl.max_angular_accel)
+
+
+def test_make_plan_plans_without_touching_the_goal_and_takes_a_tolerance():
+    costmap = costmap_of(room_grid())
+    nav = Navigator()
+    assert nav.set_goal((4.0, 2.0, 0.0), (1.0, 2.0, 0.0), costmap, 0.0) == NavStatus.ACTIVE
+    plan = nav.plan
+    other = nav.make_plan((1.0, 1.0), (5.0, 3.0), costmap)
+    assert other.found and other.poses_map[-1] == pytest.approx((5.0, 3.0))
+    assert nav.goal == (4.0, 2.0, 0.0) and nav.plan is plan and nav.status == NavStatus.ACTIVE
+    wall = (5.0, 3.9)                 # in the inscribed zone: no plan, unless within a tolerance
+    assert not nav.make_plan((1.0, 2.0), wall, costmap).found
+    near = nav.make_plan((1.0, 2.0), wall, costmap, tolerance_m=0.4)
+    assert near.found and math.dist(near.poses_map[-1], wall) <= 0.4
+
+
+def test_clear_costmaps_forgets_the_swept_cells():
+    nav = Navigator(NavigatorParams(blind_range_m=0.0))
+    grid = room_grid()
+    grid[30:50, 10:30] = -1         # the start patch the camera never saw
+    costmap = costmap_of(grid)
+    status, _, _, _ = drive(nav, costmap, (1.0, 2.0, 0.0), (3.0, 2.0, 0.0), max_t=30.0)
+    assert status == NavStatus.SUCCEEDED and nav._swept.any()
+    r, c = int(2.0 / RES), int(1.3 / RES)
+    unknown = lambda: bool(nav._local._unknown(nav._local.cells[r:r + 1, c:c + 1], c, r)[0, 0])
+    assert not unknown()          # swept: known free for the controller
+    nav.clear_costmaps()
+    assert not nav._swept.any() and nav._grid is costmap
+    assert unknown()              # the map's unknown cell again

@@ -53,8 +53,10 @@ class GlobalPlanner:
         self.goal_tolerance_m = goal_tolerance_m
 
     def plan(self, costmap: "_core.Grid2D", start_xy: Tuple[float, float],
-             goal_xy: Tuple[float, float]) -> Plan:
-        """Plan from start_xy to goal_xy (map frame [m]) on costmap."""
+             goal_xy: Tuple[float, float], goal_tolerance_m: Optional[float] = None) -> Plan:
+        """Plan from start_xy to goal_xy (map frame [m]) on costmap; ``goal_tolerance_m``
+        (None: the planner's) as navfn's make_plan tolerance."""
+        tolerance = self.goal_tolerance_m if goal_tolerance_m is None else float(goal_tolerance_m)
         t0 = time.perf_counter()
         self.options.start_escape_cells = max(1, int(math.ceil(self.start_escape_m / costmap.resolution)))
         start = costmap.world_to_cell(float(start_xy[0]), float(start_xy[1]))
@@ -64,8 +66,8 @@ class GlobalPlanner:
         if goal is None:
             return Plan(False, reason="goal outside the costmap", plan_ms=_ms(t0))
         goal_xy = (float(goal_xy[0]), float(goal_xy[1]))
-        if self.goal_tolerance_m > 0.0 and not _core.traversable(costmap, goal, self.options):
-            near = self.nearest_traversable(costmap, goal_xy, self.goal_tolerance_m)
+        if tolerance > 0.0 and not _core.traversable(costmap, goal, self.options):
+            near = self.nearest_traversable(costmap, goal_xy, tolerance)
             if near is not None:
                 goal_xy = near
                 goal = costmap.world_to_cell(*goal_xy)

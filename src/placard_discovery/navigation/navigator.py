@@ -140,6 +140,20 @@ class Navigator:
             self.status = NavStatus.PREEMPTED
             self.reason = "cancelled"
 
+    def make_plan(self, start_xy: Tuple[float, float], goal_xy: Tuple[float, float], costmap,
+                  tolerance_m: Optional[float] = None) -> Plan:
+        """A plan from start_xy to goal_xy on costmap without driving it (move_base's
+        make_plan); the current goal is untouched."""
+        return self.planner.plan(costmap, start_xy, goal_xy, tolerance_m)
+
+    def clear_costmaps(self, grid=None) -> None:
+        """move_base's clear_costmaps: forget what this navigator added to the costmap it
+        was given (the cells its footprint swept, taken as free by the controller), so
+        that the controller reads that costmap alone. ``grid`` as in :meth:`step`."""
+        self._swept = None
+        if self._grid is not None:
+            self._use_costmap(self._grid, grid)
+
     # -- control tick -------------------------------------------------------------------
     def step(self, t: float, pose: Tuple[float, float, float], costmap=None,
              v_now: Optional[float] = None, w_now: Optional[float] = None, grid=None) -> NavCommand:
