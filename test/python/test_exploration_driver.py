@@ -138,3 +138,27 @@ def test_a_goal_whose_frontier_was_seen_on_the_way_gives_way_to_the_next():
             assert len(base.sent) == 2 and base.sent[1].x > 5.0 and d.owner == Owner.EXPLORER
         else:                                  # the paper's: driven to its end
             assert base.cancelled == 0 and len(base.sent) == 1
+
+
+def test_a_pause_holds_against_every_resume_until_it_is_lifted():
+    d, e, base = make(look=False)
+    d.step(0.0, (1.5, 1.0))
+    assert d.owner == Owner.EXPLORER
+    assert d.pause(True, 1.0) and base.cancelled == 1 and e.state == ExplorerState.INTERRUPTED
+    assert not d.pause(True, 1.5)            # already paused
+    assert d.resume(2.0) is False            # a strategy's resume after its scan: refused
+    d.step(3.0, (1.5, 1.0))
+    assert len(base.sent) == 1 and e.state == ExplorerState.INTERRUPTED
+    assert d.pause(False, 4.0) and e.state != ExplorerState.INTERRUPTED
+    d.step(5.0, (1.5, 1.0))
+    assert len(base.sent) == 2
+    assert not d.pause(False, 6.0)           # not paused
+
+
+def test_a_pause_during_the_start_turn_interrupts_when_the_turn_ends():
+    d, e, base = make(start_turn=True)
+    d.start(0.0)
+    assert d.pause(True, 0.1) and d.owner == Owner.LOOK     # the start turn first
+    assert d.turn_rate(9.0) is None
+    d.step(9.0, (1.5, 1.0))
+    assert base.sent == [] and e.state == ExplorerState.INTERRUPTED

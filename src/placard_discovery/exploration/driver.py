@@ -53,6 +53,7 @@ class GoalBase(Protocol):
 GOAL_TIMEOUT_S = 0.0           # [s] 0: a goal may take as long as the base needs
 REPLAN_ON_CLEARED_GOAL = False # True: give up a goal whose frontier was seen on the way
 CLEARED_RADIUS_M = 1.0         # [m] "seen": no frontier cell this close to the goal
+PAUSE_REASON = "paused (~pause)"
 
 
 class ExplorationDriver:
@@ -79,6 +80,7 @@ class ExplorationDriver:
         self._goal_sent_s = 0.0
         self._checked_version = -1     # the explorer's map version the cleared check saw
         self.n_cleared = 0             # goals given up because their frontier was seen
+        self.paused = False            # a hold only :meth:`pause` lifts (std_srvs/SetBool ~pause)
 
     # ------------------------------------------------------------------ queries
     @property
@@ -97,6 +99,8 @@ class ExplorationDriver:
         is free."""
         if robot_xy is not None:
             self.set_robot(robot_xy)
+        if self.paused and not self.interrupted:
+            self.interrupt(PAUSE_REASON)     # refused while the start turn runs: tried again
         if self.owner == Owner.EXPLORER:
             if self.goal_timeout_s > 0.0 and now_s - self._goal_sent_s > self.goal_timeout_s:
                 self.base.cancel_goal()
@@ -175,11 +179,32 @@ class ExplorationDriver:
 
     def resume(self, now_s: float) -> bool:
         """Go on exploring after an interrupt (the start turn first, if it is owed). False
-        when not interrupted."""
+        when not interrupted, or while paused."""
+        if self.paused:
+            self.log("resume refused: paused (lift the pause first)")
+            return False
         if not self.explorer.resume():
             return False
         if self.owner == Owner.NONE:
             self._start_look(now_s)
+        return True
+
+    def pause(self, on: bool, now_s: float) -> bool:
+        """A user's hold (a tool that speaks std_srvs/SetBool): on interrupts exploration
+        and refuses every :meth:`resume` (a discovery strategy's after its scan too) until
+        it is lifted; off lifts it and resumes. True when the state changed."""
+        if on:
+            if self.paused:
+                return False
+            self.paused = True
+            if not self.interrupted:
+                self.interrupt(PAUSE_REASON)
+            return True
+        if not self.paused:
+            return False
+        self.paused = False
+        if self.interrupted:
+            self.resume(now_s)
         return True
 
     def take(self) -> None:
