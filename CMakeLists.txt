@@ -27,7 +27,7 @@ add_message_files(FILES
   PlacardDetection.msg PlacardDetectionArray.msg Placard.msg PlacardArray.msg
   ExplorationStatus.msg)
 add_service_files(FILES
-  InterruptExploration.srv ScanPlacard.srv FindPlacard.srv)
+  InterruptExploration.srv ScanPlacard.srv FindPlacard.srv BoundingBoxQuery.srv)
 generate_messages(DEPENDENCIES std_msgs geometry_msgs)
 
 catkin_add_env_hooks(50.placard_discovery_venv SHELLS sh DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/env-hooks)

@@ -2,8 +2,8 @@
 strategy: ife                    # default: ife — ife | wd | fe
 global_frame: map                # default: map
 robot_base_frame: base_link      # default: base_link
-explorer_ns: /explorer           # default: /explorer — the explorer's ~interrupt, ~resume, ~status
-scan_service: /scanner/scan      # default: /scanner/scan — the scanner's ScanPlacard service
+explorer_ns: explorer            # default: explorer (relative: the node's namespace) — the explorer's ~interrupt, ~resume, ~status
+scan_service: scanner/scan       # default: scanner/scan — the scanner's ScanPlacard service
 move_base_action: move_base      # default: move_base — the MoveBaseAction server
 inscribed_radius: 0.30           # default: 0.30 [m] — costmap for viewpoint checks (as the navigator's)
 inflation_radius: 0.9            # default: 0.9 [m]

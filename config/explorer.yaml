@@ -2,8 +2,11 @@
 robot_base_frame: base_link      # default: base_link — the robot frame looked up in tf
 global_frame: map                # default: map — used until /map brings its own frame_id
 move_base_action: move_base      # default: move_base — the MoveBaseAction server
-frequency: 2.0                   # default: 2.0 [Hz] — loop: pose, results, next goal, status
+frequency: 2.0                   # default: 2.0 [Hz] — loop: pose, results, next goal, status (explore_lite's planner_frequency, when set, wins)
 min_blob_cells: 10               # default: 10 [cells] — smaller frontier blobs are pruned (paper)
+min_frontier_size: 0.0           # default: 0.0 [m] — explore_lite's: > 0 replaces min_blob_cells by this length over the map's resolution
+costmap_topic: map               # default: map — explore_lite's: the occupancy grid read (or remap map)
+costmap_updates_topic: map_updates  # default: map_updates — explore_lite's: its updates
 blacklist_radius: 0.5            # default: 0.5 [m] — a failed goal blocks goals this close
 blacklist_overlap: 0.5           # default: 0.5 — ... and blobs with this fraction of their cells in a failed frontier's; 0: points only
 goal_rule: nearest               # default: nearest — nearest centroid (paper) | path (path length)
@@ -24,7 +27,7 @@ max_failures: 4                  # default: 4 — failures after which a goal st
 forgive_invalidated: true        # default: true — a goal failing after the map changed under it is not blacklisted
 stuck_failures: 3                # default: 3 — failures in a row without moving: the robot is stuck, blacklistings taken back; 0: never
 stuck_radius: 0.3                # default: 0.3 [m] — "without moving": within this of where it stood
-goal_timeout: 0.0                # default: 0.0 [s] — cancel and blacklist a goal after this; 0: never
+goal_timeout: 0.0                # default: 0.0 [s] — cancel and blacklist a goal after this; 0: never (explore_lite's progress_timeout, when set, wins)
 replan_on_cleared_goal: true     # default: true — re-plan when the goal's frontier is explored on the way (paper: false)
 cleared_radius: 1.0              # default: 1.0 [m] — "explored": no frontier cell this close to the goal
 autostart: true                  # default: true — false: start interrupted, wait for ~resume

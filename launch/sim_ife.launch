@@ -10,28 +10,31 @@
   <arg name="rviz" default="false" doc="true: open rviz with config/placard_discovery.rviz"/>
   <arg name="out" default="$(env HOME)/.ros/placard_discovery/$(arg world)_$(arg strategy)_$(arg seed)" doc="the run folder: metrics.json, semantic_map.yaml, trajectory.csv, map.png, report.md"/>
   <arg name="time_limit" default="14400" doc="simulated seconds before the evaluator ends the run [s]"/>
+  <arg name="ns" default="/" doc="the namespace the simulated robot and the whole stack run in, e.g. robot1 (/clock and tf stay global)"/>
   <arg name="evaluator_required" default="true" doc="true: the evaluator's end ends the launch (false in rostests)"/>
 
-  <include file="$(find placard_discovery)/launch/sim.launch">
-    <arg name="world" value="$(arg world)"/>
-    <arg name="seed" value="$(arg seed)"/>
-    <arg name="real_time_factor" value="$(arg real_time_factor)"/>
-    <arg name="camera_rate" value="$(arg camera_rate)"/>
-    <arg name="camera" value="$(arg camera)"/>
-  </include>
-  <include file="$(find placard_discovery)/launch/discovery.launch">
-    <arg name="strategy" value="$(arg strategy)"/>
-    <arg name="world" value="$(arg world)"/>
-    <arg name="semantic_map_file" value="$(arg out)/semantic_map.yaml"/>
-  </include>
-  <node pkg="placard_discovery" type="evaluator" name="evaluator" output="screen"
-        required="$(arg evaluator_required)">
-    <param name="world" value="$(arg world)"/>
-    <param name="strategy" value="$(arg strategy)"/>
-    <param name="seed" value="$(arg seed)"/>
-    <param name="out" value="$(arg out)"/>
-    <param name="time_limit" value="$(arg time_limit)"/>
-  </node>
+  <group ns="$(arg ns)">
+    <include file="$(find placard_discovery)/launch/sim.launch">
+      <arg name="world" value="$(arg world)"/>
+      <arg name="seed" value="$(arg seed)"/>
+      <arg name="real_time_factor" value="$(arg real_time_factor)"/>
+      <arg name="camera_rate" value="$(arg camera_rate)"/>
+      <arg name="camera" value="$(arg camera)"/>
+    </include>
+    <include file="$(find placard_discovery)/launch/discovery.launch">
+      <arg name="strategy" value="$(arg strategy)"/>
+      <arg name="world" value="$(arg world)"/>
+      <arg name="semantic_map_file" value="$(arg out)/semantic_map.yaml"/>
+    </include>
+    <node pkg="placard_discovery" type="evaluator" name="evaluator" output="screen"
+          required="$(arg evaluator_required)">
+      <param name="world" value="$(arg world)"/>
+      <param name="strategy" value="$(arg strategy)"/>
+      <param name="seed" value="$(arg seed)"/>
+      <param name="out" value="$(arg out)"/>
+      <param name="time_limit" value="$(arg time_limit)"/>
+    </node>
+  </group>
   <node if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz"
         args="-d $(find placard_discovery)/config/placard_discovery.rviz"/>
 </launch>

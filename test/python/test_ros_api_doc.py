@@ -6,6 +6,7 @@ scripts/ but the placard-discovery command, the parameters are the literal names
 them:
 - the mapper's ``get_param("~" + name, ...)`` passed to ``mapper_params``: every key of
   PARAM_NAMES in placard_discovery/mapping/octomap_mapper.py;
+- ``param_or_alias("name", "alias", ...)`` (placard_discovery/ros/params.py): both;
 - ``read_params(Cls[, "prefix/"])`` (placard_discovery/ros/params.py): the names
   ``placard_discovery.params.ros_names`` gives the core dataclass ``Cls`` (the one place
   that rule is written, imported here: the package's core needs no ROS);
@@ -27,6 +28,7 @@ NOT_NODES = {"placard-discovery"}
 LITERAL = re.compile(r'get_param\(\s*"(~[^"]*)"\s*[,)]')
 DYNAMIC = re.compile(r'get_param\(\s*"(~[^"]*)"\s*\+\s*')
 ITEM = re.compile(r"^- `(~[^`]+)` \(", re.M)
+ALIASED = re.compile(r'\bparam_or_alias\(\s*"([^"]+)"\s*,\s*"([^"]+)"')  # our name, another package's
 CORE_READ = re.compile(r'(?<!def )\bread_params\(\s*(\w+)\s*(?:,\s*"([^"]*)")?\s*\)')
 
 
@@ -76,6 +78,8 @@ def params_read(script):
     from placard_discovery import params
     text = script.read_text()
     names = set(LITERAL.findall(text))
+    for ours, theirs in ALIASED.findall(text):
+        names.update(("~" + ours, "~" + theirs))
     for cls, prefix in CORE_READ.findall(text):
         names.update(n for n, _ in params.ros_names(core_class(cls), prefix))
     for m in DYNAMIC.finditer(text):
@@ -122,7 +126,7 @@ def test_the_expansions_find_what_the_code_defines():
     assert {"~cost_weight", "~unknown_is_obstacle", "~controller/max_linear_vel",
             "~controller/collision_dt", "~progress_min_dist", "~inflation/lethal_threshold"} <= navigator
     assert "~controller" not in navigator
-    assert {"~goal_clearance", "~min_blob_cells"} <= params_read(SCRIPTS / "explorer")
+    assert {"~goal_clearance", "~min_blob_cells", "~frequency", "~planner_frequency"} <= params_read(SCRIPTS / "explorer")
     assert {"~confirm_frames", "~oblique_angles", "~wd/scan", "~wd/spacing"} <= params_read(SCRIPTS / "discovery")
     assert {"~frames/map", "~frames/optical"} <= params_read(SCRIPTS / "sim")
 
@@ -153,7 +157,9 @@ def test_every_yaml_lists_every_parameter_of_its_node():
     for path in configs:
         script = SCRIPTS / path.stem
         assert script.is_file(), "config/%s: no node %s in scripts/" % (path.name, path.stem)
-        listed, read = set(yaml_params(path)), params_read(script) - NO_DEFAULT.get(path.stem, set())
+        # an alias is not listed: set, it would override our name's line
+        aliases = {"~" + theirs for _, theirs in ALIASED.findall(script.read_text())}
+        listed, read = set(yaml_params(path)), params_read(script) - NO_DEFAULT.get(path.stem, set()) - aliases
         bad += ["%s: %s not listed" % (path.name, n) for n in sorted(read - listed)]
         bad += ["%s: %s not read" % (path.name, n) for n in sorted(listed - read)]
     assert not bad, "\n".join(bad)

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 import rospy
-from geometry_msgs.msg import PoseStamped
+from geometry_msgs.msg import PoseStamped, TransformStamped
 from std_msgs.msg import Header
 
 from placard_discovery.discovery.semantic_map import RegisteredPlacard, quaternion_from_normal
@@ -52,3 +52,33 @@ def observation_to_msg(o: Observation, frame_id: str = "map") -> Placard:
     return Placard(text=o.text, text_confidence=o.confidence,
                    pose=pose_stamped(o.position, o.normal, frame_id, t),
                    width=0.151, height=0.051, n_observations=1, first_seen=t, last_seen=t)
+
+
+def placard_frame_names(placards, prefix: str = "placard_"):
+    """A tf frame name per placard, as apriltag_ros names tag frames: ``prefix`` and the
+    text with every character but letters, digits and ``_`` as ``_`` (3.414B ->
+    placard_3_414B); the id when the text is empty; a name taken already gets the id too."""
+    names, taken = [], set()
+    for p in placards:
+        text = "".join(c if c.isascii() and (c.isalnum() or c == "_") else "_" for c in p.text)
+        name = prefix + (text or p.id)
+        if name in taken:
+            name = f"{name}_{p.id}"
+        taken.add(name)
+        names.append(name)
+    return names
+
+
+def placard_transforms(placards, frame_id: str, stamp, prefix: str = "placard_"):
+    """geometry_msgs/TransformStamped of every placard's frame (axes as Placard.pose) in
+    frame_id, for one tf_static message."""
+    out = []
+    for p, name in zip(placards, placard_frame_names(placards, prefix)):
+        pose = pose_stamped(p.position, p.normal, frame_id, stamp)
+        t = TransformStamped(header=pose.header, child_frame_id=name)
+        t.transform.translation.x = pose.pose.position.x
+        t.transform.translation.y = pose.pose.position.y
+        t.transform.translation.z = pose.pose.position.z
+        t.transform.rotation = pose.pose.orientation
+        out.append(t)
+    return out

@@ -89,17 +89,17 @@ class RosDiscoveryPort:
         self.resume_srv = rospy.ServiceProxy(ns + "/resume", InterruptExploration)
         self.scan_srv = rospy.ServiceProxy(params["scan_service"], ScanPlacard)
         self.move_base = MoveBaseClient(params["move_base_action"])
-        self.obs_pub = rospy.Publisher("/placards/observations", PlacardArray, queue_size=10)
+        self.obs_pub = rospy.Publisher("placards/observations", PlacardArray, queue_size=10)
         # true while an active view is taken (scan, or WD's detection at a waypoint): the
         # evaluator counts those frames as active wall coverage
         self.active_pub = rospy.Publisher("~active_view", Bool, queue_size=2, latch=True)
         rospy.Subscriber(ns + "/status", ExplorationStatus, self._on_status, queue_size=1)
-        rospy.Subscriber("/placards", PlacardArray, self._on_placards, queue_size=1)
-        rospy.Subscriber("/map", OccupancyGrid, self._on_map, queue_size=1)
-        rospy.Subscriber("/map_updates", OccupancyGridUpdate, self._on_map_update, queue_size=10)
+        rospy.Subscriber("placards", PlacardArray, self._on_placards, queue_size=1)
+        rospy.Subscriber("map", OccupancyGrid, self._on_map, queue_size=1)
+        rospy.Subscriber("map_updates", OccupancyGridUpdate, self._on_map_update, queue_size=10)
         rospy.Subscriber("depth/image", Image, self._on_depth, queue_size=2, buff_size=2 ** 24)
         rospy.Subscriber("depth/camera_info", CameraInfo, self._on_info, queue_size=1)
-        rospy.Subscriber("/placards/detections", PlacardDetectionArray, self._on_detections, queue_size=5)
+        rospy.Subscriber("placards/detections", PlacardDetectionArray, self._on_detections, queue_size=5)
 
     def attach(self, strategy) -> None:
         self.strategy = strategy
