@@ -37,6 +37,7 @@ from placard_discovery.discovery.run_config import STRATEGIES, RunConfig
 from placard_discovery.discovery.sim_port import NavigatorBase, SimDiscoveryPort, frame_detector
 from placard_discovery.exploration.driver import ExplorationDriver, Owner
 from placard_discovery.exploration.look_around import LookAround
+from placard_discovery.mapping.map_files import save_map
 from placard_discovery.mapping.projection import ProjectedMap
 from placard_discovery.perception.rectify import Rectifier
 from placard_discovery.sim.camera_model import camera_for, describe
@@ -242,6 +243,9 @@ class Trial:
                              use_detector=cfg.detector == "yolo", use_segmenter=self.scanner is not None)
         m = self.record.finish(m, [(p.position, p.text) for p in self.semantic_map.placards],
                                self.strategy, self.explorer.stats(), grid=self.grid, models=models)
+        if cfg.out_dir and self.grid is not None:
+            # the robot's map as map_saver writes it: what `placard-discovery goto` plans on
+            save_map(self.map.grid(), os.path.join(cfg.out_dir, "occupancy"))
         self.sim.close()
         return m
 
