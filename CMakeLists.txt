@@ -28,7 +28,8 @@ add_message_files(FILES
   ExplorationStatus.msg)
 add_service_files(FILES
   InterruptExploration.srv ScanPlacard.srv FindPlacard.srv BoundingBoxQuery.srv)
-generate_messages(DEPENDENCIES std_msgs geometry_msgs)
+add_action_files(FILES GoToPlacard.action)
+generate_messages(DEPENDENCIES std_msgs geometry_msgs actionlib_msgs)
 
 catkin_add_env_hooks(50.placard_discovery_venv SHELLS sh DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/env-hooks)
 

@@ -144,30 +144,13 @@ def run(args) -> dict:
 
 
 def drive(sim, nav, costmap, start, goal, dt, timeout_s):
-    """One trial: the navigator in closed loop with the simulator until it ends."""
-    from placard_discovery.navigation import NavStatus
+    """One trial: the navigator in closed loop with the simulator until it ends (goto's
+    drive, placard_discovery.discovery.goto_runner.drive_to)."""
+    from placard_discovery.discovery.goto_runner import drive_to
 
     sim.reset(start)
-    c0 = sim.collisions
-    t = 0.0
-    status = nav.set_goal(goal, sim.pose, costmap, t)
-    while status == NavStatus.ACTIVE and t < timeout_s:
-        cmd = nav.step(t, sim.pose, costmap, *sim.velocity)
-        status = cmd.status
-        if status != NavStatus.ACTIVE:
-            break
-        sim.step(dt, cmd.v, cmd.w)
-        t += dt
-    # The robot coasts to a stop under the acceleration limits: measure after it has.
-    for _ in range(10):
-        sim.step(dt, 0.0, 0.0)
-    x, y, yaw = sim.pose
-    return {"start": [round(v, 3) for v in start], "goal": [round(v, 3) for v in goal],
-            "status": status.name if status != NavStatus.ACTIVE else "TIMEOUT",
-            "reason": nav.reason, "time_s": t, "collisions": sim.collisions - c0,
-            "xy_err": math.hypot(x - goal[0], y - goal[1]),
-            "yaw_err": abs(math.atan2(math.sin(yaw - goal[2]), math.cos(yaw - goal[2]))),
-            "plan_ms": list(nav.plan_ms), "replans": nav.replans, "recoveries": nav.recoveries}
+    r = drive_to(sim, nav, costmap, goal, dt, timeout_s)
+    return {"start": [round(v, 3) for v in start], "goal": [round(v, 3) for v in goal], **r}
 
 
 def load_world_grid(name: str) -> dict:
@@ -294,7 +277,7 @@ class MujocoSim:
 
     @property
     def velocity(self):
-        return (self.sim.v, self.sim.omega)
+        return self.sim.velocity
 
     @property
     def collisions(self):

@@ -84,6 +84,13 @@
     <remap from="depth/camera_info" to="$(arg depth_info_topic)"/>
   </node>
 
+  <!-- "go to 3.414B": the GoToPlacard action over move_base -->
+  <node pkg="placard_discovery" type="goto_placard" name="goto_placard" output="screen" respawn="true">
+    <param name="global_frame" value="$(arg global_frame)"/>
+    <param name="robot_base_frame" value="$(arg robot_base_frame)"/>
+    <remap from="map" to="$(arg map_topic)"/>
+  </node>
+
   <node pkg="placard_discovery" type="semantic_map" name="semantic_map" output="screen" respawn="true">
     <param name="file" value="$(arg semantic_map_file)"/>
     <param name="frame_id" value="$(arg global_frame)"/>

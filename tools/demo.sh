@@ -10,3 +10,8 @@ rm -rf "$OUT"
 placard-discovery run --world gdc_3ne --strategy ife --seed 0 --out "$OUT"
 echo
 echo "demo: report $OUT/report.md, picture $OUT/map.png, semantic map $OUT/semantic_map.yaml"
+# ... and ends as a user would go on: "go to" one room it found, on the map it made
+ROOM=$(.venv/bin/python -c 'import sys, yaml; ps = [p["text"] for p in yaml.safe_load(open(sys.argv[1]))["placards"] if p.get("text")]; print(ps[len(ps) // 2] if ps else "")' "$OUT/semantic_map.yaml")
+if [ -n "$ROOM" ]; then
+  placard-discovery goto --world gdc_3ne --map "$OUT/semantic_map.yaml" --room "$ROOM" --json "$OUT/goto.json"
+fi

@@ -23,6 +23,8 @@ GROUPS: Dict[str, Tuple[str, str]] = {
     "bench": ("placard_discovery.benchmark", "run a benchmark of bench/ and write its JSON"),
     "train": ("placard_discovery.training.commands", "train the detector, its verifier or the segmenter"),
     "run": ("placard_discovery.discovery.commands", "run one discovery trial (ife, wd, fe)"),
+    "goto": ("placard_discovery.discovery.goto_commands",
+             "drive the simulated robot to a registered placard on a run's map"),
     "evaluate": ("placard_discovery.evaluation.commands", "run trials and write the paper's tables"),
     "test-table": ("placard_discovery.evaluation.test_table",
                    "IFE and FE on every test world, from frozen code: the release's table"),

@@ -13,7 +13,7 @@ from placard_discovery.records import Observation
 from placard_discovery.msg import Placard
 
 
-def _normal_from_quaternion(q) -> np.ndarray:
+def normal_from_quaternion(q) -> np.ndarray:
     """The placard frame's z (its normal) of a geometry_msgs/Quaternion."""
     return matrix_from_quaternion((q.x, q.y, q.z, q.w))[:, 2]
 
@@ -42,7 +42,7 @@ def observation_from_msg(msg: Placard) -> Observation:
     pos = msg.pose.pose.position
     return Observation(text=msg.text, confidence=msg.text_confidence,
                        position=[pos.x, pos.y, pos.z],
-                       normal=_normal_from_quaternion(msg.pose.pose.orientation),
+                       normal=normal_from_quaternion(msg.pose.pose.orientation),
                        stamp=msg.pose.header.stamp.to_sec() or msg.last_seen.to_sec())
 
 

@@ -195,6 +195,11 @@ class Simulator:
         return (float(self._pose[0]), float(self._pose[1]), float(self._pose[2]))
 
     @property
+    def velocity(self) -> Tuple[float, float]:
+        """The base's actual (v [m/s], omega [rad/s]) after the acceleration limits."""
+        return (float(self.v), float(self.omega))
+
+    @property
     def blocked(self) -> bool:
         """True from a collision until the robot has moved 5 cm away from where it hit."""
         return self._blocked
