@@ -42,6 +42,11 @@
   <exec_depend>python3-yaml</exec_depend>
   <exec_depend>python3-numpy</exec_depend>
   <exec_depend>python3-opencv</exec_depend>
+  <exec_depend>python3-scipy</exec_depend>
+  <exec_depend>python3-matplotlib</exec_depend>
+  <exec_depend>python3-pil</exec_depend>
+  <exec_depend>rosbag</exec_depend>
+  <exec_depend>tf2_msgs</exec_depend>
   <exec_depend>tesseract-ocr</exec_depend>
 
   <test_depend>rostest</test_depend>

@@ -21,7 +21,9 @@
   <arg name="cmd_vel_topic" default="cmd_vel" doc="where our navigator's velocity commands go (the robot base's input, e.g. mobile_base/commands/velocity)"/>
   <arg name="building" default="building" doc="the building's name; it names the semantic map file"/>
   <arg name="resume" default="false" doc="true: reload this building's semantic map file and go on from its placards"/>
-  <param name="/use_sim_time" value="false"/>
+  <arg name="semantic_map_file" default="$(env HOME)/.ros/placard_discovery/$(arg building)_semantic_map.yaml" doc="where the semantic map is written (and read back with resume:=true)"/>
+  <arg name="use_sim_time" default="false" doc="true: the clock is /clock, e.g. `rosbag play --clock` of a recorded run (placard-discovery sim bag)"/>
+  <param name="/use_sim_time" value="$(arg use_sim_time)"/>
 
   <group ns="$(arg ns)">
     <include file="$(find placard_discovery)/launch/discovery.launch">
@@ -40,6 +42,7 @@
       <arg name="robot_base_frame" value="$(arg robot_base_frame)"/>
       <arg name="cmd_vel_topic" value="$(arg cmd_vel_topic)"/>
       <arg name="resume" value="$(arg resume)"/>
+      <arg name="semantic_map_file" value="$(arg semantic_map_file)"/>
     </include>
   </group>
 </launch>

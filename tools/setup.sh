@@ -19,7 +19,7 @@ DEB_PACKAGES=(
   python3-rospy python3-rostest librostest-dev python3-roslaunch rosbash python3-rosunit
   python3-rospkg python3-rosgraph python3-rosservice python3-rostopic python3-rosnode
   libtf2-ros-dev python3-tf2-ros python3-tf2-geometry-msgs python3-message-filters python3-rosgraph-msgs
-  libactionlib-dev python3-actionlib
+  libactionlib-dev python3-actionlib python3-rosbag python3-tf2-msgs
   libmove-base-msgs-dev python3-move-base-msgs ros-move-base-msgs
   libmap-msgs-dev python3-map-msgs ros-map-msgs python3-std-srvs ros-std-srvs
   libnav-msgs-dev python3-nav-msgs ros-nav-msgs libsensor-msgs-dev python3-sensor-msgs ros-sensor-msgs

@@ -29,6 +29,20 @@ def register(subparsers) -> None:
     p.add_argument("--no-noise", action="store_true", help="noise-free RGB and depth")
     p.set_defaults(func=_render)
 
+    b = subparsers.add_parser(
+        "bag", help="a simulated run as a robot's rosbag (camera, depth, odom, tf)",
+        description="Run a trial in-process and write what a TurtleBot-class robot's drivers "
+                    "publish (robot.launch's default topics: camera/rgb/image_raw, "
+                    "camera/depth_registered/image, their camera_info, odom, tf, tf_static) "
+                    "to a rosbag; `rosbag play --clock` of it drives robot.launch.")
+    b.add_argument("--world", default="office_small", help="world name or file (default: office_small)")
+    b.add_argument("--strategy", choices=("ife", "wd", "fe"), default="ife", help="what drives the robot")
+    b.add_argument("--seed", type=int, default=0, help="the world's look and the start (default: 0)")
+    b.add_argument("--seconds", type=float, default=35.0, help="simulated seconds recorded (default: 35)")
+    b.add_argument("--camera", choices=("ideal", "realistic"), default="ideal", help="the simulated camera")
+    b.add_argument("--out", required=True, metavar="F.bag")
+    b.set_defaults(func=_bag)
+
 
 def depth_picture(depth: np.ndarray, max_m: float = 4.5) -> np.ndarray:
     """BGR picture of a depth image: near bright/warm, far dark/cool, NaN black."""
@@ -79,4 +93,21 @@ def _render(args) -> int:
     n_p = sum(v["class"] == "placard" for v in visible)
     print(f"{out}: rgb.png depth.npy depth.png mask.png labels.json "
           f"({n_p} placards, {len(visible) - n_p} distractors visible)")
+    return 0
+
+
+def _bag(args) -> int:
+    from placard_discovery.discovery.run_config import RunConfig
+    from placard_discovery.ros.bag_record import record_trial
+    from placard_discovery.world.io import WorldError
+    if not args.seconds > 0:
+        raise UsageError("--seconds must be > 0")
+    cfg = RunConfig(world=args.world, strategy=args.strategy, seed=args.seed, time_limit_s=args.seconds,
+                    camera=args.camera, progress=False)
+    try:
+        m = record_trial(cfg, args.out)
+    except WorldError as e:
+        raise UsageError(str(e)) from None
+    print(f"sim bag: {args.out}: {m['frames']} frames, {m['runtime_s']} s simulated, "
+          f"{m['n_registered']} placards registered by the recorded run")
     return 0

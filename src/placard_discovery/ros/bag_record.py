@@ -1,0 +1,97 @@
+"""A simulated run as a robot's rosbag: ``placard-discovery sim bag``.
+
+The in-process runner (the same objects as the ROS graph) runs a trial; every frame its
+camera renders and every control step of the base are written with Debian's
+python3-rosbag under the topics a TurtleBot-class robot's drivers publish, which are
+robot.launch's defaults: ``/camera/rgb/image_raw`` (rgb8) and ``/camera/rgb/camera_info``,
+``/camera/depth_registered/image`` (32FC1 [m], registered to the colour image) and its
+``camera_info``, ``/odom``, ``/tf`` (``odom -> base_link`` and the SLAM's ``map -> odom``:
+identity, the simulator's truth) and ``/tf_static`` (``base_link -> camera_link ->
+camera_rgb_optical_frame``). ``rosbag play --clock`` of the file drives robot.launch with
+no simulator on the graph (test/rostest/bag_replay.test)."""
+
+from __future__ import annotations
+
+from typing import Dict
+
+import numpy as np
+
+FRAMES = {"map": "map", "odom": "odom", "base": "base_link", "camera": "camera_link",
+          "optical": "camera_rgb_optical_frame"}
+TOPICS = {"rgb": "/camera/rgb/image_raw", "rgb_info": "/camera/rgb/camera_info",
+          "depth": "/camera/depth_registered/image", "depth_info": "/camera/depth_registered/camera_info",
+          "odom": "/odom"}
+
+
+class BagWriter:
+    """Writes a Simulator's camera frames, odometry and tf into an open rosbag.Bag."""
+
+    def __init__(self, bag, sim):
+        self.bag, self.sim = bag, sim
+        self.n_frames = 0
+        self.static_written = False
+
+    def _stamp(self):
+        import rospy
+        return rospy.Time.from_sec(max(self.sim.time, 1e-3))
+
+    def base(self) -> None:
+        """/odom and /tf at the simulator's time (and /tf_static once)."""
+        from tf2_msgs.msg import TFMessage
+
+        from placard_discovery.ros.sim_msgs import odometry_msg, transform_msg
+        sim, f, stamp = self.sim, FRAMES, self._stamp()
+        if not self.static_written:
+            self.bag.write("/tf_static", TFMessage(transforms=[
+                transform_msg(sim.T_base_camera_link(), f["base"], f["camera"], stamp),
+                transform_msg(sim.T_camera_link_optical(), f["camera"], f["optical"], stamp)]), stamp)
+            self.static_written = True
+        self.bag.write("/tf", TFMessage(transforms=[
+            transform_msg(sim.T_map_base(), f["odom"], f["base"], stamp),
+            transform_msg(np.eye(4), f["map"], f["odom"], stamp)]), stamp)
+        self.bag.write(TOPICS["odom"], odometry_msg(sim.pose, sim.v, sim.omega, stamp, f["odom"], f["base"]), stamp)
+
+    def camera(self, frame) -> None:
+        """One rendered frame (the camera's raw image, through its lens)."""
+        from std_msgs.msg import Header
+
+        from placard_discovery.ros.perception_msgs import image_msg_from_rgb
+        from placard_discovery.ros.sim_msgs import camera_info_msg, depth_msg
+        stamp = self._stamp()
+        header = Header(stamp=stamp, frame_id=FRAMES["optical"])
+        info = camera_info_msg(frame.K, frame.width, frame.height, header)
+        self.bag.write(TOPICS["rgb"], image_msg_from_rgb(frame.rgb, header), stamp)
+        self.bag.write(TOPICS["rgb_info"], info if frame.D is None else
+                       camera_info_msg(frame.K, frame.width, frame.height, header, frame.D), stamp)
+        self.bag.write(TOPICS["depth"], depth_msg(frame.depth, header), stamp)
+        self.bag.write(TOPICS["depth_info"], info, stamp)
+        self.n_frames += 1
+
+
+def record_trial(config, path: str) -> Dict:
+    """Run the trial of ``config`` (a RunConfig; its time limit is the recording's length)
+    and write it to the bag ``path`` (LZ4-compressed). Returns the trial's metrics with
+    the bag's ``frames`` and ``bag``."""
+    import rosbag
+
+    from placard_discovery.discovery.runner import Trial
+    trial = Trial(config)
+    sim = trial.sim
+    with rosbag.Bag(path, "w", compression=rosbag.Compression.LZ4) as bag:
+        writer = BagWriter(bag, sim)
+        render, step = sim.render, sim.step
+
+        def rendered():
+            frame = render()
+            writer.camera(frame)
+            return frame
+
+        def stepped(dt, v=0.0, omega=0.0):
+            hit = step(dt, v, omega)
+            writer.base()
+            return hit
+
+        sim.render, sim.step = rendered, stepped
+        writer.base()
+        metrics = trial.run()
+    return {**metrics, "bag": path, "frames": writer.n_frames}
