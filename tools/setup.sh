@@ -52,7 +52,11 @@ else
 fi
 
 # --- 2. The virtual environment for PyPI packages, from Debian's Python (not pyenv's)
-stamp_of() { cat requirements.txt requirements-nodeps.txt constraints.txt | sha256sum | cut -d' ' -f1; }
+# requirements-ray.txt: Ray, for `evaluate --backend ray` only (the package runs without it;
+# PLACARD_DISCOVERY_NO_RAY=1 skips it)
+RAY_REQ=requirements-ray.txt
+[ "${PLACARD_DISCOVERY_NO_RAY:-0}" = "1" ] && RAY_REQ=/dev/null
+stamp_of() { cat requirements.txt requirements-nodeps.txt constraints.txt "$RAY_REQ" | sha256sum | cut -d' ' -f1; }
 if [ ! -x "$VENV/bin/python3" ]; then
   log "creating $VENV from /usr/bin/python3 --system-site-packages"
   /usr/bin/python3 -m venv --system-site-packages "$VENV"
@@ -61,6 +65,7 @@ if [ "$(cat "$VENV/.requirements.sha256" 2>/dev/null)" != "$(stamp_of)" ]; then
   log "installing PyPI packages (requirements.txt, constraints.txt keeps Debian's numpy and cv2)"
   "$VENV/bin/pip" install -q --disable-pip-version-check -r requirements.txt -c constraints.txt
   "$VENV/bin/pip" install -q --disable-pip-version-check --no-deps -r requirements-nodeps.txt
+  [ "$RAY_REQ" = /dev/null ] || "$VENV/bin/pip" install -q --disable-pip-version-check -r "$RAY_REQ" -c constraints.txt
   stamp_of > "$VENV/.requirements.sha256"
 else
   log "virtual environment: up to date"

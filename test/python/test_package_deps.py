@@ -23,7 +23,7 @@ ROS_PACKAGES = {"rospy", "rosbag", "rosgraph", "roslaunch", "rostest", "actionli
 # Python module -> PyPI name in requirements*.txt
 PYPI = {"torch": "torch", "mujoco": "mujoco", "pytesseract": "pytesseract", "tqdm": "tqdm",
         "onnxruntime": "onnxruntime", "pyclipper": "pyclipper", "shapely": "shapely",
-        "rapidocr_onnxruntime": "rapidocr_onnxruntime"}
+        "rapidocr_onnxruntime": "rapidocr_onnxruntime", "ray": "ray"}
 OWN = {"placard_discovery"}
 
 

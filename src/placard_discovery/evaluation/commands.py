@@ -20,8 +20,17 @@ def register_group(p) -> None:
                    help="WD: active scan at every reached wall waypoint (always, the paper's; "
                         "default) or only where the passive detector fires (detected)")
     p.add_argument("--rerun", action="store_true", help="run trials again even if DIR has their metrics")
+    add_backend_arguments(p)
     p.add_argument("--no-progress", action="store_true")
     p.set_defaults(func=_evaluate)
+
+
+def add_backend_arguments(p) -> None:
+    p.add_argument("--backend", choices=("process", "ray"), default="process",
+                   help="process: local worker processes (default); ray: one Ray task per trial")
+    p.add_argument("--address", default=None, metavar="A",
+                   help="--backend ray: a running Ray cluster (auto, ray://HOST:10001); default: "
+                        "a local Ray of --jobs CPUs")
 
 
 def trial_strategies(args) -> list:
@@ -52,8 +61,11 @@ def _evaluate(args) -> int:
     base = RunConfig(world=args.world, detector=args.detector, time_limit_s=args.time_limit)
     if args.wd_scan is not None:
         base.wd.wd_scan = args.wd_scan
+    if args.address and args.backend != "ray":
+        raise UsageError("--address needs --backend ray")
     summary = run_evaluation(base, strategies, args.trials, args.jobs, args.out,
-                             progress=not args.no_progress, rerun=args.rerun)
+                             progress=not args.no_progress, rerun=args.rerun,
+                             backend=args.backend, address=args.address)
     print(main_table(summary))
     print(f"report: {os.path.join(args.out, 'report.md')}")
     return 0

@@ -18,7 +18,6 @@ choosing a rule, a threshold or a model: judge changes on development worlds
 from __future__ import annotations
 
 import json
-import multiprocessing as mp
 import os
 import time
 from pathlib import Path
@@ -52,6 +51,7 @@ def worlds_with_role(role: str, folder=None) -> List[str]:
 
 
 def register_group(p) -> None:
+    from placard_discovery.evaluation.commands import add_backend_arguments
     p.add_argument("--out", required=True, metavar="DIR", help="output folder (resumable)")
     p.add_argument("--role", default="test", choices=("test", "development"),
                    help="the worlds of this role (default: test)")
@@ -61,6 +61,7 @@ def register_group(p) -> None:
     p.add_argument("--jobs", type=int, default=2, help="parallel worker processes (default: 2)")
     p.add_argument("--time-limit", type=float, default=None, metavar="S",
                    help="simulated seconds per trial (default: the runner's, 4 h)")
+    add_backend_arguments(p)
     p.add_argument("--allow-dirty", action="store_true",
                    help="run from a tree with uncommitted changes (the table says so)")
     p.add_argument("--no-progress", action="store_true")
@@ -89,19 +90,22 @@ def _main(args) -> int:
         raise UsageError("the tree has uncommitted changes: the table is run on frozen code "
                          "(commit first, or --allow-dirty)")
     table = run_table(worlds, strategies, args.trials, args.jobs, args.out,
-                      time_limit_s=args.time_limit, progress=not args.no_progress)
+                      time_limit_s=args.time_limit, progress=not args.no_progress,
+                      backend=args.backend, address=args.address)
     print(format_table(table))
     print(f"table: {os.path.join(args.out, 'table.md')}")
     return 0
 
 
 def run_table(worlds: Sequence[str], strategies: Sequence[str], trials: int, jobs: int, out_dir: str,
-              time_limit_s=None, progress: bool = True, rerun: bool = False) -> Dict:
+              time_limit_s=None, progress: bool = True, rerun: bool = False, backend: str = "process",
+              address=None) -> Dict:
     """Run every (world, strategy, seed) trial in one pool; write each world's summary
     and report, then table.json and table.md; return the table."""
     from tqdm import tqdm
 
     from placard_discovery.discovery.runner import RunConfig
+    from placard_discovery.evaluation.backends import map_unordered
     from placard_discovery.evaluation.trials import _trial, write_summary
     from placard_discovery.world.io import load_world
 
@@ -111,10 +115,9 @@ def run_table(worlds: Sequence[str], strategies: Sequence[str], trials: int, job
                for w in worlds for k in range(trials) for s in strategies]
     results: Dict[str, Dict[str, List[Dict]]] = {w: {s: [] for s in strategies} for w in worlds}
     t0 = time.perf_counter()
-    with mp.get_context("spawn").Pool(processes=max(1, jobs)) as pool:
-        it = pool.imap_unordered(_trial, [(c, rerun) for c in configs])
-        for m in tqdm(it, total=len(configs), desc="test table", unit="trial", disable=not progress):
-            results[m["world"]][m["strategy"]].append(m)
+    it = map_unordered(_trial, [(c, rerun) for c in configs], jobs, backend, address)
+    for m in tqdm(it, total=len(configs), desc="test table", unit="trial", disable=not progress):
+        results[m["world"]][m["strategy"]].append(m)
     rows = []
     for w in worlds:
         world = load_world(w)

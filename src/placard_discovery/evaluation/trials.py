@@ -15,7 +15,6 @@ from __future__ import annotations
 
 import json
 import math
-import multiprocessing as mp
 import os
 import time
 from dataclasses import replace
@@ -78,9 +77,14 @@ def evaluation_provenance(base, strategies: List[str], results: Dict[str, List[D
 
 
 def run_evaluation(base, strategies: List[str], trials: int, jobs: int, out_dir: str,
-                   progress: bool = True, rerun: bool = False) -> Dict:
-    """Run every (strategy, seed) trial with ``jobs`` processes; write summary and report."""
+                   progress: bool = True, rerun: bool = False, backend: str = "process",
+                   address=None) -> Dict:
+    """Run every (strategy, seed) trial with ``jobs`` workers of ``backend``
+    (:mod:`placard_discovery.evaluation.backends`); write summary and report. A trial
+    whose folder has its metrics.json already is not run again (unless ``rerun``)."""
     from tqdm import tqdm
+
+    from placard_discovery.evaluation.backends import map_unordered
 
     from placard_discovery.world.io import load_world
 
@@ -93,12 +97,9 @@ def run_evaluation(base, strategies: List[str], trials: int, jobs: int, out_dir:
     configs.sort(key=lambda c: c.strategy != "wd")
     results: Dict[str, List[Dict]] = {s: [] for s in strategies}
     t0 = time.perf_counter()
-    ctx = mp.get_context("spawn")
-    with ctx.Pool(processes=max(1, jobs)) as pool:
-        it = pool.imap_unordered(_trial, [(c, rerun) for c in configs])
-        for m in tqdm(it, total=len(configs), desc=f"evaluate {world.name}", unit="trial",
-                      disable=not progress):
-            results[m["strategy"]].append(m)
+    it = map_unordered(_trial, [(c, rerun) for c in configs], jobs, backend, address)
+    for m in tqdm(it, total=len(configs), desc=f"evaluate {world.name}", unit="trial", disable=not progress):
+        results[m["strategy"]].append(m)
     return write_summary(out_dir, world, base, strategies, trials, results,
                          wall_s=round(time.perf_counter() - t0, 1))
 
