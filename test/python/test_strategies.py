@@ -273,3 +273,41 @@ def test_ife_confirmation_needs_two_frames():
     assert port.calls == []                           # the first one is too old
     ife.on_detections(frame_facing_wall(stamp=5.4), [Detection.from_box(PLACARD_BOX, 0.9)])
     assert port.calls[0][0] == "interrupt"
+
+
+def test_ife_counts_why_each_detection_did_not_interrupt_and_where():
+    from placard_discovery.evaluation.trial_record import drops_near
+    port = ScriptedPort()
+    ife = InterruptableFrontierExploration(port, IFEParams(max_range_m=2.0))
+    box = [Detection.from_box(PLACARD_BOX, 0.9)]
+    ife.on_detections(frame_facing_wall(), box)                   # 3 m away
+    ife.on_detections(frame_facing_wall(), box)
+    flat = frame_facing_wall(1.5)
+    flat.depth[:] = np.nan                                        # no depth in the box
+    ife.on_detections(flat, box)
+    drops = ife.detection_drops()
+    assert {"reason": "far", "position": [3.0, 0.0], "count": 2} in drops
+    assert {"reason": "no_plane", "position": None, "count": 1} in drops
+    port.registered.append(Observation("3.404", 0.9, [WALL_X, 0.0, 1.5], [-1, 0, 0]))
+    ife.on_detections(frame_facing_wall(1.5), box)                # near: but registered already
+    assert port.calls == []
+    near = drops_near(ife.detection_drops(), (WALL_X, 0.0))
+    assert near == {"far": 2, "registered": 1}
+    assert drops_near(ife.detection_drops(), (WALL_X, 5.0)) == {}
+
+
+def test_ife_a_placard_seen_only_while_busy_is_visited_when_exploration_is_done():
+    port = ScriptedPort()
+    ife = InterruptableFrontierExploration(port)
+    ife.on_detections(frame_facing_wall(1.5), [Detection.from_box(PLACARD_BOX, 0.9)])
+    assert ife.state == "approaching"
+    other = frame_facing_wall(1.5, 2.0)                      # a second placard, 2 m along the wall
+    ife.on_detections(other, [Detection.from_box(PLACARD_BOX, 0.9)])   # busy: no interrupt
+    assert ife.detection_drops()[0]["reason"] == "busy"
+    assert [a.far_only for a in ife.attempts] == [False, True]
+    ife.on_drive_result(True)                                # the first is scanned and registered
+    port.done = True
+    ife.tick()                                               # the sweep visits the second
+    assert ife.state == "approaching" and ife.n_sweep_visits == 1
+    kind, x, y, _yaw = port.calls[-1]
+    assert kind == "drive" and math.isclose(y, 2.0, abs_tol=0.05)

@@ -36,7 +36,8 @@ Beyond the paper, so that the robot does not loop on one placard:
 - detections farther than ``max_range_m`` (depth too noisy to fit a plane) wait until the
   robot is closer; a placard seen only from that far is remembered, and the sweep visits
   it when exploration is done (on gdc_3ne, seed 0, with the explorer re-planning once a
-  goal's frontier was seen, 3.516B was seen only from that far and lost);
+  goal's frontier was seen, 3.516B was seen only from that far and lost); so is one
+  detected only while IFE drives to or scans another placard;
 - with ``confirm_frames`` > 1, a placard must be detected at the same place in that many
   frames within ``confirm_window_s`` before it interrupts (a detector run at a low
   threshold for recall then costs few false interrupts).
@@ -89,7 +90,7 @@ class Attempt:
     retry_at: float = -math.inf      # no viewpoint search before this stamp [s]
     plane: Optional[PlaneFit] = None  # the latest plane fit of its detections
     scanned: bool = False            # a scan was made from one of its viewpoints
-    far_only: bool = False           # seen only beyond max_range_m so far: no interrupt yet
+    far_only: bool = False           # only sighted so far (beyond max_range_m, or while busy): no interrupt yet
     unread_from: List[Tuple[float, float]] = field(default_factory=list)  # viewpoints whose scan read nothing
 
 
@@ -109,6 +110,7 @@ class InterruptableFrontierExploration(Strategy):
         self._drive_from: Tuple[float, float] = (math.nan, math.nan)   # robot (x, y) at the drive's start
         self._sweep_visit = False          # the drive is a visit after exploration
         self.n_sweep_visits = 0            # placards visited after exploration (sweep)
+        self._drops: dict = {}             # (reason, (x, y) to 0.1 m or None) -> detections dropped
 
     def stats(self) -> dict:
         """Placards attempted (each with its bounded tries) and sweep visits after exploration."""
@@ -123,6 +125,14 @@ class InterruptableFrontierExploration(Strategy):
                  "far_only": a.far_only}
                 for a in self.attempts]
 
+    def detection_drops(self) -> List[dict]:
+        """Detections that did not interrupt: reason (busy: IFE was on its way to or
+        scanning another; no_plane, low_inliers, not_a_wall, registered, far, attempted,
+        retry_wait, unconfirmed), where (x, y) [m] to 0.1 m (None: no depth in the box),
+        how many."""
+        return [{"reason": r, "position": None if xy is None else list(xy), "count": n}
+                for (r, xy), n in sorted(self._drops.items(), key=lambda kv: (kv[0][0], str(kv[0][1])))]
+
     # -- events ---------------------------------------------------------------------------
     def tick(self) -> None:
         if self.state == "exploring" and self.port.exploration_done():
@@ -134,30 +144,41 @@ class InterruptableFrontierExploration(Strategy):
                           f"{len(self.port.registered_positions())} placards registered")
 
     def on_detections(self, frame: Frame, detections: List[Detection]) -> None:
-        if self.state != "exploring" or not detections:
+        if not detections:
+            return
+        if self.state != "exploring":    # approaching or scanning another placard
+            for det in detections:
+                self._sighting_while_busy(frame, det)
             return
         p = self.params
         camera_xyz = frame.T_map_camera[:3, 3]
         registered = self.port.registered_positions()
         for det in sorted(detections, key=lambda d: -d.score):
-            plane = fit_plane(box_cloud(frame.depth, det.box, frame.K, frame.T_map_camera),
-                              camera_xyz)
+            cloud = box_cloud(frame.depth, det.box, frame.K, frame.T_map_camera)
+            plane = fit_plane(cloud, camera_xyz)
             if plane is None or plane.inlier_ratio < p.min_inlier_ratio:
+                self._drop("no_plane" if plane is None else "low_inliers", cloud, plane)
                 continue
             if np.linalg.norm(plane.normal[:2]) < MIN_WALL_NORMAL_XY:
+                self._drop("not_a_wall", cloud, plane)
                 continue   # a fit across floor or door frame, not the placard's wall: no viewpoint
             far = np.linalg.norm(plane.centre - camera_xyz) > p.max_range_m
             if self._near_any(plane.centre, registered):
+                self._drop("registered", cloud, plane)
                 continue
             attempt = self._attempt_near(plane.centre)
             if far:
                 if attempt is None:   # remembered for the sweep, in case it is never seen nearer
                     self.attempts.append(Attempt(position=plane.centre.copy(), plane=plane, far_only=True))
+                self._drop("far", cloud, plane)
                 continue
             if attempt is not None and (attempt.registered or attempt.count >= p.max_attempts
                                         or frame.stamp < attempt.retry_at):
+                self._drop("attempted" if attempt.registered or attempt.count >= p.max_attempts
+                           else "retry_wait", cloud, plane)
                 continue
             if not self._confirmed(frame.stamp, plane.centre):
+                self._drop("unconfirmed", cloud, plane)
                 continue
             if attempt is None:
                 attempt = Attempt(position=plane.centre.copy())
@@ -210,6 +231,36 @@ class InterruptableFrontierExploration(Strategy):
         self.port.resume_exploration()   # after a visit too: the explorer looks again
 
     # -- internals ------------------------------------------------------------------------
+    def _sighting_while_busy(self, frame: Frame, det: Detection) -> None:
+        """A detection while IFE drives to or scans another placard does not interrupt;
+        one on a wall, not near a registered placard or an attempt, is remembered as a
+        sighting (as one from afar) for the sweep, in case exploration never shows it
+        again (office_small seed 0: 2.404 and 2.405 were boxed in the first minute only
+        while IFE was busy)."""
+        cloud = box_cloud(frame.depth, det.box, frame.K, frame.T_map_camera)
+        plane = fit_plane(cloud, frame.T_map_camera[:3, 3])
+        self._drop("busy", cloud, plane)
+        if plane is None or plane.inlier_ratio < self.params.min_inlier_ratio or \
+                np.linalg.norm(plane.normal[:2]) < MIN_WALL_NORMAL_XY:
+            return
+        if self._near_any(plane.centre, self.port.registered_positions()) or \
+                self._attempt_near(plane.centre) is not None:
+            return
+        self.attempts.append(Attempt(position=plane.centre.copy(), plane=plane, far_only=True))
+
+    def _drop(self, reason: str, cloud: np.ndarray, plane) -> None:
+        """Count a detection that did not interrupt, by reason, where it was (the plane's
+        centre, or the box cloud's median): the evaluation names, for a placard detected
+        and never attempted, what stopped it (:meth:`detection_drops`)."""
+        if plane is not None:
+            where = plane.centre[:2]
+        elif len(cloud):
+            where = np.median(np.asarray(cloud)[:, :2], axis=0)
+        else:
+            where = None
+        key = (reason, None if where is None else (round(float(where[0]), 1), round(float(where[1]), 1)))
+        self._drops[key] = self._drops.get(key, 0) + 1
+
     def _confirmed(self, stamp: float, centre: np.ndarray) -> bool:
         """Record a sighting; True once confirm_frames sightings (this one included) of
         frames within the window lie within revisit_radius_m of each other."""

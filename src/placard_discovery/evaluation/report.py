@@ -81,7 +81,9 @@ def write_run_report(out_dir: str, world, metrics: Dict, scores: PlacardScores,
               "![map](map.png)", "", "## Placards", "", "| ground truth | read | error (m) | fate |",
               "|---|---|---|---|"]
     matched = {m.ground_truth: m for m in scores.matches}
-    fate_of = [f.get("fate", "") for f in metrics.get("placards", [])]
+    fate_of = [f.get("fate", "") + ("" if not f.get("dropped") else " (" + ", ".join(
+        f"{k.replace('_', ' ')} {n}" for k, n in f["dropped"].items()) + ")")
+        for f in metrics.get("placards", [])]
     for i, p in enumerate(world.placards):
         m = matched.get(i)
         fate = fate_of[i].replace("_", " ") if i < len(fate_of) else ""

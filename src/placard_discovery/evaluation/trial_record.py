@@ -159,6 +159,10 @@ class TrialRecord:
                               unattempted=getattr(strategy, "unattempted_fate", None))
         m["placard_fates"] = {k: fates.count(k) for k in FATES if k in fates}
         m["placards"] = [{"text": p.text, "fate": f} for p, f in zip(self.world.placards, fates)]
+        drops = strategy.detection_drops() if hasattr(strategy, "detection_drops") else []
+        for p, entry in zip(self.world.placards, m["placards"]):
+            if entry["fate"] == "detected_not_attempted":   # what stopped its detections
+                entry["dropped"] = drops_near(drops, p.centre[:2])
         if self.out_dir:
             with open(os.path.join(self.out_dir, "run.log"), "w") as f:
                 f.write("\n".join(self.log_lines) + "\n")
@@ -225,3 +229,12 @@ def _gap_to_occupied(grid, cx: np.ndarray, cy: np.ndarray, reach: int = 4) -> Op
             d = int(np.max(np.abs(np.stack([rr + max(0, r - reach) - r, cc + max(0, c - reach) - c])), axis=0).min())
             best = d if best is None else min(best, d)
     return best
+
+
+def drops_near(drops, xy, radius_m: float = 1.0) -> Dict[str, int]:
+    """{reason: detections} of a strategy's dropped detections within radius_m of xy."""
+    out: Dict[str, int] = {}
+    for d in drops:
+        if d["position"] is not None and math.dist(d["position"], xy) <= radius_m:
+            out[d["reason"]] = out.get(d["reason"], 0) + d["count"]
+    return dict(sorted(out.items(), key=lambda kv: -kv[1]))
