@@ -224,3 +224,32 @@ def test_contact_is_the_disc_against_the_wall_cells_squares(world):
         assert checked > 100
     finally:
         s.close()
+
+
+def test_door_trims_stop_short_of_the_signs_beside_the_door():
+    """A door's side trim stands 4 mm proud of the wall, in front of a sign's face: it must
+    end before the sign (floor_d3's 2.101C, 5 cm from its door, had its C hidden)."""
+    import re
+
+    from placard_discovery.sim.appearance import Appearance
+    from placard_discovery.sim.mjcf import build_mjcf
+    from placard_discovery.world.io import load_world
+    world = load_world("floor_d3")
+    xml = build_mjcf(world, Appearance(), 64, 48, 45.0).xml
+    trims = {}
+    for m in re.finditer(r'<geom name="door:([^:"]+):([01])" type="box" size="([0-9.]+) [^"]*" pos="([-0-9.]+) ([-0-9.]+)', xml):
+        trims[(m.group(1), m.group(2))] = (float(m.group(3)), np.array([float(m.group(4)), float(m.group(5))]))
+    assert trims
+    doors = {d.name: d for d in world.doors}
+    checked = 0
+    for p in world.placards:
+        for (name, _side), (half_w, centre) in trims.items():
+            d = doors[name]
+            if p.door != name:
+                continue
+            n2 = np.asarray(d.corridor_normal, float)
+            right = np.array([-n2[1], n2[0]])
+            gap = abs(float(np.dot(np.asarray(p.centre[:2]) - centre, right))) - p.width / 2 - half_w
+            checked += 1
+            assert gap >= 0.004, (p.text, name, gap)
+    assert checked > 0

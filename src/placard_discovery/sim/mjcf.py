@@ -14,6 +14,7 @@ near/far planes, an offscreen buffer of the camera's size.
 from __future__ import annotations
 
 import io
+import math
 from dataclasses import dataclass, field
 from typing import Dict, List, Tuple
 
@@ -26,6 +27,7 @@ from placard_discovery.world import placement
 from placard_discovery.world.model import WALL, World
 
 SIGN_THICKNESS_M = 0.004
+DOOR_TRIM_M = 0.07           # width of a door's side trims on the corridor wall [m]
 WALL_TILE_M = 8.0
 ZNEAR_M = 0.05
 ZFAR_M = 120.0
@@ -171,6 +173,7 @@ def build_mjcf(world: World, app: Appearance, width: int, height: int, fovy_deg:
                 f'quat="{q[0]:.7f} {q[1]:.7f} {q[2]:.7f} {q[3]:.7f}" material="{tn}"/>')
             labels[gname] = (cls, s.id, s.text)
     # door frame trims: flat strips on the corridor-side wall around each opening
+    signs = list(world.placards) + list(world.distractors)
     for k, d in enumerate(world.doors):
         if d.corridor_normal is None:
             continue
@@ -187,9 +190,15 @@ def build_mjcf(world: World, app: Appearance, width: int, height: int, fovy_deg:
         R[:, 0], R[:, 1], R[:, 2] = [right[0], right[1], 0], [0, 0, 1], [n2[0], n2[1], 0]
         q = _quat_from_R(R)
         for side in (-1.0, 1.0):
-            c2 = mid + right * side * (half + 0.035) + n2 * (depth + 0.002)
+            # the trim stands 4 mm proud of the wall, in front of a sign's face (1 mm): it
+            # stops short of any sign beside the door (a placard 5 cm from the door edge
+            # had its first 2 cm hidden: floor_d3's 2.101C read as 2.101)
+            w = min(DOOR_TRIM_M, trim_room(signs, mid, right * side, n2, half, depth) - 0.005)
+            if w < 0.01:
+                continue
+            c2 = mid + right * side * (half + w / 2) + n2 * (depth + 0.002)
             geom_xml.append(
-                f'<geom name="door:{d.name}:{int(side > 0)}" type="box" size="0.035 1.05 0.002" '
+                f'<geom name="door:{d.name}:{int(side > 0)}" type="box" size="{w / 2:.4f} 1.05 0.002" '
                 f'pos="{c2[0]:.4f} {c2[1]:.4f} 1.05" quat="{q[0]:.6f} {q[1]:.6f} {q[2]:.6f} {q[3]:.6f}" '
                 f'material="door"/>')
             labels[f"door:{d.name}:{int(side > 0)}"] = ("door", d.name, "")
@@ -238,3 +247,17 @@ def build_mjcf(world: World, app: Appearance, width: int, height: int, fovy_deg:
     labels["floor"] = ("floor", "floor", "")
     labels["ceiling"] = ("ceiling", "ceiling", "")
     return BuiltModel(xml=xml, assets=assets, geom_labels=labels, wall_boxes=wall_boxes)
+
+
+def trim_room(signs, mid, outward, normal2, half: float, depth: float) -> float:
+    """Room [m] along the corridor wall, out from a door's edge (``half`` from its middle
+    ``mid``, towards ``outward``), before the nearest sign on that wall face (``depth``
+    off the door line along ``normal2``); inf without one within a metre."""
+    room = math.inf
+    for s in signs:
+        rel = np.asarray(s.centre[:2], float) - mid
+        along = float(np.dot(rel, outward))
+        if abs(float(np.dot(rel, normal2)) - depth) > 0.05 or not half < along < half + 1.0:
+            continue
+        room = min(room, along - s.width / 2 - half)
+    return room
