@@ -52,7 +52,7 @@ def goto_placard(sim, costmap, placard, tolerance_m: float = 0.2, tolerance_deg:
                  dt: float = 0.1, timeout_s: Optional[float] = None) -> Dict:
     """Drive to the pose in front of ``placard`` (a RegisteredPlacard) on ``costmap`` (an
     inflated Grid2D). ``timeout_s`` None: 60 s plus four times the straight line at 0.5 m/s."""
-    from placard_discovery.navigation import Navigator, NavigatorParams
+    from placard_discovery.navigation import Navigator
 
     vp = stand_pose(placard.position, placard.normal, costmap_free(costmap))
     out = {"text": placard.text, "placard": [round(float(v), 3) for v in placard.position[:2]]}
@@ -61,8 +61,7 @@ def goto_placard(sim, costmap, placard, tolerance_m: float = 0.2, tolerance_deg:
     goal = (vp.x, vp.y, vp.yaw)
     if timeout_s is None:
         timeout_s = 60.0 + 4.0 * math.hypot(vp.x - sim.pose[0], vp.y - sim.pose[1]) / 0.5
-    # the goal tolerance of the drive is the arrival's: the navigator's own is tighter
-    r = drive_to(sim, Navigator(NavigatorParams()), costmap, goal, dt, timeout_s)
+    r = drive_to(sim, Navigator(), costmap, goal, dt, timeout_s)   # its tolerances are tighter than arrived's
     r.pop("plan_ms")
     yaw_err = r.pop("yaw_err")
     return {**out, **r, "goal": [round(v, 3) for v in goal], "viewpoint_dist_m": round(vp.dist_m, 2),
