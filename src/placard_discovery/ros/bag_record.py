@@ -14,8 +14,6 @@ from __future__ import annotations
 
 from typing import Dict
 
-import numpy as np
-
 FRAMES = {"map": "map", "odom": "odom", "base": "base_link", "camera": "camera_link",
           "optical": "camera_rgb_optical_frame"}
 TOPICS = {"rgb": "/camera/rgb/image_raw", "rgb_info": "/camera/rgb/camera_info",
@@ -39,32 +37,23 @@ class BagWriter:
         """/odom and /tf at the simulator's time (and /tf_static once)."""
         from tf2_msgs.msg import TFMessage
 
-        from placard_discovery.ros.sim_msgs import odometry_msg, transform_msg
+        from placard_discovery.ros.sim_msgs import base_transforms, odometry_msg, static_transforms
         sim, f, stamp = self.sim, FRAMES, self._stamp()
         if not self.static_written:
-            self.bag.write("/tf_static", TFMessage(transforms=[
-                transform_msg(sim.T_base_camera_link(), f["base"], f["camera"], stamp),
-                transform_msg(sim.T_camera_link_optical(), f["camera"], f["optical"], stamp)]), stamp)
+            self.bag.write("/tf_static", TFMessage(transforms=static_transforms(sim, f, stamp)), stamp)
             self.static_written = True
-        self.bag.write("/tf", TFMessage(transforms=[
-            transform_msg(sim.T_map_base(), f["odom"], f["base"], stamp),
-            transform_msg(np.eye(4), f["map"], f["odom"], stamp)]), stamp)
+        self.bag.write("/tf", TFMessage(transforms=base_transforms(sim, f, stamp)), stamp)
         self.bag.write(TOPICS["odom"], odometry_msg(sim.pose, sim.v, sim.omega, stamp, f["odom"], f["base"]), stamp)
 
     def camera(self, frame) -> None:
         """One rendered frame (the camera's raw image, through its lens)."""
         from std_msgs.msg import Header
 
-        from placard_discovery.ros.perception_msgs import image_msg_from_rgb
-        from placard_discovery.ros.sim_msgs import camera_info_msg, depth_msg
+        from placard_discovery.ros.sim_msgs import camera_msgs
         stamp = self._stamp()
-        header = Header(stamp=stamp, frame_id=FRAMES["optical"])
-        info = camera_info_msg(frame.K, frame.width, frame.height, header)
-        self.bag.write(TOPICS["rgb"], image_msg_from_rgb(frame.rgb, header), stamp)
-        self.bag.write(TOPICS["rgb_info"], info if frame.D is None else
-                       camera_info_msg(frame.K, frame.width, frame.height, header, frame.D), stamp)
-        self.bag.write(TOPICS["depth"], depth_msg(frame.depth, header), stamp)
-        self.bag.write(TOPICS["depth_info"], info, stamp)
+        msgs = camera_msgs(frame, Header(stamp=stamp, frame_id=FRAMES["optical"]))
+        for key, msg in zip(("rgb", "rgb_info", "depth", "depth_info"), msgs):
+            self.bag.write(TOPICS[key], msg, stamp)
         self.n_frames += 1
 
 

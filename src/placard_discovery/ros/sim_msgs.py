@@ -62,3 +62,28 @@ def odometry_msg(pose, v: float, omega: float, stamp, frame_id="odom", child_fra
         m.pose.covariance[i] = 1e-6
         m.twist.covariance[i] = 1e-6
     return m
+
+
+def camera_msgs(frame, header):
+    """(rgb, rgb camera_info, depth, depth camera_info) of one rendered frame, as the sim
+    node publishes and ``sim bag`` records them: the colour image through its lens (its
+    camera_info's D), the depth registered to the rectified image (no distortion)."""
+    from placard_discovery.ros.perception_msgs import image_msg_from_rgb
+    info = camera_info_msg(frame.K, frame.width, frame.height, header)
+    rgb_info = info if frame.D is None else camera_info_msg(frame.K, frame.width, frame.height, header, frame.D)
+    return image_msg_from_rgb(frame.rgb, header), rgb_info, depth_msg(frame.depth, header), info
+
+
+def base_transforms(sim, frames, stamp, map_to_odom: bool = True):
+    """The simulator's odom -> base (and the identity map -> odom: its localization is the
+    truth) as TransformStamped, ``frames`` naming map, odom and base."""
+    tfs = [transform_msg(sim.T_map_base(), frames["odom"], frames["base"], stamp)]
+    if map_to_odom:
+        tfs.append(transform_msg(np.eye(4), frames["map"], frames["odom"], stamp))
+    return tfs
+
+
+def static_transforms(sim, frames, stamp):
+    """base -> camera_link -> optical frame as TransformStamped."""
+    return [transform_msg(sim.T_base_camera_link(), frames["base"], frames["camera"], stamp),
+            transform_msg(sim.T_camera_link_optical(), frames["camera"], frames["optical"], stamp)]
