@@ -5,7 +5,9 @@ step: 0.02                 # default: 0.02 [s] -- simulated time per step (/cloc
 camera_rate: 10.0          # default: 10.0 [Hz] -- simulated-time rate of the RGB-D frames
 real_time_factor: 1.0      # default: 1.0 -- simulated / wall-clock speed; 0 = as fast as possible
 cmd_timeout: 0.5           # default: 0.5 [s] -- stop when no /cmd_vel came for this long
-publish_map_to_odom: true  # default: true -- identity map -> odom (ground-truth localization)
+odometry: realistic        # default: realistic -- wheel odometry errors drawn per seed | ideal
+localization: ground_truth # default: ground_truth -- map -> odom: ground_truth | odometry (identity) | none
+publish_map_to_odom: true  # default: true -- false: localization none (another node gives map -> odom)
 # start: [x, y, yaw]       # default: the world's start [m, m, rad] (no value: left out here)
 frames:
   map: map                 # default: map

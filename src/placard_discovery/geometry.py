@@ -68,3 +68,17 @@ def yaw_matrix(yaw: float) -> np.ndarray:
     """3x3 rotation by ``yaw`` [rad] about z."""
     c, s = math.cos(yaw), math.sin(yaw)
     return np.array([[c, -s, 0.0], [s, c, 0.0], [0.0, 0.0, 1.0]])
+
+
+def planar_matrix(pose: Sequence[float]) -> np.ndarray:
+    """4x4 transform of a planar pose (x [m], y [m], yaw [rad])."""
+    x, y, yaw = (float(v) for v in pose)
+    T = np.eye(4)
+    T[:3, :3] = yaw_matrix(yaw)
+    T[:3, 3] = (x, y, 0.0)
+    return T
+
+
+def planar_pose(T: np.ndarray) -> tuple:
+    """(x, y, yaw) of a 4x4 transform (its rotation about z; roll and pitch ignored)."""
+    return (float(T[0, 3]), float(T[1, 3]), math.atan2(float(T[1, 0]), float(T[0, 0])))

@@ -30,6 +30,13 @@ class Frame:
     labels: Optional[Dict[int, dict]] = None            # simulator: id -> {"class", "id", "text"}
     depth_true: Optional[np.ndarray] = field(default=None, repr=False)  # simulator: noise-free
     D: Optional[np.ndarray] = None    # plumb_bob distortion of rgb (camera_info.D); None: rectified
+    # simulator: the true pose of the optical frame where T_map_camera is the robot's estimate
+    T_map_camera_true: Optional[np.ndarray] = field(default=None, repr=False)
+
+    @property
+    def true_T_map_camera(self) -> np.ndarray:
+        """Where the camera really was (the evaluation's and the ground truth's pose)."""
+        return self.T_map_camera if self.T_map_camera_true is None else self.T_map_camera_true
 
     @property
     def width(self) -> int:

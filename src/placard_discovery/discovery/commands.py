@@ -5,6 +5,7 @@ from __future__ import annotations
 import sys
 
 from placard_discovery.cli import UsageError
+from placard_discovery.localization import LOCALIZATIONS
 
 
 def register_group(p) -> None:
@@ -40,6 +41,13 @@ def register_group(p) -> None:
                    help="the simulated camera: the renderer's pinhole frame (default) or a "
                         "Kinect-class one with motion blur, auto-exposure, noise, lens distortion "
                         "(rectified before perception), JPEG and Kinect depth, drawn per seed")
+    p.add_argument("--localization", choices=LOCALIZATIONS, default="ground_truth",
+                   help="where the robot's pose comes from: ground_truth (the simulator's, as "
+                        "fake_localization; default) or odometry (the wheel odometry alone, "
+                        "map -> odom fixed at the start: it drifts)")
+    p.add_argument("--odometry", choices=("realistic", "ideal"), default="realistic",
+                   help="the simulated wheel odometry: realistic (scale errors, heading random "
+                        "walk, slips, drawn per seed; default) or ideal (the true motion)")
     p.add_argument("--floor", default=None, metavar="F",
                    help="the floor the robot is on (the room numbers' part before the period, "
                         "e.g. 4): a reading of another floor's room votes, at half weight, for "
@@ -57,6 +65,7 @@ def _run(args) -> int:
                     resume=args.resume, time_limit_s=args.time_limit, detector=args.detector,
                     detector_threshold=args.detector_threshold, detector_weights=args.detector_weights,
                     verifier_weights=args.verifier_weights, camera=args.camera, floor=args.floor,
+                    localization=args.localization, odometry=args.odometry,
                     replan_on_cleared_goal=args.replan_on_cleared_goal, progress=not args.no_progress)
     if args.confirm_frames is not None:
         cfg.ife.confirm_frames = args.confirm_frames
@@ -69,7 +78,7 @@ def _run(args) -> int:
     m = trial.run()
     keys = ("world", "strategy", "seed", "runtime_s", "n_gt", "tp", "fp", "fn", "tpr", "read_err",
             "loc_err_m", "n_interrupts", "collisions", "coverage_passive", "coverage_active",
-            "explored_fraction", "rtf")
+            "explored_fraction", "ate_rmse_m", "rtf")
     width = max(len(k) for k in keys)
     for k in keys:
         print(f"{k:<{width}}  {m.get(k, '–')}")

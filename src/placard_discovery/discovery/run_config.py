@@ -52,6 +52,11 @@ class RunConfig:
     camera: str = "ideal"             # "ideal": the renderer's pinhole frame with 1-3 grey levels
                                       # of noise; "realistic": sim.camera_model's, drawn per seed
                                       # (blur, exposure, noise, lens, JPEG, Kinect depth)
+    localization: str = "ground_truth"   # where the stack takes the robot's pose from
+                                      # (localization.LOCALIZATIONS): the simulator's truth, or the
+                                      # wheel odometry alone
+    odometry: str = "realistic"       # the wheel odometry: "realistic" (sim.wheel_odometry's errors,
+                                      # drawn per seed) or "ideal" (the true motion)
     detector: str = "yolo"            # "yolo" (trained) or "oracle" (ground-truth boxes)
     detector_threshold: Optional[float] = None   # None: the model's operating threshold
     detector_weights: Optional[str] = None   # None: models/detector.pt

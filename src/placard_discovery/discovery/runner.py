@@ -34,13 +34,15 @@ from typing import Dict, Optional
 from placard_discovery import _core
 from placard_discovery.discovery.semantic_map import SemanticMap
 from placard_discovery.discovery.run_config import STRATEGIES, RunConfig
-from placard_discovery.discovery.sim_port import NavigatorBase, SimDiscoveryPort, frame_detector
+from placard_discovery.discovery.sim_port import LocalizedRobot, NavigatorBase, SimDiscoveryPort, frame_detector
 from placard_discovery.exploration.driver import ExplorationDriver, Owner
 from placard_discovery.exploration.look_around import LookAround
+from placard_discovery.localization import make_localizer
 from placard_discovery.mapping.map_files import save_map
 from placard_discovery.mapping.projection import ProjectedMap
 from placard_discovery.perception.rectify import Rectifier
 from placard_discovery.sim.camera_model import camera_for, describe
+from placard_discovery.sim.wheel_odometry import OdometryNoise
 
 
 class Trial:
@@ -63,7 +65,11 @@ class Trial:
                                              resume=config.resume, floor=config.floor)
         self.sim = Simulator(self.world, seed=config.seed,
                              start=trial_start(self.world, config.seed, config.random_start),
-                             camera_model=camera_for(config.camera, config.seed))
+                             camera_model=camera_for(config.camera, config.seed),
+                             odometry_noise=OdometryNoise.named(config.odometry, config.seed))
+        # the robot as the stack knows it: the simulator's clock and wheels, the localizer's pose
+        self.robot = LocalizedRobot(self.sim, make_localizer(config.localization, lambda: self.sim.pose,
+                                                             self.sim.T_base_optical()))
         self.rectifier = Rectifier()   # what image_proc's rectify does for the ROS graph
         self.record = TrialRecord(self.world, self.sim, out, resume=config.resume)
         self.log = self.record.log
@@ -84,12 +90,12 @@ class Trial:
                                                        threads=config.torch_threads))
         # a camera sees ahead only: the start turn is owed, and done when exploration starts
         look = LookAround(self.explorer, rate_rad_s=config.look_around_rad_s, start_turn=True)
-        base = NavigatorBase(self.navigator, self.sim, lambda: self.port.costmap_grid,
+        base = NavigatorBase(self.navigator, self.robot, lambda: self.port.costmap_grid,
                              lambda: self.port.map_grid)
         self.driver = ExplorationDriver(self.explorer, base, look,
                                         replan_on_cleared_goal=config.replan_on_cleared_goal)
         self.timing = {"render": 0.0, "detect": 0.0, "map": 0.0, "plan_control": 0.0, "scan": 0.0}
-        self.port = SimDiscoveryPort(self.sim, base, self.driver, self.semantic_map,
+        self.port = SimDiscoveryPort(self.robot, base, self.driver, self.semantic_map,
                                      render=self._render, detect=self.detect, on_view=self.record.view,
                                      scanner=self.scanner, free_threshold=config.free_threshold,
                                      scan_time_s=config.scan_time_s,
@@ -126,7 +132,7 @@ class Trial:
                 if tick % map_every == 0:
                     self._map_tick()
                 if self.grid is not None:
-                    self.driver.step(self.sim.time, self.sim.pose[:2])
+                    self.driver.step(self.sim.time, self.robot.pose[:2])
                 self.port.deliver()
                 self.strategy.tick()
                 if self.strategy.finished:
@@ -135,12 +141,13 @@ class Trial:
                 v, w = self._control()
                 hits = self.sim.collisions
                 self.sim.step(dt, v, w)
+                self.robot.update()
                 if self.sim.collisions > hits:
                     self.record.collision(v, w, self.grid, self.driver.owner.value,
                                           path=self.navigator.controller.path)
                 if self.sim.bumper is not None:
                     self._bumper_tick()
-                self.record.pose(tick)
+                self.record.pose(tick, self.robot.pose)
                 tick += 1
                 if bar is not None and tick % int(cfg.control_hz) == 0:
                     bar.update(1)
@@ -156,12 +163,14 @@ class Trial:
 
     def _render(self):
         t0 = time.perf_counter()
-        frame = self.rectifier.frame(self.sim.render())   # perception: the rectified image
+        frame = self.robot.localize(self.rectifier.frame(self.sim.render()))   # rectified, at the estimate
         self.timing["render"] += time.perf_counter() - t0
         return frame
 
     def _camera_tick(self) -> None:
         self.port.frame = frame = self._render()
+        self.robot.update(frame)       # a SLAM takes the frame, and may move the estimate
+        self.robot.localize(frame)
         t1 = time.perf_counter()
         self.n_frames += 1
         self.record.view(frame, active=False)
@@ -188,7 +197,7 @@ class Trial:
         if len(pts) == 0:
             return
         self.n_bumper_hits += 1
-        _, box = self.map.add_contacts(self.sim.T_map_base(), pts)
+        _, box = self.map.add_contacts(self.robot.T_map_base(), pts)
         if box is not None and self.grid is not None:
             self._map_changed(box, False)
 
@@ -238,7 +247,8 @@ class Trial:
              "rtf": round(t / wall_s, 2) if wall_s > 0 else 0.0,
              "registration_times": [round(r, 1) for r in self.port.registrations],
              "ended": reason, "timing_s": {k: round(v, 1) for k, v in self.timing.items()},
-             "camera": describe(self.sim.camera_model)}
+             "camera": describe(self.sim.camera_model), "localization": cfg.localization,
+             "odometry": dict(self.sim.odometry.noise.as_dict(), slips=self.sim.odometry.n_slips)}
         models = model_paths(cfg.detector_weights, cfg.verifier_weights, cfg.segmenter_weights,
                              use_detector=cfg.detector == "yolo", use_segmenter=self.scanner is not None)
         m = self.record.finish(m, [(p.position, p.text) for p in self.semantic_map.placards],

@@ -34,6 +34,47 @@ def frame_detector(kind: str, sim, weights=None, threads: int = 1, threshold=Non
     return lambda frame: net.detect(frame.rgb)
 
 
+class LocalizedRobot:
+    """The simulated robot as the stack knows it: the simulator's clock and wheel speeds,
+    and the pose of ``localizer`` (:mod:`placard_discovery.localization`), never the
+    simulator's true pose (with ``ground_truth`` localization the two are the same)."""
+
+    def __init__(self, sim, localizer):
+        self.sim, self.localizer = sim, localizer
+        self.update()
+
+    def update(self, frame=None) -> None:
+        """After a simulator step (and with the frame taken then, if any)."""
+        self.localizer.update(self.sim.time, self.sim.T_odom_base(), frame)
+
+    @property
+    def time(self) -> float:
+        return self.sim.time
+
+    @property
+    def v(self) -> float:
+        return self.sim.v
+
+    @property
+    def omega(self) -> float:
+        return self.sim.omega
+
+    @property
+    def pose(self):
+        return self.localizer.pose
+
+    def T_map_base(self) -> np.ndarray:
+        return self.localizer.T_map_base()
+
+    def localize(self, frame: Frame) -> Frame:
+        """``frame`` (the simulator's, at the true pose) with its camera pose where the
+        robot believes it is; the true one stays in ``T_map_camera_true``."""
+        if frame.T_map_camera_true is None:
+            frame.T_map_camera_true = frame.T_map_camera
+        frame.T_map_camera = self.T_map_base() @ self.sim.T_base_optical()
+        return frame
+
+
 class CostmapView:
     """The costmap as the strategies see it (cells, resolution, origin)."""
 

@@ -52,16 +52,16 @@ class TrialRecord:
         self.log_lines.append(f"[{self.sim.time:9.1f}] {message}")
 
     def view(self, frame, active: bool) -> None:
-        """A camera view (``frame.T_map_camera``; ``active``: during an active scan) for the
-        wall coverage."""
-        self.coverage.observe_camera(frame.T_map_camera, active=active)
+        """A camera view (where the camera truly was; ``active``: during an active scan) for
+        the wall coverage."""
+        self.coverage.observe_camera(true_camera(frame), active=active)
 
     def detections(self, frame, detections) -> None:
         """Mark the true placards whose centre lies in a detection's box (within 6 m, in
         front of the camera), for the placard fates."""
         if not detections:
             return
-        T = np.linalg.inv(frame.T_map_camera)
+        T = np.linalg.inv(true_camera(frame))
         P = (T[:3, :3] @ self._gt_centres.T).T + T[:3, 3]
         front = (P[:, 2] > 0.1) & (np.linalg.norm(P, axis=1) < 6.0)
         uv = (frame.K @ P.T).T
@@ -71,9 +71,12 @@ class TrialRecord:
             self._gt_detected |= front & (uv[:, 0] >= x0 - 2) & (uv[:, 0] <= x1 + 2) & \
                 (uv[:, 1] >= y0 - 2) & (uv[:, 1] <= y1 + 2)
 
-    def pose(self, tick: int) -> None:
-        x, y, yaw = self.sim.pose
-        self.trajectory.append((round(self.sim.time, 2), round(x, 3), round(y, 3), round(yaw, 3)))
+    def pose(self, tick: int, estimate: Optional[Sequence[float]] = None) -> None:
+        """The true pose now, and the robot's ``estimate`` of it (its localizer's)."""
+        row = (round(self.sim.time, 2),) + tuple(round(float(v), 3) for v in self.sim.pose)
+        if estimate is not None:
+            row += tuple(round(float(v), 3) for v in estimate)
+        self.trajectory.append(row)
         if self._traj is not None and tick % 10 == 0:
             self._traj[1].writerow(self.trajectory[-1])
 
@@ -147,6 +150,7 @@ class TrialRecord:
         start = self.trajectory[0][1:3] if self.trajectory else self.sim.pose[:2]
         reachable = reachable_floor(self.world.grid, self.world.resolution, self.world.origin, start)
         m.update(self.coverage.explored(reachable))
+        m.update(trajectory_error(self.trajectory))
         if strategy is not None:
             m.update(strategy.stats())
         m["provenance"] = provenance(models, git=self._git)
@@ -192,7 +196,7 @@ class TrialRecord:
         f = open(path, "a" if resume and os.path.exists(path) else "w", newline="")
         writer = csv.writer(f)
         if f.tell() == 0:
-            writer.writerow(["t", "x", "y", "yaw"])
+            writer.writerow(["t", "x", "y", "yaw", "x_est", "y_est", "yaw_est"])
         else:
             f.write("# resumed\n")
         return f, writer
@@ -238,3 +242,24 @@ def drops_near(drops, xy, radius_m: float = 1.0) -> Dict[str, int]:
         if d["position"] is not None and math.dist(d["position"], xy) <= radius_m:
             out[d["reason"]] = out.get(d["reason"], 0) + d["count"]
     return dict(sorted(out.items(), key=lambda kv: -kv[1]))
+
+
+def true_camera(frame) -> np.ndarray:
+    """Where a frame's camera truly was (a frame without a separate true pose is taken at
+    its word: the ground-truth localization's and the evaluator node's)."""
+    T = getattr(frame, "T_map_camera_true", None)
+    return frame.T_map_camera if T is None else T
+
+
+def trajectory_error(rows: Sequence[Sequence[float]]) -> Dict[str, float]:
+    """The absolute trajectory error of the robot's pose estimate, with no alignment (map is
+    fixed at the start): RMSE and maximum of the position error [m], RMSE of the heading
+    error [deg], over the rows (t, x, y, yaw, x_est, y_est, yaw_est) that have an estimate."""
+    est = np.array([r[:7] for r in rows if len(r) >= 7], float).reshape(-1, 7)
+    if len(est) == 0:
+        return {}
+    d = np.hypot(est[:, 1] - est[:, 4], est[:, 2] - est[:, 5])
+    dyaw = np.angle(np.exp(1j * (est[:, 3] - est[:, 6])))
+    return {"ate_rmse_m": round(float(np.sqrt(np.mean(d ** 2))), 4), "ate_max_m": round(float(d.max()), 4),
+            "ate_final_m": round(float(d[-1]), 4),
+            "heading_rmse_deg": round(float(np.degrees(np.sqrt(np.mean(dyaw ** 2)))), 3)}

@@ -5,8 +5,8 @@ camera renders and every control step of the base are written with Debian's
 python3-rosbag under the topics a TurtleBot-class robot's drivers publish, which are
 robot.launch's defaults: ``/camera/rgb/image_raw`` (rgb8) and ``/camera/rgb/camera_info``,
 ``/camera/depth_registered/image`` (32FC1 [m], registered to the colour image) and its
-``camera_info``, ``/odom``, ``/tf`` (``odom -> base_link`` and the SLAM's ``map -> odom``:
-identity, the simulator's truth) and ``/tf_static`` (``base_link -> camera_link ->
+``camera_info``, ``/odom`` and ``/tf`` (``odom -> base_link``: the simulated wheel
+odometry's; the SLAM's ``map -> odom``: what brings it onto the simulator's truth) and ``/tf_static`` (``base_link -> camera_link ->
 camera_rgb_optical_frame``). ``rosbag play --clock`` of the file drives robot.launch with
 no simulator on the graph (test/rostest/bag_replay.test)."""
 
@@ -25,7 +25,10 @@ class BagWriter:
     """Writes a Simulator's camera frames, odometry and tf into an open rosbag.Bag."""
 
     def __init__(self, bag, sim):
+        from placard_discovery.localization import make_localizer
         self.bag, self.sim = bag, sim
+        # map -> odom as a robot's SLAM would publish it: here the truth's
+        self.localizer = make_localizer("ground_truth", lambda: sim.pose)
         self.n_frames = 0
         self.static_written = False
 
@@ -37,13 +40,14 @@ class BagWriter:
         """/odom and /tf at the simulator's time (and /tf_static once)."""
         from tf2_msgs.msg import TFMessage
 
-        from placard_discovery.ros.sim_msgs import base_transforms, odometry_msg, static_transforms
+        from placard_discovery.ros.sim_msgs import base_transforms, sim_odometry_msg, static_transforms
         sim, f, stamp = self.sim, FRAMES, self._stamp()
         if not self.static_written:
             self.bag.write("/tf_static", TFMessage(transforms=static_transforms(sim, f, stamp)), stamp)
             self.static_written = True
-        self.bag.write("/tf", TFMessage(transforms=base_transforms(sim, f, stamp)), stamp)
-        self.bag.write(TOPICS["odom"], odometry_msg(sim.pose, sim.v, sim.omega, stamp, f["odom"], f["base"]), stamp)
+        self.localizer.update(sim.time, sim.T_odom_base())
+        self.bag.write("/tf", TFMessage(transforms=base_transforms(sim, f, stamp, self.localizer.T_map_odom)), stamp)
+        self.bag.write(TOPICS["odom"], sim_odometry_msg(sim, stamp, f), stamp)
 
     def camera(self, frame) -> None:
         """One rendered frame (the camera's raw image, through its lens)."""

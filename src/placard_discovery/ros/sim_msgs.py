@@ -44,8 +44,11 @@ def camera_info_msg(K: np.ndarray, width: int, height: int, header, D=None):
     return m
 
 
-def odometry_msg(pose, v: float, omega: float, stamp, frame_id="odom", child_frame_id="base_link"):
-    """nav_msgs/Odometry of a planar pose (x, y, yaw) and body twist (v, omega)."""
+def odometry_msg(pose, v: float, omega: float, stamp, frame_id="odom", child_frame_id="base_link",
+                 pose_variance=None):
+    """nav_msgs/Odometry of a planar pose (x, y, yaw) and body twist (v, omega);
+    ``pose_variance``: one variance for every pose and twist axis (None: a wheel
+    odometry's, 0.01 m^2 in x, y and 0.05 rad^2 in yaw; 1e-6 on the others)."""
     from nav_msgs.msg import Odometry
     m = Odometry()
     m.header.stamp = stamp
@@ -57,10 +60,11 @@ def odometry_msg(pose, v: float, omega: float, stamp, frame_id="odom", child_fra
      m.pose.pose.orientation.w) = (float(v) for v in quaternion_from_yaw(yaw))
     m.twist.twist.linear.x = float(v)
     m.twist.twist.angular.z = float(omega)
-    # ground-truth odometry: tiny covariances
     for i in (0, 7, 14, 21, 28, 35):
-        m.pose.covariance[i] = 1e-6
-        m.twist.covariance[i] = 1e-6
+        m.pose.covariance[i] = m.twist.covariance[i] = 1e-6 if pose_variance is None else pose_variance
+    if pose_variance is None:
+        m.pose.covariance[0] = m.pose.covariance[7] = 0.01
+        m.pose.covariance[35] = 0.05
     return m
 
 
@@ -74,13 +78,21 @@ def camera_msgs(frame, header):
     return image_msg_from_rgb(frame.rgb, header), rgb_info, depth_msg(frame.depth, header), info
 
 
-def base_transforms(sim, frames, stamp, map_to_odom: bool = True):
-    """The simulator's odom -> base (and the identity map -> odom: its localization is the
-    truth) as TransformStamped, ``frames`` naming map, odom and base."""
-    tfs = [transform_msg(sim.T_map_base(), frames["odom"], frames["base"], stamp)]
-    if map_to_odom:
-        tfs.append(transform_msg(np.eye(4), frames["map"], frames["odom"], stamp))
+def base_transforms(sim, frames, stamp, T_map_odom=None):
+    """The wheel odometry's odom -> base (and map -> odom ``T_map_odom``, the localizer's,
+    when given) as TransformStamped, ``frames`` naming map, odom and base."""
+    tfs = [transform_msg(sim.T_odom_base(), frames["odom"], frames["base"], stamp)]
+    if T_map_odom is not None:
+        tfs.append(transform_msg(T_map_odom, frames["map"], frames["odom"], stamp))
     return tfs
+
+
+def sim_odometry_msg(sim, stamp, frames):
+    """nav_msgs/Odometry of the simulator's wheel odometry, with covariances of its noise
+    (perfect odometry: tiny ones)."""
+    var = 1e-6 if sim.odometry.noise.ideal else None
+    return odometry_msg(sim.odom_pose, sim.v, sim.omega, stamp, frames["odom"], frames["base"],
+                        pose_variance=var)
 
 
 def static_transforms(sim, frames, stamp):

@@ -3,7 +3,10 @@ camera in a world built by :mod:`placard_discovery.sim.mjcf`.
 
 * Robot: radius 0.25 m, |v| <= 0.5 m/s, |omega| <= 1.0 rad/s, acceleration limits;
   a commanded motion that would bring the robot closer than its radius to a wall cell
-  of the ground-truth grid stops it and counts a collision; odometry = ground truth.
+  of the ground-truth grid stops it and counts a collision. Its wheel odometry
+  (:mod:`placard_discovery.sim.wheel_odometry`: scale errors, heading random walk, slips,
+  wheels that go on turning against a wall) is :attr:`Simulator.odom_pose`; the true pose
+  :attr:`Simulator.pose` is for the simulator and the evaluation only.
   A contact in the front half presses one of three bumpers (Kobuki's left, centre and
   right, centred at +60, 0 and -60 deg): :meth:`Simulator.bumper_points` says where.
 * Camera: 640 x 480, vertical field of view 45 deg (58 deg horizontal), 1.25 m above
@@ -33,7 +36,7 @@ from typing import Dict, List, Optional, Tuple
 import cv2
 import numpy as np
 
-from placard_discovery.geometry import yaw_matrix
+from placard_discovery.geometry import planar_matrix
 from placard_discovery.mapping.contacts import BUMPER_EDGE_OFFSET_M
 from placard_discovery.records import Frame
 from placard_discovery.robot import (MAX_ANGULAR_ACCEL, MAX_ANGULAR_VEL, MAX_LINEAR_ACCEL, MAX_LINEAR_VEL,
@@ -96,7 +99,7 @@ class Simulator:
 
     def __init__(self, world: World, seed: int = 0, camera: Optional[CameraConfig] = None,
                  robot: Optional[RobotConfig] = None, start: Optional[Tuple[float, float, float]] = None,
-                 randomize: bool = True, camera_model=None):
+                 randomize: bool = True, camera_model=None, odometry_noise=None):
         import mujoco
         from placard_discovery.sim.appearance import Appearance, random_appearance
         from placard_discovery.sim.mjcf import ZFAR_M, ZNEAR_M, build_mjcf
@@ -176,6 +179,8 @@ class Simulator:
         self.bumper: Optional[str] = None   # the zone pressed by the last contact, until read
         self.v, self.omega = 0.0, 0.0
         self._pose = np.array(start if start is not None else world.start, float)
+        from placard_discovery.sim.wheel_odometry import OdometryNoise, WheelOdometry
+        self.odometry = WheelOdometry(odometry_noise or OdometryNoise(), self.pose, seed=self.seed)
         # a realistic camera (sim.camera_model.CameraModel) replaces the constant RGB noise
         self.real_camera = None
         if camera_model is not None:
@@ -191,8 +196,14 @@ class Simulator:
 
     @property
     def pose(self) -> Tuple[float, float, float]:
-        """Robot (x [m], y [m], yaw [rad]) in map (= odom: odometry is ground truth)."""
+        """The true robot (x [m], y [m], yaw [rad]) in map: the simulator's and the
+        evaluation's; the robot knows only :attr:`odom_pose` (and what it makes of it)."""
         return (float(self._pose[0]), float(self._pose[1]), float(self._pose[2]))
+
+    @property
+    def odom_pose(self) -> Tuple[float, float, float]:
+        """The wheel odometry's (x, y, yaw) in odom (odom's origin is map's at the start)."""
+        return self.odometry.pose
 
     @property
     def velocity(self) -> Tuple[float, float]:
@@ -261,15 +272,21 @@ class Simulator:
         if check and self.in_collision(x, y):
             raise ValueError(f"pose ({x:.2f}, {y:.2f}) collides with a wall")
         self._pose[:] = (x, y, math.atan2(math.sin(yaw), math.cos(yaw)))
+        self.odometry.reset(self.pose)
         self.v = self.omega = 0.0
         self._blocked = False
 
     def T_map_base(self, pose=None) -> np.ndarray:
-        x, y, yaw = self._pose if pose is None else pose
-        T = np.eye(4)
-        T[:3, :3] = yaw_matrix(yaw)
-        T[:3, 3] = (x, y, 0.0)
-        return T
+        """The true pose of base_link in map (or of ``pose``)."""
+        return planar_matrix(self._pose if pose is None else pose)
+
+    def T_odom_base(self) -> np.ndarray:
+        """base_link in odom as the wheel odometry has it."""
+        return planar_matrix(self.odometry.pose)
+
+    def T_base_optical(self) -> np.ndarray:
+        """The colour camera's optical frame in base_link."""
+        return self.T_base_camera_link() @ self.T_camera_link_optical()
 
     def T_base_camera_link(self) -> np.ndarray:
         c = self.camera
@@ -287,7 +304,7 @@ class Simulator:
 
     def T_map_camera(self, pose=None) -> np.ndarray:
         """Pose of camera_rgb_optical_frame in map."""
-        return self.T_map_base(pose) @ self.T_base_camera_link() @ self.T_camera_link_optical()
+        return self.T_map_base(pose) @ self.T_base_optical()
 
     # ------------------------------------------------------------------ motion
     def step(self, dt: float, v: float = 0.0, omega: float = 0.0) -> bool:
@@ -307,6 +324,8 @@ class Simulator:
         self.v += float(np.clip(v_cmd - self.v, -rb.max_acc * dt, rb.max_acc * dt))
         self.omega += float(np.clip(w_cmd - self.omega, -rb.max_alpha * dt, rb.max_alpha * dt))
         self.time += dt
+        # the wheels turn through the whole step, whether or not a wall stops the base
+        self.odometry.integrate(self.v * dt, self.omega * dt)
         n = max(1, int(math.ceil(abs(self.v) * dt / rb.max_substep_m)))
         h = dt / n
         x, y, th = self._pose
@@ -455,7 +474,7 @@ class Simulator:
         real = self.real_camera if (noise and (w, h) == (cam.width, cam.height)) else None
         if real is not None:
             depth = real.depth(depth, depth_true, rgb)
-            rgb = real.rgb(rgb, depth_true, self.T_base_camera_link() @ self.T_camera_link_optical(),
+            rgb = real.rgb(rgb, depth_true, self.T_base_optical(),
                            0.0 if still else self.v, 0.0 if still else self.omega, self.time)
             D = real.D if real.model.distorted else None
         elif noise and cam.rgb_noise and self._rgb_bank is not None:
@@ -498,8 +517,8 @@ class Simulator:
         top-right, bottom-right, bottom-left), distance [m], angle off the normal [deg],
         visible pixels (from the mask when the frame has one, else from the depth test of
         a 5x5 grid of points on the sign)."""
-        T_cam_map = np.linalg.inv(frame.T_map_camera)
-        cam_pos = frame.T_map_camera[:3, 3]
+        T_cam_map = np.linalg.inv(frame.true_T_map_camera)
+        cam_pos = frame.true_T_map_camera[:3, 3]
         out = []
         counts = None
         if frame.mask is not None:
@@ -547,7 +566,7 @@ class Simulator:
         rays = np.stack([(u[ok] - K[0, 2]) / K[0, 0], (v[ok] - K[1, 2]) / K[1, 1], np.ones_like(z)])
         p_cam = rays * z
         p_cam += rays / np.linalg.norm(rays, axis=0) * 0.02
-        R, t = frame.T_map_camera[:3, :3], frame.T_map_camera[:3, 3:4]
+        R, t = frame.true_T_map_camera[:3, :3], frame.true_T_map_camera[:3, 3:4]
         p_map = R @ p_cam + t
         keep = (p_map[2] > 0.02) & (p_map[2] < self.world.wall_height - 0.02)  # not floor/ceiling
         res, (ox, oy) = self.world.resolution, self.world.origin

@@ -70,7 +70,7 @@ def sample_views(sim, world, rng: np.random.Generator, n: int, max_tries: int = 
     from placard_discovery.sim.camera_model import camera_model_for_seed
     from placard_discovery.training.frames import realistic_motion, realistic_view
     rectifier = Rectifier()
-    T_base_cam = sim.T_base_camera_link() @ sim.T_camera_link_optical()
+    T_base_cam = sim.T_base_optical()
     signs_p = list(world.placards)
     signs_d = list(world.distractors)
     out = []

@@ -1,0 +1,145 @@
+"""Wheel odometry in the simulator, the localizers, and a trial that runs on the odometry's
+pose instead of the simulator's truth."""
+
+import math
+
+import numpy as np
+import pytest
+
+from placard_discovery.evaluation.trial_record import trajectory_error
+from placard_discovery.geometry import planar_matrix, planar_pose
+from placard_discovery.localization import LOCALIZATIONS, make_localizer
+from placard_discovery.sim import Simulator
+from placard_discovery.sim.wheel_odometry import RANGES, OdometryNoise, WheelOdometry
+from placard_discovery.world import load_world
+
+
+@pytest.fixture(scope="module")
+def world():
+    return load_world("office_small")
+
+
+def _drive(sim, commands):
+    for v, w, n in commands:
+        for _ in range(n):
+            sim.step(0.1, v, w)
+
+
+def test_perfect_odometry_follows_the_true_pose_until_a_wall_stops_the_base(world):
+    s = Simulator(world, seed=0)
+    try:
+        x0, y0, _ = s.pose
+        s.set_pose(x0, y0, 0.0)
+        _drive(s, [(0.3, 0.4, 20), (0.4, -0.2, 15), (0.0, 0.8, 10)])
+        assert s.odom_pose == pytest.approx(s.pose, abs=1e-9)
+        # against the corridor wall the base stops; its wheels go on turning
+        s.set_pose(x0, y0, math.pi / 2)
+        moved = [s.step(0.1, 0.5, 0.0) for _ in range(60)]
+        assert not all(moved)
+        stalled = s.odom_pose[1] - s.pose[1]
+        assert stalled > 0.05, "the odometry should count the wheels' turning against the wall"
+        assert s.odom_pose[0] == pytest.approx(s.pose[0], abs=1e-9)
+    finally:
+        s.close()
+
+
+def test_scale_errors_scale_distance_and_rotation():
+    odo = WheelOdometry(OdometryNoise(distance_scale=0.02, rotation_scale=-0.04), (0.0, 0.0, 0.0))
+    for _ in range(100):
+        odo.integrate(0.1, 0.0)          # 10 m straight
+    assert odo.pose == pytest.approx((10.2, 0.0, 0.0))
+    for _ in range(50):
+        odo.integrate(0.0, math.pi / 50)  # a half turn in place
+    assert odo.pose[2] == pytest.approx(0.96 * math.pi)
+    # a quarter arc of radius 1 m: chord along the true arc's, shorter by the scale
+    odo = WheelOdometry(OdometryNoise(), (0.0, 0.0, 0.0))
+    for _ in range(10):
+        odo.integrate(math.pi / 20, math.pi / 20)
+    assert odo.pose == pytest.approx((1.0, 1.0, math.pi / 2), abs=1e-9)
+
+
+def test_the_heading_random_walk_grows_with_the_motion_and_not_standing_still():
+    noise = OdometryNoise(heading_noise=0.004)
+    finals = []
+    for seed in range(200):
+        odo = WheelOdometry(noise, (0.0, 0.0, 0.0), seed=seed)
+        for _ in range(10):
+            odo.integrate(0.0, 0.0)       # standing still: nothing
+        assert odo.pose == (0.0, 0.0, 0.0)
+        for _ in range(250):
+            odo.integrate(0.1, 0.0)       # 25 m
+        finals.append(odo.pose[2])
+    # the heading error of a random walk over 25 m: std 0.004 sqrt(25) = 0.02 rad
+    assert np.std(finals) == pytest.approx(0.02, rel=0.2)
+    assert abs(np.mean(finals)) < 0.006
+
+
+def test_slips_jump_the_heading_and_lose_distance():
+    odo = WheelOdometry(OdometryNoise(slip_rate=1.0, slip_heading_std=0.05), (0.0, 0.0, 0.0), seed=3)
+    for _ in range(200):
+        odo.integrate(0.05, 0.0)          # 10 m: about 10 slips
+    assert 3 <= odo.n_slips <= 20
+    assert odo.distance_m < 10.0
+
+
+def test_noise_per_seed_lies_in_its_ranges_and_repeats():
+    a, b = OdometryNoise.sample(4), OdometryNoise.sample(4)
+    assert a == b and a != OdometryNoise.sample(5)
+    for seed in range(20):
+        n = OdometryNoise.sample(seed)
+        for k, (lo, hi) in RANGES.items():
+            assert lo <= abs(getattr(n, k)) <= hi, (seed, k)
+    assert OdometryNoise.named("ideal", 3).ideal and not OdometryNoise.named("realistic", 3).ideal
+    with pytest.raises(ValueError, match="odometry"):
+        OdometryNoise.named("perfect", 0)
+    with pytest.raises(ValueError, match="heading_noise"):
+        OdometryNoise(heading_noise=-1.0)
+    with pytest.raises(ValueError, match="finite"):
+        OdometryNoise(distance_scale=float("nan"))
+
+
+def test_the_localizers_give_map_to_odom_and_the_pose():
+    truth = [(2.0, 1.0, 0.5)]
+    gt = make_localizer("ground_truth", lambda: truth[0])
+    T_odom_base = planar_matrix((1.8, 1.1, 0.45))
+    gt.update(3.0, T_odom_base)
+    assert gt.pose == pytest.approx(truth[0])
+    assert planar_pose(gt.T_map_odom @ T_odom_base) == pytest.approx(truth[0])
+    odo = make_localizer("odometry")
+    odo.update(3.0, T_odom_base)
+    assert odo.pose == pytest.approx((1.8, 1.1, 0.45)) and np.allclose(odo.T_map_odom, np.eye(4))
+    assert set(LOCALIZATIONS) == {"ground_truth", "odometry"}
+    with pytest.raises(ValueError, match="localization"):
+        make_localizer("amcl")
+    with pytest.raises(ValueError, match="true pose"):
+        make_localizer("ground_truth")
+
+
+def test_trajectory_error_is_the_rmse_of_the_position_without_alignment():
+    rows = [(0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0), (1.0, 1.0, 0.0, 0.0, 1.0, 0.3, 0.1),
+            (2.0, 2.0, 0.0, 0.0, 2.0, 0.4, -0.1)]
+    e = trajectory_error(rows)
+    assert e["ate_rmse_m"] == pytest.approx(math.sqrt((0.09 + 0.16) / 3), abs=1e-4)
+    assert e["ate_max_m"] == pytest.approx(0.4) and e["ate_final_m"] == pytest.approx(0.4)
+    assert e["heading_rmse_deg"] == pytest.approx(math.degrees(math.sqrt(0.02 / 3)), abs=1e-3)
+    assert trajectory_error([(0.0, 1.0, 2.0, 0.0)]) == {}
+
+
+def test_a_trial_on_odometry_maps_and_drives_on_the_estimate(tmp_path):
+    from placard_discovery.discovery.runner import RunConfig, Trial
+    cfg = RunConfig(world="office_small", strategy="fe", seed=0, time_limit_s=25.0, progress=False,
+                    localization="odometry", out_dir=str(tmp_path))
+    trial = Trial(cfg)
+    frames = []
+    render = trial._render
+    trial.port.render = trial._render = lambda: frames.append(render()) or frames[-1]
+    m = trial.run()
+    assert m["localization"] == "odometry" and m["odometry"]["rotation_scale"] != 0
+    assert m["ate_rmse_m"] > 0.005, "realistic odometry drifts"
+    # each frame the stack used sits at the robot's estimate; the true pose is kept beside it
+    f = frames[-1]
+    assert not np.allclose(f.T_map_camera, f.T_map_camera_true, atol=1e-3)
+    est = trial.robot.T_map_base() @ trial.sim.T_base_optical()
+    assert np.allclose(f.T_map_camera, est, atol=0.05)
+    header = (tmp_path / "trajectory.csv").read_text().splitlines()[0]
+    assert header == "t,x,y,yaw,x_est,y_est,yaw_est"
