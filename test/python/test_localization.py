@@ -108,7 +108,7 @@ def test_the_localizers_give_map_to_odom_and_the_pose():
     odo = make_localizer("odometry")
     odo.update(3.0, T_odom_base)
     assert odo.pose == pytest.approx((1.8, 1.1, 0.45)) and np.allclose(odo.T_map_odom, np.eye(4))
-    assert set(LOCALIZATIONS) == {"ground_truth", "odometry"}
+    assert set(LOCALIZATIONS) == {"ground_truth", "odometry", "slam"}
     with pytest.raises(ValueError, match="localization"):
         make_localizer("amcl")
     with pytest.raises(ValueError, match="true pose"):
@@ -143,3 +143,27 @@ def test_a_trial_on_odometry_maps_and_drives_on_the_estimate(tmp_path):
     assert np.allclose(f.T_map_camera, est, atol=0.05)
     header = (tmp_path / "trajectory.csv").read_text().splitlines()[0]
     assert header == "t,x,y,yaw,x_est,y_est,yaw_est"
+
+
+def test_slam_takes_the_heading_error_out_of_a_turn_in_place(world):
+    """A full turn in place with a rotation scale error of 5 %: the odometry ends 18 deg
+    off; the keyframes' registration (and the loop back to the first view) bring the SLAM's
+    heading within a third of that."""
+    from placard_discovery.localization.slam import Slam
+    s = Simulator(world, seed=0, odometry_noise=OdometryNoise(rotation_scale=0.05))
+    try:
+        x0, y0, _ = s.pose
+        s.set_pose(x0, y0, 0.0)
+        slam = Slam(s.T_base_optical())
+        for k in range(160):               # 0.5 rad/s for 16 s: 8 rad, one turn and a quarter
+            s.step(0.1, 0.0, 0.5)
+            frame = s.render() if k % 2 == 0 else None
+            slam.update(s.time, s.T_odom_base(), frame)
+        def heading_error(pose):
+            return abs(math.atan2(math.sin(pose[2] - s.pose[2]), math.cos(pose[2] - s.pose[2])))
+        odo = heading_error(s.odom_pose)
+        assert odo > math.radians(15)
+        assert heading_error(slam.pose) < odo / 3, (math.degrees(heading_error(slam.pose)), slam.stats)
+        assert slam.stats["keyframes"] >= 20 and slam.stats["loops_accepted"] >= 1
+    finally:
+        s.close()

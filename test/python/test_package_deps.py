@@ -23,7 +23,8 @@ ROS_PACKAGES = {"rospy", "rosbag", "rosgraph", "roslaunch", "rostest", "actionli
 # Python module -> PyPI name in requirements*.txt
 PYPI = {"torch": "torch", "mujoco": "mujoco", "pytesseract": "pytesseract", "tqdm": "tqdm",
         "onnxruntime": "onnxruntime", "pyclipper": "pyclipper", "shapely": "shapely",
-        "rapidocr_onnxruntime": "rapidocr_onnxruntime", "ray": "ray"}
+        "rapidocr_onnxruntime": "rapidocr_onnxruntime", "ray": "ray", "small_gicp": "small_gicp",
+        "gtsam": "gtsam"}
 OWN = {"placard_discovery"}
 
 

@@ -43,8 +43,9 @@ def register_group(p) -> None:
                         "(rectified before perception), JPEG and Kinect depth, drawn per seed")
     p.add_argument("--localization", choices=LOCALIZATIONS, default="ground_truth",
                    help="where the robot's pose comes from: ground_truth (the simulator's, as "
-                        "fake_localization; default) or odometry (the wheel odometry alone, "
-                        "map -> odom fixed at the start: it drifts)")
+                        "fake_localization; default), odometry (the wheel odometry alone, "
+                        "map -> odom fixed at the start: it drifts) or slam (the depth camera's "
+                        "keyframe pose graph; docs/localization.md)")
     p.add_argument("--odometry", choices=("realistic", "ideal"), default="realistic",
                    help="the simulated wheel odometry: realistic (scale errors, heading random "
                         "walk, slips, drawn per seed; default) or ideal (the true motion)")

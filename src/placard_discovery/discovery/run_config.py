@@ -53,8 +53,8 @@ class RunConfig:
                                       # of noise; "realistic": sim.camera_model's, drawn per seed
                                       # (blur, exposure, noise, lens, JPEG, Kinect depth)
     localization: str = "ground_truth"   # where the stack takes the robot's pose from
-                                      # (localization.LOCALIZATIONS): the simulator's truth, or the
-                                      # wheel odometry alone
+                                      # (localization.LOCALIZATIONS): the simulator's truth, the
+                                      # wheel odometry alone, or the SLAM
     odometry: str = "realistic"       # the wheel odometry: "realistic" (sim.wheel_odometry's errors,
                                       # drawn per seed) or "ideal" (the true motion)
     detector: str = "yolo"            # "yolo" (trained) or "oracle" (ground-truth boxes)

@@ -94,7 +94,8 @@ class Trial:
                              lambda: self.port.map_grid)
         self.driver = ExplorationDriver(self.explorer, base, look,
                                         replan_on_cleared_goal=config.replan_on_cleared_goal)
-        self.timing = {"render": 0.0, "detect": 0.0, "map": 0.0, "plan_control": 0.0, "scan": 0.0}
+        self.timing = {"render": 0.0, "localize": 0.0, "detect": 0.0, "map": 0.0, "plan_control": 0.0,
+                       "scan": 0.0}
         self.port = SimDiscoveryPort(self.robot, base, self.driver, self.semantic_map,
                                      render=self._render, detect=self.detect, on_view=self.record.view,
                                      scanner=self.scanner, free_threshold=config.free_threshold,
@@ -169,8 +170,10 @@ class Trial:
 
     def _camera_tick(self) -> None:
         self.port.frame = frame = self._render()
+        t1 = time.perf_counter()
         self.robot.update(frame)       # a SLAM takes the frame, and may move the estimate
         self.robot.localize(frame)
+        self.timing["localize"] += time.perf_counter() - t1
         t1 = time.perf_counter()
         self.n_frames += 1
         self.record.view(frame, active=False)

@@ -5,7 +5,9 @@ mapper, the explorer, the navigator and the strategies use.
 * ``ground_truth`` (:mod:`.ground_truth`): the simulator's true pose, as the navigation
   stack's ``fake_localization`` gives it: the reference row, never a robot's;
 * ``odometry`` (:mod:`.odometry`): map -> odom fixed at the start, so the pose is the wheel
-  odometry's and drifts with it: the baseline.
+  odometry's and drifts with it: the baseline;
+* ``slam`` (:mod:`.slam`): a keyframe pose graph of the depth camera's clouds (small_gicp)
+  and the odometry (GTSAM's iSAM2).
 
 Both drivers (the lock-step runner and the ROS graph's sim node) use the same objects:
 ``update(stamp, T_odom_base, frame)`` after each step, then ``T_map_odom``,
@@ -20,7 +22,7 @@ import numpy as np
 
 from placard_discovery.geometry import planar_pose
 
-LOCALIZATIONS = ("ground_truth", "odometry")
+LOCALIZATIONS = ("ground_truth", "odometry", "slam")
 
 
 class Localizer:
@@ -60,4 +62,9 @@ def make_localizer(name: str, truth: Optional[Callable[[], Tuple[float, float, f
     if name == "odometry":
         from placard_discovery.localization.odometry import OdometryLocalizer
         return OdometryLocalizer()
+    if name == "slam":
+        from placard_discovery.localization.slam import Slam
+        if T_base_camera is None:
+            raise ValueError("slam localization needs the camera's pose on the base")
+        return Slam(T_base_camera)
     raise ValueError(f"localization must be one of {', '.join(LOCALIZATIONS)}, got {name!r}")

@@ -1,0 +1,243 @@
+"""Keyframe pose-graph SLAM from the depth camera and the wheel odometry: map -> odom.
+
+The glue is ours; the two hard parts are libraries (the comparison that chose them:
+docs/localization.md):
+
+* **registration**: small_gicp's VGICP (Koide 2024; MIT) aligns each new keyframe's cloud
+  to a local map of the last keyframes (a Gaussian voxel map in the previous keyframe's
+  frame; the odometry's motion as the initial guess) and, for loop closures, to the map
+  of an older keyframe and its neighbours near the current estimate. Its Gauss-Newton Hessian is
+  the measurement's information: in a corridor the walls pin the heading and the side
+  offset, not the distance along it, and the odometry then carries that direction;
+* **pose graph**: GTSAM's iSAM2 (BSD) over planar poses (``Pose2``), with one odometry
+  factor (sigmas from the motion: :class:`SlamParams`) and one registration factor (Huber
+  kernel) between consecutive keyframes, and a loop-closure factor (Cauchy kernel)
+  for each accepted older match.
+
+A keyframe is made every ``keyframe_distance_m`` or ``keyframe_angle_rad`` of odometry
+motion. Its cloud is the depth frame (every ``pixel_step``-th pixel, 0.5 to
+``max_depth_m``) in base_link, voxel-downsampled. The pose between keyframes is the
+latest keyframe's estimate times the odometry since; so ``T_map_odom`` =
+X_k O_k^-1 changes only at keyframes (and jumps when a loop closes). Each keyframe keeps
+its stamp and its cloud, so what was built on the old poses can be rebuilt
+(:meth:`Slam.keyframe_poses`).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from typing import Dict, List, Optional, Tuple
+
+import numpy as np
+
+from placard_discovery.geometry import planar_matrix, planar_pose
+from placard_discovery.localization import Localizer
+
+
+@dataclass
+class SlamParams:
+    keyframe_distance_m: float = 0.3       # a new keyframe after this much travel
+    keyframe_angle_rad: float = 0.3        # ... or this much turn
+    pixel_step: int = 4                    # every n-th depth pixel in each direction
+    max_depth_m: float = 4.0               # farther readings are left out [m]
+    voxel_m: float = 0.05                  # downsampling of each keyframe's cloud [m]
+    min_points: int = 200                  # a sparser cloud is not registered (blank wall, no depth)
+    max_correspondence_m: float = 0.25     # VGICP's pairing distance [m]
+    local_map_keyframes: int = 8           # the last keyframes the new one is aligned to
+    local_voxel_m: float = 0.1             # the local map's voxels [m]
+    min_inlier_fraction: float = 0.3       # a registration pairs at least this much of its source
+    information_scale: float = 1.0         # VGICP's Hessian times this is the factor's information
+    # the odometry factor's sigmas: a fraction of the motion, and a floor
+    odom_distance_sigma: float = 0.03      # of the distance driven
+    odom_rotation_sigma: float = 0.06      # of the angle turned
+    odom_heading_per_m: float = 0.01       # heading sigma per metre driven [rad/m]
+    odom_sigma_floor: Tuple[float, float, float] = (0.005, 0.005, 0.003)   # [m, m, rad]
+    # loop closures
+    loop_radius_m: float = 2.0             # older keyframes this near the estimate are tried
+    loop_min_gap: int = 15                 # ... and at least this many keyframes older
+    loop_max_candidates: int = 2           # per keyframe, the nearest
+    loop_max_correction_m: float = 1.0     # a match this far from the estimate is not believed
+    loop_max_correction_rad: float = 0.35
+
+
+@dataclass
+class Keyframe:
+    index: int
+    stamp: float
+    odom: np.ndarray        # 4x4 T_odom_base at the stamp
+    cloud: object           # small_gicp.PointCloud in base_link (with covariances)
+    n_points: int
+
+
+class Slam(Localizer):
+    """``T_base_camera``: the depth camera's optical frame in base_link (4x4). Map is fixed
+    at the start: map -> odom starts as the identity (odom's origin is the start pose in
+    map), as with odometry alone."""
+
+    name = "slam"
+
+    def __init__(self, T_base_camera: np.ndarray, params: Optional[SlamParams] = None):
+        import importlib
+        import gtsam
+        importlib.import_module("small_gicp")   # fail here, not at the first keyframe
+        super().__init__()
+        self.params = params or SlamParams()
+        self.T_base_camera = np.asarray(T_base_camera, float)
+        self.keyframes: List[Keyframe] = []
+        self.poses: Dict[int, Tuple[float, float, float]] = {}   # keyframe -> (x, y, yaw) in map
+        self._gtsam = gtsam
+        self._isam = gtsam.ISAM2(gtsam.ISAM2Params())
+        self.stats = {"keyframes": 0, "registrations": 0, "registration_failed": 0, "loops_tried": 0,
+                      "loops_accepted": 0, "loops_rejected": 0, "corrections_m": 0.0}
+
+    # ------------------------------------------------------------------ Localizer
+    def update(self, stamp: float, T_odom_base: np.ndarray, frame=None) -> None:
+        super().update(stamp, T_odom_base, frame)
+        if frame is None or frame.depth is None:
+            return
+        if self.keyframes:
+            last = self.keyframes[-1]
+            d = planar_pose(np.linalg.inv(last.odom) @ self.T_odom_base)
+            if (math.hypot(d[0], d[1]) < self.params.keyframe_distance_m
+                    and abs(d[2]) < self.params.keyframe_angle_rad):
+                return
+        self._add_keyframe(stamp, frame)
+
+    # ------------------------------------------------------------------ keyframes
+    def _cloud(self, frame):
+        import small_gicp
+        p = self.params
+        s = max(1, int(p.pixel_step))
+        depth = frame.depth[::s, ::s]
+        h, w = depth.shape
+        v, u = np.mgrid[0:h, 0:w]
+        u, v = u.ravel() * s, v.ravel() * s
+        z = depth.ravel().astype(np.float64)
+        ok = np.isfinite(z) & (z > 0.0) & (z <= p.max_depth_m)
+        K = frame.K
+        z, u, v = z[ok], u[ok], v[ok]
+        pts = np.stack([(u - K[0, 2]) * z / K[0, 0], (v - K[1, 2]) * z / K[1, 1], z], axis=1)
+        pts = pts @ self.T_base_camera[:3, :3].T + self.T_base_camera[:3, 3]
+        if len(pts) < p.min_points:
+            return None, len(pts)
+        cloud, _ = small_gicp.preprocess_points(pts, downsampling_resolution=p.voxel_m, num_neighbors=10)
+        return cloud, cloud.size()
+
+    def _register(self, anchor: Keyframe, around: List[Keyframe], source: Keyframe, guess: np.ndarray):
+        """``source``'s pose in ``anchor``'s frame (4x4) and its 3x3 planar information,
+        aligned to the map of the keyframes ``around`` (at their estimates), or None when it
+        did not hold; ``guess``: the initial pose in ``anchor``'s frame."""
+        import small_gicp
+        p = self.params
+        T_anchor_map = np.linalg.inv(planar_matrix(self.poses[anchor.index]))
+        local = small_gicp.GaussianVoxelMap(p.local_voxel_m)
+        for kf in around:
+            if kf.cloud is not None:
+                local.insert(kf.cloud, T_anchor_map @ planar_matrix(self.poses[kf.index]))
+        r = small_gicp.align(local, source.cloud, init_T_target_source=guess,
+                             max_correspondence_distance=p.max_correspondence_m, max_iterations=30)
+        # not converged in max_iterations: measured to be off (gdc_3ne: 15 cm median), dropped
+        if not r.converged or r.num_inliers < p.min_inlier_fraction * source.n_points:
+            return None
+        H = np.asarray(r.H, float)
+        # small_gicp's tangent is (rx, ry, rz, tx, ty, tz); keep (tx, ty, rz), marginalize the rest
+        keep, drop = [3, 4, 2], [0, 1, 5]
+        Hkk, Hkd, Hdd = H[np.ix_(keep, keep)], H[np.ix_(keep, drop)], H[np.ix_(drop, drop)]
+        info = Hkk - Hkd @ np.linalg.solve(Hdd + 1e-9 * np.eye(3), Hkd.T)
+        info = 0.5 * (info + info.T) * p.information_scale
+        w, V = np.linalg.eigh(info)
+        info = (V * np.maximum(w, 1e-6)) @ V.T
+        return np.asarray(r.T_target_source, float), info
+
+    def _odometry_noise(self, d: Tuple[float, float, float]):
+        p = self.params
+        dist, ang = math.hypot(d[0], d[1]), abs(d[2])
+        fx, fy, fth = p.odom_sigma_floor
+        sig = np.array([max(fx, p.odom_distance_sigma * dist), max(fy, p.odom_distance_sigma * dist),
+                        max(fth, p.odom_rotation_sigma * ang + p.odom_heading_per_m * dist)])
+        return self._gtsam.noiseModel.Diagonal.Sigmas(sig)
+
+    def _between(self, i: int, j: int, T: np.ndarray, noise):
+        g = self._gtsam
+        x, y, th = planar_pose(T)
+        return g.BetweenFactorPose2(i, j, g.Pose2(x, y, th), noise)
+
+    def _add_keyframe(self, stamp: float, frame) -> None:
+        g = self._gtsam
+        cloud, n = self._cloud(frame)
+        if cloud is None and self.keyframes:
+            return   # nothing to register: wait for a frame with depth
+        k = len(self.keyframes)
+        kf = Keyframe(k, float(stamp), self.T_odom_base.copy(), cloud, n)
+        graph, values = g.NonlinearFactorGraph(), g.Values()
+        pose_now = planar_pose(self.T_map_odom @ self.T_odom_base)   # the odometry's prediction
+        if k == 0:
+            graph.add(g.PriorFactorPose2(0, g.Pose2(*pose_now),
+                                         g.noiseModel.Diagonal.Sigmas(np.array([1e-4, 1e-4, 1e-5]))))
+        else:
+            prev = self.keyframes[-1]
+            T_odo = np.linalg.inv(prev.odom) @ kf.odom
+            d = planar_pose(T_odo)
+            graph.add(self._between(prev.index, k, T_odo, self._odometry_noise(d)))
+            self.stats["registrations"] += 1
+            around = self.keyframes[-self.params.local_map_keyframes:]
+            reg = (self._register(prev, around, kf, T_odo)
+                   if cloud is not None and any(a.cloud is not None for a in around) else None)
+            if reg is None:
+                self.stats["registration_failed"] += 1
+            else:
+                T, info = reg
+                noise = g.noiseModel.Robust.Create(g.noiseModel.mEstimator.Huber.Create(1.345),
+                                                   g.noiseModel.Gaussian.Information(info))
+                graph.add(self._between(prev.index, k, T, noise))
+            xp = self.poses[prev.index]
+            pose_now = planar_pose(planar_matrix(xp) @ T_odo)
+        values.insert(k, g.Pose2(*pose_now))
+        self.keyframes.append(kf)
+        self.stats["keyframes"] += 1
+        if k > 0 and cloud is not None:
+            self._loop_closures(kf, pose_now, graph)
+        self._isam.update(graph, values)
+        est = self._isam.calculateEstimate()
+        before = self.poses.get(k - 1)
+        for i in range(k + 1):
+            p = est.atPose2(i)
+            self.poses[i] = (p.x(), p.y(), p.theta())
+        if before is not None:
+            self.stats["corrections_m"] = max(self.stats["corrections_m"], math.hypot(
+                before[0] - self.poses[k - 1][0], before[1] - self.poses[k - 1][1]))
+        self.T_map_odom = planar_matrix(self.poses[k]) @ np.linalg.inv(kf.odom)
+
+    def _loop_closures(self, kf: Keyframe, pose_now, graph) -> None:
+        g, p = self._gtsam, self.params
+        cands = []
+        for old in self.keyframes[:max(0, kf.index - p.loop_min_gap)]:
+            if old.cloud is None:
+                continue
+            xo = self.poses[old.index]
+            dist = math.hypot(xo[0] - pose_now[0], xo[1] - pose_now[1])
+            if dist <= p.loop_radius_m:
+                cands.append((dist, old))
+        for _, old in sorted(cands, key=lambda c: c[0])[:p.loop_max_candidates]:
+            self.stats["loops_tried"] += 1
+            guess = np.linalg.inv(planar_matrix(self.poses[old.index])) @ planar_matrix(pose_now)
+            lo = max(0, old.index - p.local_map_keyframes // 2)
+            reg = self._register(old, self.keyframes[lo:lo + p.local_map_keyframes], kf, guess)
+            if reg is None:
+                self.stats["loops_rejected"] += 1
+                continue
+            T, info = reg
+            corr = np.linalg.inv(guess) @ T
+            dx, dy, dth = planar_pose(corr)
+            if math.hypot(dx, dy) > p.loop_max_correction_m or abs(dth) > p.loop_max_correction_rad:
+                self.stats["loops_rejected"] += 1
+                continue
+            self.stats["loops_accepted"] += 1
+            noise = g.noiseModel.Robust.Create(g.noiseModel.mEstimator.Cauchy.Create(1.0),
+                                               g.noiseModel.Gaussian.Information(info))
+            graph.add(self._between(old.index, kf.index, T, noise))
+
+    def keyframe_poses(self) -> List[Tuple[float, Tuple[float, float, float]]]:
+        """(stamp, (x, y, yaw) in map) of every keyframe as the graph has it now."""
+        return [(kf.stamp, self.poses[kf.index]) for kf in self.keyframes]
