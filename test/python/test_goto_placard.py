@@ -78,3 +78,16 @@ def test_goto_drives_to_a_placard_of_office_small_and_faces_it():
         sim.close()
     assert r["arrived"], r
     assert r["collisions"] == 0 and r["xy_err"] <= 0.2 and r["yaw_err_deg"] <= 15.0
+
+
+def test_free_on_costmap_is_a_known_cheap_cell_of_the_map():
+    from types import SimpleNamespace
+
+    from placard_discovery.discovery.port import free_on_costmap
+    cells = np.array([[0, 59, 60], [-1, 0, 100]], np.int8)
+    view = SimpleNamespace(cells=cells, resolution=0.5, origin=(1.0, 2.0))
+    assert free_on_costmap(view, 1.1, 2.1, 60) and free_on_costmap(view, 1.6, 2.1, 60)
+    assert not free_on_costmap(view, 2.1, 2.1, 60)        # cost 60: not below the threshold
+    assert not free_on_costmap(view, 1.1, 2.6, 60)        # unknown
+    assert not free_on_costmap(view, 0.9, 2.1, 60) and not free_on_costmap(view, 2.6, 2.1, 60)
+    assert not free_on_costmap(view, float("nan"), 2.1, 60) and not free_on_costmap(None, 1.1, 2.1, 60)

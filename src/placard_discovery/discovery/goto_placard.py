@@ -19,10 +19,12 @@ from __future__ import annotations
 import math
 import re
 from dataclasses import dataclass, field
+from types import SimpleNamespace
 from typing import Callable, List, Optional, Sequence, Tuple
 
 import numpy as np
 
+from placard_discovery.discovery.port import free_on_costmap
 from placard_discovery.discovery.viewpoint import PlaneFit, Viewpoint, choose_viewpoint
 
 SUFFIX = re.compile(r"[A-Z]$")
@@ -109,9 +111,6 @@ def arrived(pose: Tuple[float, float, float], goal: Tuple[float, float, float],
 def costmap_free(costmap, free_threshold: int = 60) -> Callable[[float, float], bool]:
     """is_free(x, y) on a costmap Grid2D: a known cell of cost below ``free_threshold``
     (the discovery ports' rule for viewpoints)."""
-    cells = costmap.to_array()
-
-    def is_free(x: float, y: float) -> bool:
-        c = costmap.world_to_cell(float(x), float(y))
-        return c is not None and 0 <= int(cells[c[1], c[0]]) < free_threshold
-    return is_free
+    view = SimpleNamespace(cells=costmap.to_array(), resolution=costmap.resolution,
+                           origin=(costmap.origin_x, costmap.origin_y))
+    return lambda x, y: free_on_costmap(view, float(x), float(y), free_threshold)

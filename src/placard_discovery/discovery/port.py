@@ -16,11 +16,24 @@ ends, and ``tick`` at the control rate.
 
 from __future__ import annotations
 
+import math
 from typing import List, Optional, Protocol, Sequence, Tuple
 
 import numpy as np
 
 from placard_discovery.records import Detection, Frame, Observation
+
+
+def free_on_costmap(view, x: float, y: float, free_threshold: int) -> bool:
+    """Where the robot may stand, for the viewpoints of every strategy and for go-to: a
+    known cell of the costmap ``view`` (``cells``, ``resolution``, ``origin``) whose cost is
+    below ``free_threshold``; False off the map, on unknown cells and without a costmap."""
+    if view is None or not (math.isfinite(x) and math.isfinite(y)):
+        return False
+    col = int(math.floor((x - view.origin[0]) / view.resolution))
+    row = int(math.floor((y - view.origin[1]) / view.resolution))
+    h, w = view.cells.shape
+    return 0 <= row < h and 0 <= col < w and 0 <= int(view.cells[row, col]) < free_threshold
 
 
 class DiscoveryPort(Protocol):

@@ -16,6 +16,7 @@ from typing import Callable, Dict, List, Optional, Tuple
 
 import numpy as np
 
+from placard_discovery.discovery.port import free_on_costmap
 from placard_discovery.discovery.semantic_map import SemanticMap
 from placard_discovery.exploration.driver import ExplorationDriver, Owner
 from placard_discovery.records import Detection, Frame, Observation
@@ -199,13 +200,7 @@ class SimDiscoveryPort:
         return self._view
 
     def is_free(self, x: float, y: float) -> bool:
-        if self.costmap_grid is None:
-            return False
-        c = self.costmap_grid.world_to_cell(x, y)
-        if c is None:
-            return False
-        v = int(self.costmap().cells[c[1], c[0]])
-        return 0 <= v < self.free_threshold
+        return free_on_costmap(self.costmap(), x, y, self.free_threshold)
 
     def interrupt_exploration(self, reason: str) -> bool:
         return self.driver.interrupt(reason)

@@ -48,6 +48,7 @@ from sensor_msgs.msg import CameraInfo, Image
 from std_msgs.msg import Bool
 
 from placard_discovery import _core
+from placard_discovery.discovery.port import free_on_costmap
 from placard_discovery.records import Detection, Frame, Observation
 from placard_discovery.mapping.octomap_mapper import DepthFrameError, depth_to_metres, intrinsics
 from placard_discovery.msg import ExplorationStatus, PlacardArray, PlacardDetectionArray
@@ -225,13 +226,7 @@ class RosDiscoveryPort:
             return View
 
     def is_free(self, x: float, y: float) -> bool:
-        view = self.costmap()
-        if view is None:
-            return False
-        col = int(math.floor((x - view.origin[0]) / view.resolution))
-        row = int(math.floor((y - view.origin[1]) / view.resolution))
-        h, w = view.cells.shape
-        return 0 <= row < h and 0 <= col < w and 0 <= int(view.cells[row, col]) < self.p["free_threshold"]
+        return free_on_costmap(self.costmap(), x, y, self.p["free_threshold"])
 
     def _call(self, srv, timeout: Optional[float] = None, **request):
         """srv(**request), or None when it fails or does not answer within ``timeout``
