@@ -87,8 +87,8 @@ class _Costmap:
 
 
 def test_mapped_wall_normal_replaces_a_fit_that_is_off_the_wall():
-    from placard_discovery.discovery.viewpoint import (PlaneFit, choose_viewpoint, map_wall_normal,
-                                                       with_map_normal)
+    from placard_discovery.discovery.viewpoint import (PlaneFit, choose_viewpoint, map_normal_planes,
+                                                       map_wall_normal)
     cells = np.zeros((100, 100), np.int8)
     cells[:, 60] = 100                    # a wall x = 3.0 .. 3.05 along y, open to -x
     # the fitted plane is 70 degrees off the wall (a box that let in a door frame)
@@ -100,13 +100,36 @@ def test_mapped_wall_normal_replaces_a_fit_that_is_off_the_wall():
     # nothing is free along the fitted normal (it runs along the wall into clutter) ...
     is_free = lambda x, y: x < 2.8 and abs(y - 2.5) < 0.3
     assert choose_viewpoint(plane, is_free, 0.8, 1.6, (15.0, 30.0)) is None
-    # ... and along the map's normal the paper's first free distance is found
-    mapped = with_map_normal(plane, _Costmap(cells))
-    vp = choose_viewpoint(mapped, is_free, 0.8, 1.6, (15.0, 30.0))
+    # ... and along the map's normal the paper's first free distance is found; a fit this
+    # far off (cosine 0.34) says little of the side, so the other side comes next
+    mapped = map_normal_planes(plane, _Costmap(cells))
+    assert [m.normal[0] for m in mapped] == pytest.approx([-1.0, 1.0], abs=1e-6)
+    vp = choose_viewpoint(mapped[0], is_free, 0.8, 1.6, (15.0, 30.0))
     assert vp is not None and vp.angle_deg == 0.0 and vp.x == pytest.approx(2.2) and vp.y == pytest.approx(2.5)
-    # a fit that agrees with the map gives no second search; a corner gives no map normal
-    assert with_map_normal(PlaneFit(plane.centre, np.array([-1.0, 0.05, 0.0]), 0.9, 200), _Costmap(cells)) is None
-    corner = cells.copy()
+    # 42 deg off: the fit's side holds; a fit that agrees with the map: no second search
+    assert len(map_normal_planes(PlaneFit(plane.centre, np.array([-1.0, -0.9, 0.0]), 0.9, 200),
+                                 _Costmap(cells))) == 1
+    assert map_normal_planes(PlaneFit(plane.centre, np.array([-1.0, 0.05, 0.0]), 0.9, 200), _Costmap(cells)) == []
+    # an L corner (both arms as long) gives no map normal, nor does an empty map
+    corner = np.zeros((100, 100), np.int8)
+    corner[50:, 60] = 100
     corner[50, 40:61] = 100
     assert map_wall_normal(_Costmap(corner), (3.0, 2.5), (-1.0, 0.0)) is None
     assert map_wall_normal(_Costmap(np.zeros((100, 100), np.int8)), (3.0, 2.5), (-1.0, 0.0)) is None
+
+
+def test_mapped_wall_normal_of_a_wall_mapped_as_two_faces_beside_a_door():
+    """floor_d3's 2.402 (run at 7062116): a 15 cm wall mapped as its two faces, ending at a
+    door's jamb 10 cm from the placard; the spread of all cells within 0.3 m was no line,
+    and the fit (of the jamb) pointed along the wall."""
+    from placard_discovery.discovery.viewpoint import PlaneFit, map_normal_planes, map_wall_normal
+    cells = np.zeros((100, 100), np.int8)
+    cells[50:, 60:62] = 100               # the west face x = 3.0 .. 3.1, from y = 2.5 north
+    cells[50:, 64:66] = 100               # the east face
+    cells[50:52, 60:66] = 100             # the jamb, y = 2.5 .. 2.6
+    n = map_wall_normal(_Costmap(cells), (3.0, 2.72), (0.25, 0.93))
+    assert n is not None and abs(n[0]) > math.cos(math.radians(5))     # within 5 deg of the face
+    # the fit (of the jamb) says nothing of the side: the camera's side first
+    plane = PlaneFit(np.array([3.0, 2.72, 1.5]), np.array([0.26, 0.97, 0.0]), 0.9, 100,
+                     seen_from=np.array([2.2, 4.0, 1.25]))
+    assert [round(m.normal[0]) for m in map_normal_planes(plane, _Costmap(cells))] == [-1, 1]

@@ -32,7 +32,7 @@ Beyond the paper, so that the robot does not loop on one placard:
 - when nothing along the normal is free, GetWaypoint also tries directions turned by
   ``oblique_deg`` from it (:func:`~.viewpoint.choose_viewpoint`), and then, when the mapped
   wall at the placard lies more than 20 degrees off the fitted plane, the same search
-  along the map's normal (``map_normal``; :func:`~.viewpoint.with_map_normal`);
+  along the map's normal (``map_normal``; :func:`~.viewpoint.map_normal_planes`);
 - detections farther than ``max_range_m`` (depth too noisy to fit a plane) wait until the
   robot is closer; a placard seen only from that far is remembered, and the sweep visits
   it when exploration is done (on gdc_3ne, seed 0, with the explorer re-planning once a
@@ -54,7 +54,7 @@ import numpy as np
 from placard_discovery.discovery.port import DiscoveryPort, Strategy
 from placard_discovery.records import Detection, Frame
 from placard_discovery.discovery.viewpoint import (MIN_WALL_NORMAL_XY, PlaneFit, Viewpoint, box_cloud,
-                                                   choose_viewpoint, fit_plane, with_map_normal)
+                                                   choose_viewpoint, fit_plane, map_normal_planes)
 
 
 @dataclass
@@ -287,16 +287,15 @@ class InterruptableFrontierExploration(Strategy):
         if viewpoint is not None or not p.map_normal:
             return viewpoint
         costmap = self.port.costmap()
-        mapped = with_map_normal(plane, costmap) if costmap is not None else None
-        if mapped is None:
-            return None
-        viewpoint = choose_viewpoint(mapped, is_free, p.min_dist_m, p.max_dist_m, p.oblique_deg)
-        if viewpoint is not None:
-            self.port.log(f"ife: no free viewpoint along the fitted normal ({plane.normal[0]:.2f}, "
-                          f"{plane.normal[1]:.2f}) of the placard at ({plane.centre[0]:.2f}, "
-                          f"{plane.centre[1]:.2f}); the mapped wall's ({mapped.normal[0]:.2f}, "
-                          f"{mapped.normal[1]:.2f}) gives {viewpoint.describe()}")
-        return viewpoint
+        for mapped in (map_normal_planes(plane, costmap) if costmap is not None else []):
+            viewpoint = choose_viewpoint(mapped, is_free, p.min_dist_m, p.max_dist_m, p.oblique_deg)
+            if viewpoint is not None:
+                self.port.log(f"ife: no free viewpoint along the fitted normal ({plane.normal[0]:.2f}, "
+                              f"{plane.normal[1]:.2f}) of the placard at ({plane.centre[0]:.2f}, "
+                              f"{plane.centre[1]:.2f}); the mapped wall's ({mapped.normal[0]:.2f}, "
+                              f"{mapped.normal[1]:.2f}) gives {viewpoint.describe()}")
+                return viewpoint
+        return None
 
     def _sweep_next(self) -> bool:
         """Exploration is done: drive to the nearest placard seen but never scanned that

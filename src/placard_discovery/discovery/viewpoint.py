@@ -23,14 +23,14 @@ The variable distance is what lets IFE look past a low obstacle in front of the 
    wall, and no viewpoint along it was ever free). When no viewpoint along the fitted
    normal is free, the wall of the map at the placard gives a second normal
    (``map_wall_normal``: the principal line of the mapped obstacle cells around it) and
-   the same search runs along that (``with_map_normal``).
+   the same search runs along that (``map_normal_planes``).
 """
 
 from __future__ import annotations
 
 import math
 from dataclasses import dataclass
-from typing import Optional, Sequence, Tuple
+from typing import List, Optional, Sequence, Tuple
 
 import numpy as np
 
@@ -45,6 +45,7 @@ class PlaneFit:
     normal: np.ndarray     # (3,) unit, pointing towards the camera
     inlier_ratio: float    # share of the cloud within the RANSAC threshold
     n_points: int
+    seen_from: Optional[np.ndarray] = None   # (3,) the camera it was fitted from [m]
 
 
 @dataclass
@@ -130,18 +131,22 @@ def fit_plane(cloud: np.ndarray, camera_xyz: Sequence[float], threshold_m: float
     if float(np.dot(normal, np.asarray(camera_xyz, dtype=float) - centroid)) < 0:
         normal = -normal
     return PlaneFit(centre=np.median(pts, axis=0), normal=normal,
-                    inlier_ratio=best_count / n, n_points=n)
+                    inlier_ratio=best_count / n, n_points=n,
+                    seen_from=np.asarray(camera_xyz, dtype=float).copy())
 
 
 def map_wall_normal(costmap, centre_xy: Sequence[float], hint_xy: Sequence[float],
-                    radius_m: float = 0.3, lethal: int = 100, min_cells: int = 5,
-                    max_spread: float = 0.2) -> Optional[np.ndarray]:
-    """The unit (x, y) normal of the mapped wall at ``centre_xy``: the obstacle cells
-    (cost >= ``lethal``) of ``costmap`` (``cells``, ``resolution``, ``origin``) within
-    ``radius_m`` of it lie along a line (principal axis); the normal is perpendicular to
-    it, on the side of ``hint_xy`` (a direction, e.g. the fitted normal). None with fewer
-    than ``min_cells`` cells or when they do not lie along one line (second spread over
-    first above ``max_spread``: a corner, a pillar, clutter)."""
+                    radius_m: float = 0.8, lethal: int = 100, min_cells: int = 5,
+                    corner_ratio: float = 0.6, near_m: float = 0.05) -> Optional[np.ndarray]:
+    """The unit (x, y) normal of the mapped wall at ``centre_xy``, on the side of
+    ``hint_xy`` (a direction, e.g. the fitted normal): of the lines of obstacle cells
+    (cost >= ``lethal``) of ``costmap`` (``cells``, ``resolution``, ``origin``) passing
+    within ``near_m`` of the centre (every 5 deg and half a cell), the one with the
+    longest unbroken run of cells within ``radius_m``, refined by the principal axis of
+    that run's cells. A wall mapped as its two faces, or ending at a door's jamb beside
+    the placard, still gives its face's line. None with fewer than ``min_cells`` cells
+    on it, or when a line 45 deg or more from it runs ``corner_ratio`` as long (a
+    corner, a pillar, clutter)."""
     cells = np.asarray(costmap.cells)
     res = float(costmap.resolution)
     ox, oy = float(costmap.origin[0]), float(costmap.origin[1])
@@ -153,13 +158,32 @@ def map_wall_normal(costmap, centre_xy: Sequence[float], hint_xy: Sequence[float
     if ra >= rb or ca >= cb:
         return None
     rows, cols = np.nonzero(cells[ra:rb, ca:cb] >= lethal)
-    pts = np.stack([ox + (cols + ca + 0.5) * res, oy + (rows + ra + 0.5) * res], axis=1)
-    pts = pts[np.hypot(pts[:, 0] - centre_xy[0], pts[:, 1] - centre_xy[1]) <= radius_m]
-    if len(pts) < min_cells:
+    rel = np.stack([ox + (cols + ca + 0.5) * res, oy + (rows + ra + 0.5) * res], axis=1) - \
+        np.asarray(centre_xy[:2], float)
+    rel = rel[np.hypot(rel[:, 0], rel[:, 1]) <= radius_m]
+    if len(rel) < min_cells:
         return None
-    evals, evecs = np.linalg.eigh(np.cov((pts - pts.mean(axis=0)).T))
-    if evals[1] <= 0 or evals[0] > max_spread * evals[1]:
+    angles = np.radians(np.arange(0.0, 180.0, 5.0))
+    offsets = np.arange(-near_m, near_m + 1e-9, 0.5 * res)
+    runs = np.zeros(len(angles), int)          # the longest run along each direction
+    best, best_cells = 0, None
+    for i, a in enumerate(angles):
+        across = rel @ np.array([-math.sin(a), math.cos(a)])
+        along = rel @ np.array([math.cos(a), math.sin(a)])
+        for o in offsets:
+            on = np.abs(across - o) <= 0.5 * res
+            r = _longest_run(along[on], 1.5 * res)
+            if r > runs[i]:
+                runs[i] = r
+                if r > runs[best] or best_cells is None:
+                    best, best_cells = i, on
+    if best_cells is None or runs[best] < min_cells:
         return None
+    apart = np.abs(((np.degrees(angles - angles[best]) + 90.0) % 180.0) - 90.0) >= 45.0
+    if runs[apart].max() >= corner_ratio * runs[best]:
+        return None
+    on = rel[best_cells]
+    _, evecs = np.linalg.eigh(np.cov((on - on.mean(axis=0)).T))
     line = evecs[:, 1]
     normal = np.array([-line[1], line[0]])
     if float(np.dot(normal, np.asarray(hint_xy, dtype=float)[:2])) < 0:
@@ -167,16 +191,38 @@ def map_wall_normal(costmap, centre_xy: Sequence[float], hint_xy: Sequence[float
     return normal
 
 
-def with_map_normal(plane: PlaneFit, costmap, min_angle_deg: float = 20.0) -> Optional[PlaneFit]:
-    """``plane`` with its normal replaced by the mapped wall's (``map_wall_normal``, on
-    the fitted normal's side), or None when the map gives none or one within
-    ``min_angle_deg`` of the fit (the same search again would change nothing)."""
+def _longest_run(along: np.ndarray, max_gap: float) -> int:
+    """The most positions of ``along`` (1-D) in one run with no gap over ``max_gap``."""
+    if len(along) == 0:
+        return 0
+    breaks = np.nonzero(np.diff(np.sort(along)) > max_gap)[0] + 1
+    return int(np.diff(np.concatenate([[0], breaks, [len(along)]])).max())
+
+
+def map_normal_planes(plane: PlaneFit, costmap, min_angle_deg: float = 20.0,
+                      ambiguous_cos: float = 0.5) -> List[PlaneFit]:
+    """``plane`` with its normal replaced by the mapped wall's (``map_wall_normal``), to
+    search again: the fitted normal's side and, when the fit runs nearly along the wall
+    (cosine with the wall's normal under ``ambiguous_cos``: it was a door frame or a side
+    wall, and says little of the side), the other side too, the side the camera saw it
+    from (``seen_from``) first: no camera sees a placard through its wall. Empty when the map
+    gives no normal or one within ``min_angle_deg`` of the fit (the same search again
+    would change nothing)."""
     fitted = plane.normal[:2] / max(float(np.linalg.norm(plane.normal[:2])), 1e-9)
     n = map_wall_normal(costmap, plane.centre[:2], fitted)
-    if n is None or math.degrees(math.acos(float(np.clip(np.dot(n, fitted), -1.0, 1.0)))) < min_angle_deg:
-        return None
-    return PlaneFit(centre=plane.centre.copy(), normal=np.array([n[0], n[1], 0.0]),
-                    inlier_ratio=plane.inlier_ratio, n_points=plane.n_points)
+    if n is None:
+        return []
+    cos = float(np.clip(np.dot(n, fitted), -1.0, 1.0))
+    if math.degrees(math.acos(cos)) < min_angle_deg:
+        return []
+    sides = [n]
+    if cos < ambiguous_cos:
+        sides = [n, -n]
+        if plane.seen_from is not None and float(np.dot(n, plane.seen_from[:2] - plane.centre[:2])) < 0:
+            sides = [-n, n]
+    return [PlaneFit(centre=plane.centre.copy(), normal=np.array([m[0], m[1], 0.0]),
+                     inlier_ratio=plane.inlier_ratio, n_points=plane.n_points, seen_from=plane.seen_from)
+            for m in sides]
 
 
 def candidate_distances(min_dist_m: float, max_dist_m: float) -> np.ndarray:
