@@ -7,6 +7,8 @@
   <arg name="real_time_factor" default="1.0" doc="simulated over wall seconds; 0: as fast as the CPU allows"/>
   <arg name="camera_rate" default="10.0" doc="frames per simulated second [Hz]"/>
   <arg name="camera" default="ideal" doc="ideal (the renderer's pinhole frame) or realistic (blur, exposure, noise, lens, JPEG, Kinect depth)"/>
+  <arg name="localization" default="ground_truth" doc="who gives map to odom: ground_truth (this node, as fake_localization), odometry (the identity: the pose drifts with the wheels) or none (another node)"/>
+  <arg name="odometry" default="realistic" doc="the wheel odometry: realistic (a robot's errors, drawn per seed) or ideal (the true motion)"/>
   <param name="/use_sim_time" value="true"/>
   <node pkg="placard_discovery" type="sim" name="sim" output="screen" required="true">
     <rosparam command="load" file="$(find placard_discovery)/config/sim.yaml"/>
@@ -15,6 +17,8 @@
     <param name="real_time_factor" value="$(arg real_time_factor)"/>
     <param name="camera_rate" value="$(arg camera_rate)"/>
     <param name="camera/model" value="$(arg camera)"/>
+    <param name="localization" value="$(arg localization)"/>
+    <param name="odometry" value="$(arg odometry)"/>
     <env name="MUJOCO_GL" value="egl"/>
   </node>
 </launch>
