@@ -7,7 +7,7 @@
   <arg name="real_time_factor" default="0.0" doc="simulated over wall seconds; 0: as fast as the CPU allows"/>
   <arg name="camera_rate" default="10.0" doc="frames per simulated second [Hz]"/>
   <arg name="camera" default="ideal" doc="the simulated camera: ideal or realistic"/>
-  <arg name="localization" default="ground_truth" doc="where the stack's pose comes from: ground_truth or odometry (docs/localization.md)"/>
+  <arg name="localization" default="ground_truth" doc="where the stack's pose comes from: ground_truth, odometry or slam (the slam node; docs/localization.md)"/>
   <arg name="rviz" default="false" doc="true: open rviz with config/placard_discovery.rviz"/>
   <arg name="out" default="$(env HOME)/.ros/placard_discovery/$(arg world)_$(arg strategy)_$(arg seed)" doc="the run folder: metrics.json, semantic_map.yaml, trajectory.csv, map.png, report.md"/>
   <arg name="time_limit" default="14400" doc="simulated seconds before the evaluator ends the run [s]"/>
@@ -21,8 +21,10 @@
       <arg name="real_time_factor" value="$(arg real_time_factor)"/>
       <arg name="camera_rate" value="$(arg camera_rate)"/>
       <arg name="camera" value="$(arg camera)"/>
-      <arg name="localization" value="$(arg localization)"/>
+      <arg name="localization" value="$(eval 'none' if localization == 'slam' else localization)"/>
     </include>
+    <node if="$(eval localization == 'slam')" pkg="placard_discovery" type="slam" name="slam"
+          output="screen" respawn="true"/>
     <include file="$(find placard_discovery)/launch/discovery.launch">
       <arg name="strategy" value="$(arg strategy)"/>
       <arg name="world" value="$(arg world)"/>
