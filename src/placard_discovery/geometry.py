@@ -70,6 +70,17 @@ def yaw_matrix(yaw: float) -> np.ndarray:
     return np.array([[c, -s, 0.0], [s, c, 0.0], [0.0, 0.0, 1.0]])
 
 
+def arc_step(x: float, y: float, yaw: float, v: float, omega: float, dt: float) -> tuple:
+    """(x, y, yaw) after moving for ``dt`` at constant forward speed ``v`` and turn rate
+    ``omega`` (the exact arc; straight, with no turn, for |omega| <= 1e-9). The yaw is not
+    wrapped."""
+    if abs(omega) > 1e-9:
+        yaw2 = yaw + omega * dt
+        return (x + v / omega * (math.sin(yaw2) - math.sin(yaw)),
+                y - v / omega * (math.cos(yaw2) - math.cos(yaw)), yaw2)
+    return x + v * dt * math.cos(yaw), y + v * dt * math.sin(yaw), yaw
+
+
 def planar_matrix(pose: Sequence[float]) -> np.ndarray:
     """4x4 transform of a planar pose (x [m], y [m], yaw [rad])."""
     x, y, yaw = (float(v) for v in pose)

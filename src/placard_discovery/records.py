@@ -31,12 +31,8 @@ class Frame:
     depth_true: Optional[np.ndarray] = field(default=None, repr=False)  # simulator: noise-free
     D: Optional[np.ndarray] = None    # plumb_bob distortion of rgb (camera_info.D); None: rectified
     # simulator: the true pose of the optical frame where T_map_camera is the robot's estimate
+    # (records.true_camera reads it)
     T_map_camera_true: Optional[np.ndarray] = field(default=None, repr=False)
-
-    @property
-    def true_T_map_camera(self) -> np.ndarray:
-        """Where the camera really was (the evaluation's and the ground truth's pose)."""
-        return self.T_map_camera if self.T_map_camera_true is None else self.T_map_camera_true
 
     @property
     def width(self) -> int:
@@ -52,6 +48,15 @@ class Frame:
         return Frame(stamp=self.stamp, rgb=self.rgb, depth=self.depth, K=self.K,
                      T_map_camera=self.T_map_camera, D=self.D)
 
+
+
+def true_camera(frame) -> np.ndarray:
+    """Where a frame's camera truly was, for the ground truth and the evaluation: its
+    ``T_map_camera_true`` where the stack's ``T_map_camera`` is an estimate; a frame
+    without one (ground-truth localization, the evaluator node's views) is taken at its
+    word."""
+    T = getattr(frame, "T_map_camera_true", None)
+    return frame.T_map_camera if T is None else T
 
 @dataclass
 class Detection:

@@ -6,6 +6,7 @@ import sys
 
 from placard_discovery.cli import UsageError
 from placard_discovery.localization import LOCALIZATIONS
+from placard_discovery.sim.wheel_odometry import ODOMETRIES
 
 
 def register_group(p) -> None:
@@ -46,7 +47,7 @@ def register_group(p) -> None:
                         "fake_localization; default), odometry (the wheel odometry alone, "
                         "map -> odom fixed at the start: it drifts) or slam (the depth camera's "
                         "keyframe pose graph; docs/localization.md)")
-    p.add_argument("--odometry", choices=("realistic", "ideal"), default="realistic",
+    p.add_argument("--odometry", choices=ODOMETRIES, default="realistic",
                    help="the simulated wheel odometry: realistic (scale errors, heading random "
                         "walk, slips, drawn per seed; default) or ideal (the true motion)")
     p.add_argument("--floor", default=None, metavar="F",

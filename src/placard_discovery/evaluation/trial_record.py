@@ -21,6 +21,7 @@ from placard_discovery import _core
 from placard_discovery.evaluation.coverage import WallCoverage, reachable_floor
 from placard_discovery.evaluation.metrics import FATES, placard_fates, score_placards
 from placard_discovery.files import write_json_atomic
+from placard_discovery.records import true_camera
 
 
 class TrialRecord:
@@ -242,13 +243,6 @@ def drops_near(drops, xy, radius_m: float = 1.0) -> Dict[str, int]:
         if d["position"] is not None and math.dist(d["position"], xy) <= radius_m:
             out[d["reason"]] = out.get(d["reason"], 0) + d["count"]
     return dict(sorted(out.items(), key=lambda kv: -kv[1]))
-
-
-def true_camera(frame) -> np.ndarray:
-    """Where a frame's camera truly was (a frame without a separate true pose is taken at
-    its word: the ground-truth localization's and the evaluator node's)."""
-    T = getattr(frame, "T_map_camera_true", None)
-    return frame.T_map_camera if T is None else T
 
 
 def trajectory_error(rows: Sequence[Sequence[float]]) -> Dict[str, float]:

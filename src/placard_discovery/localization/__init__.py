@@ -33,11 +33,9 @@ class Localizer:
     def __init__(self):
         self.T_map_odom = np.eye(4)
         self.T_odom_base = np.eye(4)
-        self.stamp = float("nan")
 
     def update(self, stamp: float, T_odom_base: np.ndarray, frame=None) -> None:
         """The odometry's base_link at ``stamp`` (and the frame taken then, if any)."""
-        self.stamp = float(stamp)
         self.T_odom_base = np.asarray(T_odom_base, float)
 
     def T_map_base(self) -> np.ndarray:

@@ -6,8 +6,8 @@ python3-rosbag under the topics a TurtleBot-class robot's drivers publish, which
 robot.launch's defaults: ``/camera/rgb/image_raw`` (rgb8) and ``/camera/rgb/camera_info``,
 ``/camera/depth_registered/image`` (32FC1 [m], registered to the colour image) and its
 ``camera_info``, ``/odom`` and ``/tf`` (``odom -> base_link``: the simulated wheel
-odometry's; the SLAM's ``map -> odom``: what brings it onto the simulator's truth) and ``/tf_static`` (``base_link -> camera_link ->
-camera_rgb_optical_frame``). ``rosbag play --clock`` of the file drives robot.launch with
+odometry's; the SLAM's ``map -> odom``: what brings it onto the simulator's truth) and
+``/tf_static`` (``base_link -> camera_link -> camera_rgb_optical_frame``). ``rosbag play --clock`` of the file drives robot.launch with
 no simulator on the graph (test/rostest/bag_replay.test)."""
 
 from __future__ import annotations

@@ -173,7 +173,7 @@ def build_mjcf(world: World, app: Appearance, width: int, height: int, fovy_deg:
                 f'quat="{q[0]:.7f} {q[1]:.7f} {q[2]:.7f} {q[3]:.7f}" material="{tn}"/>')
             labels[gname] = (cls, s.id, s.text)
     # door frame trims: flat strips on the corridor-side wall around each opening
-    signs = list(world.placards) + list(world.distractors)
+    signs = world.signs()
     for k, d in enumerate(world.doors):
         if d.corridor_normal is None:
             continue

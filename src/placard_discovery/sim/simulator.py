@@ -36,9 +36,9 @@ from typing import Dict, List, Optional, Tuple
 import cv2
 import numpy as np
 
-from placard_discovery.geometry import planar_matrix
+from placard_discovery.geometry import arc_step, planar_matrix
 from placard_discovery.mapping.contacts import BUMPER_EDGE_OFFSET_M
-from placard_discovery.records import Frame
+from placard_discovery.records import Frame, true_camera
 from placard_discovery.robot import (MAX_ANGULAR_ACCEL, MAX_ANGULAR_VEL, MAX_LINEAR_ACCEL, MAX_LINEAR_VEL,
                                      RADIUS_M)
 from placard_discovery.world.model import Sign, World
@@ -330,13 +330,7 @@ class Simulator:
         h = dt / n
         x, y, th = self._pose
         for k in range(n):
-            if abs(self.omega) > 1e-9:
-                th2 = th + self.omega * h
-                x2 = x + self.v / self.omega * (math.sin(th2) - math.sin(th))
-                y2 = y - self.v / self.omega * (math.cos(th2) - math.cos(th))
-            else:
-                th2 = th
-                x2, y2 = x + self.v * h * math.cos(th), y + self.v * h * math.sin(th)
+            x2, y2, th2 = arc_step(x, y, th, self.v, self.omega, h)
             if abs(self.v) > 0 and self.in_collision(x2, y2) and \
                     not self._escaping(x, y, x2, y2):
                 # The wall stops the translation; a round base still turns in place (its
@@ -517,8 +511,9 @@ class Simulator:
         top-right, bottom-right, bottom-left), distance [m], angle off the normal [deg],
         visible pixels (from the mask when the frame has one, else from the depth test of
         a 5x5 grid of points on the sign)."""
-        T_cam_map = np.linalg.inv(frame.true_T_map_camera)
-        cam_pos = frame.true_T_map_camera[:3, 3]
+        T_true = true_camera(frame)
+        T_cam_map = np.linalg.inv(T_true)
+        cam_pos = T_true[:3, 3]
         out = []
         counts = None
         if frame.mask is not None:
@@ -566,7 +561,8 @@ class Simulator:
         rays = np.stack([(u[ok] - K[0, 2]) / K[0, 0], (v[ok] - K[1, 2]) / K[1, 1], np.ones_like(z)])
         p_cam = rays * z
         p_cam += rays / np.linalg.norm(rays, axis=0) * 0.02
-        R, t = frame.true_T_map_camera[:3, :3], frame.true_T_map_camera[:3, 3:4]
+        T_true = true_camera(frame)
+        R, t = T_true[:3, :3], T_true[:3, 3:4]
         p_map = R @ p_cam + t
         keep = (p_map[2] > 0.02) & (p_map[2] < self.world.wall_height - 0.02)  # not floor/ceiling
         res, (ox, oy) = self.world.resolution, self.world.origin

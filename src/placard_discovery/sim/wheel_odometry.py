@@ -30,6 +30,10 @@ from typing import Tuple
 
 import numpy as np
 
+from placard_discovery.geometry import arc_step
+
+ODOMETRIES = ("realistic", "ideal")   # the names OdometryNoise.named knows
+
 # the per-seed ranges of :meth:`OdometryNoise.sample` (magnitudes; scale signs are drawn too)
 RANGES = {
     "distance_scale": (0.01, 0.02),       # 1-2 % wheel radius error
@@ -121,13 +125,7 @@ class WheelOdometry:
                 self.n_slips += 1
                 dth_m += n.slip_heading_std * float(self._rng.standard_normal())
                 ds_m *= 1.0 - n.slip_distance_loss * float(self._rng.random())
-        x, y, th = self._pose
-        th2 = th + dth_m
-        if abs(dth_m) > 1e-9:
-            r = ds_m / dth_m
-            x, y = x + r * (math.sin(th2) - math.sin(th)), y - r * (math.cos(th2) - math.cos(th))
-        else:
-            x, y = x + ds_m * math.cos(th), y + ds_m * math.sin(th)
-        self._pose[:] = (x, y, math.atan2(math.sin(th2), math.cos(th2)))
+        x, y, th = arc_step(*self._pose, ds_m, dth_m, 1.0)   # the simulator's arc, over one step
+        self._pose[:] = (x, y, math.atan2(math.sin(th), math.cos(th)))
         self.distance_m += abs(ds_m)
 
