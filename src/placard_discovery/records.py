@@ -92,6 +92,9 @@ class Observation:
     normal: np.ndarray           # unit normal out of the wall, shape (3,)
     stamp: float = 0.0           # [s]
     reprojection_error_px: float = 0.0
+    # what the position was placed relative to (a SLAM keyframe and its pose then:
+    # placard_discovery.localization.Anchor); None: it never moves. Not in the file.
+    anchor: Optional[Tuple[int, Tuple[float, float, float]]] = field(default=None, compare=False, repr=False)
 
     def __post_init__(self):
         self.position = np.asarray(self.position, dtype=float).reshape(3)

@@ -50,6 +50,10 @@ def register_group(p) -> None:
     p.add_argument("--odometry", choices=ODOMETRIES, default="realistic",
                    help="the simulated wheel odometry: realistic (scale errors, heading random "
                         "walk, slips, drawn per seed; default) or ideal (the true motion)")
+    p.add_argument("--map-rebuild", choices=("on", "off"), default="on",
+                   help="with --localization slam: rebuild the map (and move the placards) when "
+                        "the pose graph moves the keyframes it was built on (default on; "
+                        "docs/localization.md)")
     p.add_argument("--floor", default=None, metavar="F",
                    help="the floor the robot is on (the room numbers' part before the period, "
                         "e.g. 4): a reading of another floor's room votes, at half weight, for "
@@ -68,7 +72,7 @@ def _run(args) -> int:
                     detector_threshold=args.detector_threshold, detector_weights=args.detector_weights,
                     verifier_weights=args.verifier_weights, camera=args.camera, floor=args.floor,
                     localization=args.localization, odometry=args.odometry,
-                    replan_on_cleared_goal=args.replan_on_cleared_goal, progress=not args.no_progress)
+                    map_rebuild=args.map_rebuild == "on", replan_on_cleared_goal=args.replan_on_cleared_goal, progress=not args.no_progress)
     if args.confirm_frames is not None:
         cfg.ife.confirm_frames = args.confirm_frames
     if args.wd_scan is not None:

@@ -11,7 +11,10 @@ Per control tick:
 1. camera due: render an RGB-D frame, run the passive detector and hand its detections
    to the strategy;
 2. map due: insert the latest depth frame into the OctoMap, re-project the changed box,
-   re-inflate the costmap there, and give the explorer the changed cells;
+   re-inflate the costmap there, and give the explorer the changed cells; when the SLAM's
+   pose graph has moved the keyframes the map was built on, rebuild the map from them
+   and move the registered placards with them
+   (:mod:`placard_discovery.mapping.keyframe_rebuild`);
 3. the exploration driver (:mod:`placard_discovery.exploration.driver`, as in the explorer
    node) sends the next frontier goal when nobody holds the navigator;
 4. the strategy's drive result and tick (through :class:`~placard_discovery.discovery.
@@ -38,6 +41,7 @@ from placard_discovery.discovery.sim_port import LocalizedRobot, NavigatorBase, 
 from placard_discovery.exploration.driver import ExplorationDriver, Owner
 from placard_discovery.exploration.look_around import LookAround
 from placard_discovery.localization import make_localizer
+from placard_discovery.mapping.keyframe_rebuild import KeyframeRebuild
 from placard_discovery.mapping.map_files import save_map
 from placard_discovery.mapping.projection import ProjectedMap
 from placard_discovery.perception.rectify import Rectifier
@@ -74,6 +78,8 @@ class Trial:
         self.record = TrialRecord(self.world, self.sim, out, resume=config.resume)
         self.log = self.record.log
         self.map = ProjectedMap()
+        # after a loop closure (keeps nothing without a SLAM's anchors); None: never
+        self.rebuild = KeyframeRebuild(self.map) if config.map_rebuild else None
         self.inflation = _core.InflationParams(
             inscribed_radius=config.inscribed_radius_m, inflation_radius=config.inflation_radius_m,
             cost_scaling_factor=config.cost_scaling_factor)
@@ -189,7 +195,20 @@ class Trial:
         f = self.port.frame
         res = self.map.insert_depth(f.depth, f.K, f.T_map_camera)
         self._map_changed(res.changed, res.resized)
+        if self.rebuild is not None:
+            self.rebuild.inserted(self.robot.anchor(), f.depth, f.K, f.T_map_camera)
+            self._rebuild_if_due()
         self.timing["map"] += time.perf_counter() - t0
+
+    def _rebuild_if_due(self) -> None:
+        """The map rebuilt and the placards moved when the pose graph moved their keyframes."""
+        why = self.rebuild.due(self.robot.localizer, self.sim.time)
+        if why is not None:
+            n = self.rebuild.rebuild(self.robot.localizer, self.sim.time)
+            moved = self.semantic_map.relocate(self.robot.localizer)
+            self.log(f"map rebuilt from {n} frames ({why}); registered placards moved by up to "
+                     f"{moved:.2f} m")
+            self._map_changed(None, True)
 
     def _bumper_tick(self) -> None:
         """A pressed bumper marks the wall it touched in the map for good, as the mapper
@@ -201,12 +220,15 @@ class Trial:
             return
         self.n_bumper_hits += 1
         _, box = self.map.add_contacts(self.robot.T_map_base(), pts)
+        if self.rebuild is not None:
+            self.rebuild.contact(self.robot.anchor(), self.robot.T_map_base(), pts)
         if box is not None and self.grid is not None:
             self._map_changed(box, False)
 
     def _map_changed(self, changed, resized: bool) -> None:
         """Bring the projection (with the contacts over it), the costmap and the
-        explorer's map up to date after the cells in ``changed`` changed."""
+        explorer's map up to date after the cells in ``changed`` changed (``resized``:
+        all of them, on a grid that may have moved)."""
         if self.grid is not None and not resized and changed.empty():
             return
         grid = self.map.grid()
@@ -251,6 +273,7 @@ class Trial:
              "registration_times": [round(r, 1) for r in self.port.registrations],
              "ended": reason, "timing_s": {k: round(v, 1) for k, v in self.timing.items()},
              "camera": describe(self.sim.camera_model), "localization": cfg.localization,
+             "map_rebuild": self.rebuild.stats() if self.rebuild is not None else None,
              "odometry": dict(self.sim.odometry.noise.as_dict(), slips=self.sim.odometry.n_slips)}
         models = model_paths(cfg.detector_weights, cfg.verifier_weights, cfg.segmenter_weights,
                              use_detector=cfg.detector == "yolo", use_segmenter=self.scanner is not None)

@@ -216,6 +216,24 @@ class SemanticMap:
         self.save()
         return placard
 
+    def relocate(self, localizer) -> float:
+        """Move every observation placed on an anchor of ``localizer``
+        (:meth:`placard_discovery.localization.Localizer.correction`) to where its anchor is
+        now, and persist the map when one moved. Returns the largest move [m]."""
+        worst = 0.0
+        for placard in self.placards:
+            for o in placard.observations:
+                T = localizer.correction(o.anchor)
+                if T is None:
+                    continue
+                moved = T[:3, :3] @ o.position + T[:3, 3]
+                worst = max(worst, float(np.linalg.norm(moved - o.position)))
+                o.position, o.normal = moved, T[:3, :3] @ o.normal
+                o.anchor = (o.anchor[0], localizer.anchor_pose(o.anchor[0]))
+        if worst > 0.0:
+            self.save()
+        return worst
+
     def find(self, text: str) -> Optional[RegisteredPlacard]:
         """The placard whose fused text is ``text`` (case and surrounding space ignored);
         the most confident one when several read the same."""

@@ -67,6 +67,11 @@ class LocalizedRobot:
     def T_map_base(self) -> np.ndarray:
         return self.localizer.T_map_base()
 
+    def anchor(self):
+        """What is placed on the estimate now is placed relative to this (None: it never
+        moves; :meth:`placard_discovery.localization.Localizer.anchor`)."""
+        return self.localizer.anchor()
+
     def localize(self, frame: Frame) -> Frame:
         """``frame`` (the simulator's, at the true pose) with its camera pose where the
         robot believes it is; the true one stays in ``T_map_camera_true``."""
@@ -131,7 +136,7 @@ class NavigatorBase:
 
 
 class SimDiscoveryPort:
-    """``render()``: a frame taken now (the latest one is :attr:`frame`); ``on_view(frame,
+    """``sim``: the robot (:class:`LocalizedRobot`); ``render()``: a frame taken now (the latest one is :attr:`frame`); ``on_view(frame,
     active)``: each view, for the evaluation's coverage; ``detect(frame)``: the passive
     detector; ``timing``: seconds spent, by part (``scan`` added here)."""
 
@@ -241,8 +246,12 @@ class SimDiscoveryPort:
         for _, why in self.scanner.rejected:
             self.log(f"scan: a quadrilateral rejected: {why}")
         self.hold_until_s = self.sim.time + self.scan_time_s
-        return [o.to_observation(stamp=frame.stamp) for o in found
-                if o.matches_pattern or self.register_off_pattern]
+        out = [o.to_observation(stamp=frame.stamp) for o in found
+               if o.matches_pattern or self.register_off_pattern]
+        anchor = self.sim.anchor()     # the frame sits on the estimate now: on this anchor
+        for o in out:
+            o.anchor = anchor
+        return out
 
     def latest_frame(self) -> Optional[Frame]:
         f = self.frame

@@ -19,8 +19,9 @@ motion. Its cloud is the depth frame (every ``pixel_step``-th pixel, 0.5 to
 ``max_depth_m``) in base_link, voxel-downsampled. The pose between keyframes is the
 latest keyframe's estimate times the odometry since; so ``T_map_odom`` =
 X_k O_k^-1 changes only at keyframes (and jumps when a loop closes). Each keyframe keeps
-its stamp and its cloud, so what was built on the old poses can be rebuilt
-(:meth:`Slam.keyframe_poses`).
+its stamp and its cloud; the latest keyframe is the **anchor** of what is placed in map on
+the estimate (:meth:`Slam.anchor`), so that what was built on the old poses follows the
+graph (:mod:`placard_discovery.mapping.keyframe_rebuild`, the semantic map).
 """
 
 from __future__ import annotations
@@ -32,7 +33,7 @@ from typing import Dict, List, Optional, Tuple
 import numpy as np
 
 from placard_discovery.geometry import planar_matrix, planar_pose
-from placard_discovery.localization import Localizer
+from placard_discovery.localization import Anchor, Localizer, Pose2
 
 
 @dataclass
@@ -237,6 +238,17 @@ class Slam(Localizer):
             noise = g.noiseModel.Robust.Create(g.noiseModel.mEstimator.Cauchy.Create(1.0),
                                                g.noiseModel.Gaussian.Information(info))
             graph.add(self._between(old.index, kf.index, T, noise))
+
+    def anchor(self) -> Optional[Anchor]:
+        """The latest keyframe and its pose now: the estimate is that pose times the
+        odometry since it (None before the first keyframe)."""
+        if not self.keyframes:
+            return None
+        k = self.keyframes[-1].index
+        return k, self.poses[k]
+
+    def anchor_pose(self, key: int) -> Optional[Pose2]:
+        return self.poses.get(key)
 
     def keyframe_poses(self) -> List[Tuple[float, Tuple[float, float, float]]]:
         """(stamp, (x, y, yaw) in map) of every keyframe as the graph has it now."""
