@@ -146,3 +146,29 @@ def test_a_trial_on_the_slam_rebuilds_its_map_and_goes_on(tmp_path):
     est = planar_pose(trial.robot.T_map_base())
     assert math.hypot(est[0] - trial.sim.pose[0], est[1] - trial.sim.pose[1]) < 0.2
 
+
+def test_keyframe_anchors_from_the_slam_nodes_path():
+    """What a node in another process than the SLAM anchors on: the latest keyframe before
+    a frame's stamp, with the pose the last keyframes message gave it."""
+    import rospy
+    from placard_discovery.localization import KeyframeAnchors
+    from placard_discovery.ros.mapping import keyframes_from_msg, keyframes_msg
+    msg = keyframes_msg([(1.0, (0.0, 0.0, 0.0)), (2.0, (0.3, 0.0, 0.1)), (3.5, (0.6, 0.1, 0.2))], "map",
+                        rospy.Time.from_sec(3.5))
+    stamps, poses = keyframes_from_msg(msg)
+    assert np.allclose(stamps, [1.0, 2.0, 3.5]) and np.allclose(poses[2], (0.6, 0.1, 0.2))
+    a = KeyframeAnchors()
+    assert a.anchor() is None and a.anchor_at(5.0) is None
+    assert a.set(stamps, poses) is False
+    assert a.anchor_at(0.5) is None
+    assert a.anchor_at(2.0)[0] == 0 and a.anchor_at(2.1)[0] == 1 and a.anchor_at(9.0)[0] == 2
+    placed = a.anchor_at(2.5)
+    assert a.correction(placed) is None, "not moved"
+    moved = [(0.0, 0.0, 0.0), (0.3, 0.2, 0.1), (0.6, 0.3, 0.2), (0.9, 0.3, 0.2)]
+    assert a.set([1.0, 2.0, 3.5, 4.0], moved) is False
+    T = a.correction(placed)
+    assert np.allclose(T[:2, 3], [0.0, 0.2]) and np.allclose(T[:3, :3], np.eye(3))
+    assert a.set([7.0], [(0.0, 0.0, 0.0)]) is True, "another SLAM's keyframes"
+    bad = keyframes_msg([(2.0, (0.0, 0.0, 0.0)), (1.0, (0.0, 0.0, 0.0))], "map", rospy.Time(0))
+    with pytest.raises(ValueError, match="stamps go back"):
+        keyframes_from_msg(bad)

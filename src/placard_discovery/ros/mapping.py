@@ -1,17 +1,19 @@
 """ROS side of the mapper: grids to nav_msgs/OccupancyGrid and map_msgs/OccupancyGridUpdate,
-transforms to 4x4 matrices, bumper point clouds."""
+transforms to 4x4 matrices, bumper point clouds, and the slam node's keyframes
+(nav_msgs/Path) that frames and placards are anchored on."""
 
 from __future__ import annotations
 
 import numpy as np
 from geometry_msgs.msg import Pose
 from map_msgs.msg import OccupancyGridUpdate
-from nav_msgs.msg import MapMetaData, OccupancyGrid
+from nav_msgs.msg import MapMetaData, OccupancyGrid, Path
 from sensor_msgs import point_cloud2
 from sensor_msgs.msg import PointCloud2
 from std_msgs.msg import Header
 
 from placard_discovery.geometry import pose_matrix
+from placard_discovery.ros.navigation_msgs import pose_stamped_xyyaw, yaw_from_quaternion
 
 
 def matrix_from_transform(t) -> np.ndarray:
@@ -51,3 +53,24 @@ def update_msg(cells: np.ndarray, box, frame_id: str, stamp) -> OccupancyGridUpd
     return OccupancyGridUpdate(header=Header(stamp=stamp, frame_id=frame_id), x=box.x0, y=box.y0,
                                width=patch.shape[1], height=patch.shape[0],
                                data=patch.ravel().tolist())
+
+
+def keyframes_msg(keyframes, frame_id: str, stamp) -> Path:
+    """nav_msgs/Path of a SLAM's keyframes: ``keyframes`` is (stamp [s], (x, y, yaw)) in
+    keyframe order (:meth:`placard_discovery.localization.slam.Slam.keyframe_poses`)."""
+    import rospy
+    out = Path(header=Header(frame_id=frame_id, stamp=stamp))
+    out.poses = [pose_stamped_xyyaw(x, y, yaw, frame_id, rospy.Time.from_sec(t)) for t, (x, y, yaw) in keyframes]
+    return out
+
+
+def keyframes_from_msg(msg: Path):
+    """(stamps [s], poses (x, y, yaw)) of a keyframes Path; ValueError on a pose that is
+    not finite or stamps that go back."""
+    stamps = np.array([p.header.stamp.to_sec() for p in msg.poses], float)
+    poses = [(p.pose.position.x, p.pose.position.y, yaw_from_quaternion(p.pose.orientation)) for p in msg.poses]
+    if not (np.isfinite(stamps).all() and np.isfinite(np.asarray(poses, float)).all()):
+        raise ValueError("keyframes: a pose or stamp is not finite")
+    if np.any(np.diff(stamps) < 0):
+        raise ValueError("keyframes: stamps go back")
+    return stamps, poses
