@@ -7,6 +7,7 @@ tf_timeout: 0.2                  # default: 0.2 [s] — wait this long for the c
 bumper_mark_radius: 0.08         # default: 0.08 [m] — a bumper contact marks the cells this close to its point
 checkpoint: ""                   # default: "" — file prefix of the map kept for a respawn; "": ROS_HOME/placard_discovery/<node name>
 checkpoint_period: 10.0          # default: 10.0 [s] — write the checkpoint this often (when frames came in); 0: no checkpoint
+rebuild: false                   # default: false — follow the slam node's keyframes: rebuild the map when they move
 rebuild_shift: 0.10              # default: 0.10 [m] — rebuild the map once the slam node's keyframes it was built on moved this far
 rebuild_min_interval: 30.0       # default: 30.0 [s] — at most one rebuild per this much time
 resolution: 0.05                 # default: 0.05 [m] — voxel and grid cell size (paper: 0.05 m grid)

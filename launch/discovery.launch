@@ -22,12 +22,14 @@
   <arg name="use_builtin_navigator" default="true" doc="true: start our move_base-compatible navigator; false: the robot's own move_base serves the move_base action"/>
   <arg name="semantic_map_file" default="$(env HOME)/.ros/placard_discovery/$(arg world)_semantic_map.yaml" doc="where the semantic map (every registered placard) is written, and read back with resume:=true"/>
   <arg name="resume" default="false" doc="true: reload semantic_map_file and go on from its placards"/>
+  <arg name="follow_keyframes" default="false" doc="true: the mapper rebuilds its map and the semantic map moves its placards when the slam node's keyframes (topic keyframes) move (docs/localization.md)"/>
   <arg name="detector_threshold" default="-1.0" doc="the detector's score threshold; -1: the model's own operating threshold (its verifier's)"/>
 
   <node if="$(arg use_builtin_mapper)" pkg="placard_discovery" type="mapper" name="mapper"
         output="screen" respawn="true">
     <rosparam command="load" file="$(find placard_discovery)/config/mapper.yaml"/>
     <param name="frame_id" value="$(arg global_frame)"/>
+    <param name="rebuild" value="$(arg follow_keyframes)"/>
     <remap from="map" to="$(arg map_topic)"/>
     <remap from="map_updates" to="$(arg map_topic)_updates"/>
     <remap from="camera/depth/image" to="$(arg depth_topic)"/>
@@ -95,6 +97,7 @@
     <param name="file" value="$(arg semantic_map_file)"/>
     <param name="frame_id" value="$(arg global_frame)"/>
     <param name="resume" value="$(arg resume)"/>
+    <param name="follow_keyframes" value="$(arg follow_keyframes)"/>
     <!-- unique to this roslaunch: a respawned semantic_map reloads its file -->
     <param name="launch_id" value="$(anon launch)"/>
   </node>

@@ -8,6 +8,7 @@
   <arg name="camera_rate" default="10.0" doc="frames per simulated second [Hz]"/>
   <arg name="camera" default="ideal" doc="the simulated camera: ideal or realistic"/>
   <arg name="localization" default="ground_truth" doc="where the stack's pose comes from: ground_truth, odometry or slam (the slam node; docs/localization.md)"/>
+  <arg name="map_rebuild" default="false" doc="with localization:=slam: rebuild the map and move the placards when the pose graph moves its keyframes (docs/localization.md)"/>
   <arg name="rviz" default="false" doc="true: open rviz with config/placard_discovery.rviz"/>
   <arg name="out" default="$(env HOME)/.ros/placard_discovery/$(arg world)_$(arg strategy)_$(arg seed)" doc="the run folder: metrics.json, semantic_map.yaml, trajectory.csv, map.png, report.md"/>
   <arg name="time_limit" default="14400" doc="simulated seconds before the evaluator ends the run [s]"/>
@@ -29,6 +30,7 @@
       <arg name="strategy" value="$(arg strategy)"/>
       <arg name="world" value="$(arg world)"/>
       <arg name="semantic_map_file" value="$(arg out)/semantic_map.yaml"/>
+      <arg name="follow_keyframes" value="$(eval str(map_rebuild).lower() == 'true' and localization == 'slam')"/>
     </include>
     <node pkg="placard_discovery" type="evaluator" name="evaluator" output="screen"
           required="$(arg evaluator_required)">

@@ -133,7 +133,7 @@ def test_contacts_and_placards_follow_their_keyframes(tmp_path):
 def test_a_trial_on_the_slam_rebuilds_its_map_and_goes_on(tmp_path):
     from placard_discovery.discovery.runner import RunConfig, Trial
     cfg = RunConfig(world="office_small", strategy="fe", seed=0, time_limit_s=40.0, progress=False,
-                    localization="slam", out_dir=str(tmp_path))
+                    localization="slam", map_rebuild=True, out_dir=str(tmp_path))
     trial = Trial(cfg)
     trial.rebuild.params = RebuildParams(shift_m=0.005, min_interval_s=10.0)   # rebuild at each chance
     m = trial.run()
@@ -145,6 +145,10 @@ def test_a_trial_on_the_slam_rebuilds_its_map_and_goes_on(tmp_path):
     assert m["runtime_s"] >= 39.0 and m["collisions"] == 0
     est = planar_pose(trial.robot.T_map_base())
     assert math.hypot(est[0] - trial.sim.pose[0], est[1] - trial.sim.pose[1]) < 0.2
+    off = Trial(RunConfig(world="office_small", strategy="fe", seed=0, time_limit_s=1.0, progress=False,
+                          localization="slam"))
+    assert off.rebuild is None, "off by default"
+    off.sim.close()
 
 
 def test_keyframe_anchors_from_the_slam_nodes_path():

@@ -50,10 +50,10 @@ def register_group(p) -> None:
     p.add_argument("--odometry", choices=ODOMETRIES, default="realistic",
                    help="the simulated wheel odometry: realistic (scale errors, heading random "
                         "walk, slips, drawn per seed; default) or ideal (the true motion)")
-    p.add_argument("--map-rebuild", choices=("on", "off"), default="on",
+    p.add_argument("--map-rebuild", choices=("on", "off"), default="off",
                    help="with --localization slam: rebuild the map (and move the placards) when "
-                        "the pose graph moves the keyframes it was built on (default on; "
-                        "docs/localization.md)")
+                        "the pose graph moves the keyframes it was built on (default off: it "
+                        "did not help yet; docs/localization.md)")
     p.add_argument("--floor", default=None, metavar="F",
                    help="the floor the robot is on (the room numbers' part before the period, "
                         "e.g. 4): a reading of another floor's room votes, at half weight, for "

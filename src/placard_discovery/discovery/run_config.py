@@ -55,8 +55,9 @@ class RunConfig:
     localization: str = "ground_truth"   # where the stack takes the robot's pose from
                                       # (localization.LOCALIZATIONS): the simulator's truth, the
                                       # wheel odometry alone, or the SLAM
-    map_rebuild: bool = True          # with a SLAM: rebuild the map from its frames (and move the
-                                      # placards) when the pose graph moves their keyframes
+    map_rebuild: bool = False         # with a SLAM: rebuild the map from its frames (and move the
+                                      # placards) when the pose graph moves their keyframes (off:
+                                      # on office_small it did not help yet, docs/localization.md)
     odometry: str = "realistic"       # the wheel odometry: "realistic" (sim.wheel_odometry's errors,
                                       # drawn per seed) or "ideal" (the true motion)
     detector: str = "yolo"            # "yolo" (trained) or "oracle" (ground-truth boxes)
