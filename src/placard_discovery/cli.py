@@ -26,6 +26,8 @@ GROUPS: Dict[str, Tuple[str, str]] = {
     "goto": ("placard_discovery.discovery.goto_commands",
              "drive the simulated robot to a registered placard on a run's map"),
     "evaluate": ("placard_discovery.evaluation.commands", "run trials and write the paper's tables"),
+    "trajectory": ("placard_discovery.evaluation.tum",
+                   "a run's true and estimated trajectory as TUM files, and evo's APE of them"),
     "test-table": ("placard_discovery.evaluation.test_table",
                    "IFE and FE on every test world, from frozen code: the release's table"),
 }

@@ -143,6 +143,16 @@ def test_a_trial_on_odometry_maps_and_drives_on_the_estimate(tmp_path):
     assert np.allclose(f.T_map_camera, est, atol=0.05)
     header = (tmp_path / "trajectory.csv").read_text().splitlines()[0]
     assert header == "t,x,y,yaw,x_est,y_est,yaw_est"
+    # evo, the field's trajectory evaluation, gives the same error on the run's file
+    import subprocess
+    from placard_discovery.evaluation.tum import evo_ape_command, export_tum
+    true_tum, est_tum = export_tum(str(tmp_path), str(tmp_path / "trajectory"))
+    out = subprocess.run(evo_ape_command(true_tum, est_tum), capture_output=True, text=True, check=True).stdout
+    stats = dict(line.split() for line in out.splitlines() if line.strip().split()[:1] in (["rmse"], ["max"]))
+    rows = [[float(v) for v in line.split(",")] for line in (tmp_path / "trajectory.csv").read_text().splitlines()[1:]]
+    ours = trajectory_error(rows)
+    assert float(stats["rmse"]) == pytest.approx(ours["ate_rmse_m"], abs=2e-4)
+    assert float(stats["max"]) == pytest.approx(ours["ate_max_m"], abs=2e-4)
 
 
 def test_slam_takes_the_heading_error_out_of_a_turn_in_place(world):
