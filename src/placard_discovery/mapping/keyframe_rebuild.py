@@ -83,9 +83,10 @@ class KeyframeRebuild:
         key, pose = anchor
         self.built.setdefault(key, pose)
         T = np.linalg.inv(planar_matrix(pose)) @ np.asarray(T_map_camera, float)
-        s, h, w = self.stride, depth.shape[0], depth.shape[1]
-        self.frames.setdefault(key, []).append(_KeptFrame(np.asarray(depth[s // 2::s, s // 2::s], dtype=np.float16), (h, w),
-                               np.array(K, float), T))
+        s = self.stride
+        kept = _KeptFrame(np.asarray(depth[s // 2::s, s // 2::s], dtype=np.float16), depth.shape[:2],
+                          np.array(K, float), T)
+        self.frames.setdefault(key, []).append(kept)
 
     def contact(self, anchor, T_map_base: np.ndarray, points_base: np.ndarray) -> None:
         """Bumper points (N, 3) in base_link just went into the map at ``T_map_base``."""
