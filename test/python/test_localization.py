@@ -177,3 +177,42 @@ def test_slam_takes_the_heading_error_out_of_a_turn_in_place(world):
         assert slam.stats["keyframes"] >= 20 and slam.stats["loops_accepted"] >= 1
     finally:
         s.close()
+
+
+def test_a_placard_read_again_closes_a_loop_the_clouds_confirm(world):
+    """A turn and a quarter in place with 5 % rotation error, a landmark (a point on the
+    room's wall, as a placard's reading would give it) seen at the start and again at the
+    end: the two sightings' guess is registered and the loop closed; the same name seen 2 m
+    from where it was (another door of the same lab) is not believed."""
+    from placard_discovery.localization.slam import Slam
+    s = Simulator(world, seed=0, odometry_noise=OdometryNoise(rotation_scale=0.05))
+    try:
+        x0, y0, _ = s.pose
+        s.set_pose(x0, y0, 0.0)
+        slam = Slam(s.T_base_optical())
+        p_true = np.array([x0 + 2.0, y0 + 0.3, 1.5, 1.0])     # ahead at the start
+        n_true = np.array([-1.0, 0.0, 0.0])
+
+        def sighting(shift=0.0):
+            """The landmark as the estimate places it (the true view, at the estimate)."""
+            T = slam.T_map_base() @ np.linalg.inv(planar_matrix(s.pose))
+            p = T @ (p_true + np.array([0.0, shift, 0.0, 0.0]))
+            return p[:3], T[:3, :3] @ n_true
+
+        for k in range(12):
+            s.step(0.1, 0.0, 0.5 if k >= 2 else 0.0)
+            slam.update(s.time, s.T_odom_base(), s.render() if k % 2 == 0 else None)
+        p, n = sighting()
+        assert slam.landmark("2.404", p, n, slam.anchor()) is None, "seen once"
+        for k in range(150):
+            s.step(0.1, 0.0, 0.5 if k < 135 else 0.0)
+            slam.update(s.time, s.T_odom_base(), s.render() if k % 2 == 0 else None)
+        p, n = sighting(shift=2.0)
+        said = slam.landmark("2.404", p, n, slam.anchor())
+        assert slam.stats["landmark_loops_accepted"] == 0 and "2.404" in said, said
+        p, n = sighting()
+        said = slam.landmark("2.404", p, n, slam.anchor())
+        assert slam.stats["landmark_loops_accepted"] == 1 and "loop closed" in said, (said, slam.stats)
+        assert slam.stats["landmark_loops_tried"] == 2
+    finally:
+        s.close()

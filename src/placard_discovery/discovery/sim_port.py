@@ -72,6 +72,10 @@ class LocalizedRobot:
         moves; :meth:`placard_discovery.localization.Localizer.anchor`)."""
         return self.localizer.anchor()
 
+    def landmark(self, obs: Observation):
+        """A placard read: a SLAM may close a loop on its text (what it did, or None)."""
+        return self.localizer.landmark(obs.text, obs.position, obs.normal, obs.anchor)
+
     def localize(self, frame: Frame) -> Frame:
         """``frame`` (the simulator's, at the true pose) with its camera pose where the
         robot believes it is; the true one stays in ``T_map_camera_true``."""
@@ -259,6 +263,9 @@ class SimDiscoveryPort:
 
     def register(self, observations: List[Observation]) -> None:
         for o in observations:
+            did = self.sim.landmark(o)
+            if did is not None:
+                self.log(f"localization: {did}")
             before = len(self.semantic_map)
             placard = self.semantic_map.add(o)
             if len(self.semantic_map) > before:

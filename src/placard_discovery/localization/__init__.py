@@ -115,6 +115,12 @@ class Localizer(Anchors):
         """The robot's (x, y, yaw) in map as this localizer has it."""
         return planar_pose(self.T_map_base())
 
+    def landmark(self, name: str, position, normal, anchor: Optional[Anchor]) -> Optional[str]:
+        """A named landmark (a placard's text) seen at ``position`` facing ``normal`` (map,
+        placed on ``anchor``): a SLAM may close a loop on a name seen before. Returns what
+        it did, for the log (None: nothing)."""
+        return None
+
 
 def make_localizer(name: str, truth: Optional[Callable[[], Tuple[float, float, float]]] = None,
                    T_base_camera: Optional[np.ndarray] = None) -> Localizer:

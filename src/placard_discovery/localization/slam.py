@@ -60,6 +60,11 @@ class SlamParams:
     loop_max_candidates: int = 2           # per keyframe, the nearest
     loop_max_correction_m: float = 1.0     # a match this far from the estimate is not believed
     loop_max_correction_rad: float = 0.35
+    # loop closures proposed by a landmark seen again (a placard's text read twice): the
+    # two sightings give the keyframes' relative pose, the clouds' registration checks it
+    landmark_loops: bool = True
+    landmark_max_correction_m: float = 0.5  # registered this far from the landmarks' guess: not it
+    landmark_max_correction_rad: float = 0.2
 
 
 @dataclass
@@ -89,8 +94,10 @@ class Slam(Localizer):
         self.poses: Dict[int, Tuple[float, float, float]] = {}   # keyframe -> (x, y, yaw) in map
         self._gtsam = gtsam
         self._isam = gtsam.ISAM2(gtsam.ISAM2Params())
+        self.landmarks: Dict[str, List[Tuple[int, np.ndarray]]] = {}   # name -> [(keyframe, T_kf_landmark)]
         self.stats = {"keyframes": 0, "registrations": 0, "registration_failed": 0, "loops_tried": 0,
-                      "loops_accepted": 0, "loops_rejected": 0, "corrections_m": 0.0}
+                      "loops_accepted": 0, "loops_rejected": 0, "corrections_m": 0.0,
+                      "landmark_loops_tried": 0, "landmark_loops_accepted": 0}
 
     # ------------------------------------------------------------------ Localizer
     def update(self, stamp: float, T_odom_base: np.ndarray, frame=None) -> None:
@@ -200,15 +207,18 @@ class Slam(Localizer):
         if k > 0 and cloud is not None:
             self._loop_closures(kf, pose_now, graph)
         self._isam.update(graph, values)
-        est = self._isam.calculateEstimate()
         before = self.poses.get(k - 1)
-        for i in range(k + 1):
-            p = est.atPose2(i)
-            self.poses[i] = (p.x(), p.y(), p.theta())
+        self._read_estimate()
         if before is not None:
             self.stats["corrections_m"] = max(self.stats["corrections_m"], math.hypot(
                 before[0] - self.poses[k - 1][0], before[1] - self.poses[k - 1][1]))
         self.T_map_odom = planar_matrix(self.poses[k]) @ np.linalg.inv(kf.odom)
+
+    def _read_estimate(self) -> None:
+        est = self._isam.calculateEstimate()
+        for kf in self.keyframes:
+            p = est.atPose2(kf.index)
+            self.poses[kf.index] = (p.x(), p.y(), p.theta())
 
     def _loop_closures(self, kf: Keyframe, pose_now, graph) -> None:
         g, p = self._gtsam, self.params
@@ -238,6 +248,51 @@ class Slam(Localizer):
             noise = g.noiseModel.Robust.Create(g.noiseModel.mEstimator.Cauchy.Create(1.0),
                                                g.noiseModel.Gaussian.Information(info))
             graph.add(self._between(old.index, kf.index, T, noise))
+
+    def landmark(self, name: str, position, normal, anchor: Optional[Anchor]) -> Optional[str]:
+        """A placard's text seen at ``position``/``normal`` (map, on ``anchor``). Seen before
+        from a keyframe at least ``loop_min_gap`` older, the two sightings give the keyframes'
+        relative pose (a loop closure proposed wherever the estimate has drifted to); the
+        registration of the new keyframe's cloud to the old one's map from that guess must
+        converge within ``landmark_max_correction`` of it, and the factor (Cauchy kernel, the
+        registration's information) goes into the graph. Two doors of one lab read the same:
+        the registration is what tells them apart."""
+        p = self.params
+        if not name or anchor is None or anchor[0] not in self.poses:
+            return None
+        k, then = anchor
+        yaw = math.atan2(float(normal[1]), float(normal[0]))
+        T_k_lm = np.linalg.inv(planar_matrix(then)) @ planar_matrix((float(position[0]), float(position[1]), yaw))
+        seen = self.landmarks.setdefault(name, [])
+        old = [(i, T) for i, T in seen if k - i >= p.loop_min_gap]
+        seen.append((k, T_k_lm))
+        if not p.landmark_loops or not old or self.keyframes[k].cloud is None:
+            return None
+        g = self._gtsam
+        i, T_i_lm = old[0]                 # the first sighting: the least drifted
+        guess = T_i_lm @ np.linalg.inv(T_k_lm)    # keyframe k in keyframe i's frame
+        self.stats["landmark_loops_tried"] += 1
+        lo = max(0, i - p.local_map_keyframes // 2)
+        reg = self._register(self.keyframes[i], self.keyframes[lo:lo + p.local_map_keyframes],
+                             self.keyframes[k], guess)
+        if reg is None:
+            return f"'{name}' seen again: keyframes {i} and {k} did not register"
+        T, info = reg
+        dx, dy, dth = planar_pose(np.linalg.inv(guess) @ T)
+        if math.hypot(dx, dy) > p.landmark_max_correction_m or abs(dth) > p.landmark_max_correction_rad:
+            return f"'{name}' seen again: keyframes {i} and {k} registered {math.hypot(dx, dy):.2f} m from its guess"
+        before = planar_matrix(self.poses[k])
+        graph = g.NonlinearFactorGraph()
+        graph.add(self._between(i, k, T, g.noiseModel.Robust.Create(
+            g.noiseModel.mEstimator.Cauchy.Create(1.0), g.noiseModel.Gaussian.Information(info))))
+        self._isam.update(graph, g.Values())
+        self._isam.update()
+        self._read_estimate()
+        self.T_map_odom = planar_matrix(self.poses[self.keyframes[-1].index]) @ np.linalg.inv(self.keyframes[-1].odom)
+        self.stats["landmark_loops_accepted"] += 1
+        moved = planar_pose(np.linalg.inv(before) @ planar_matrix(self.poses[k]))
+        return (f"'{name}' seen again: loop closed between keyframes {i} and {k}; keyframe {k} moved "
+                f"{math.hypot(moved[0], moved[1]):.2f} m, {math.degrees(moved[2]):+.1f} deg")
 
     def anchor(self) -> Optional[Anchor]:
         """The latest keyframe and its pose now: the estimate is that pose times the
