@@ -140,9 +140,10 @@ class NavigatorBase:
 
 
 class SimDiscoveryPort:
-    """``sim``: the robot (:class:`LocalizedRobot`); ``render()``: a frame taken now (the latest one is :attr:`frame`); ``on_view(frame,
-    active)``: each view, for the evaluation's coverage; ``detect(frame)``: the passive
-    detector; ``timing``: seconds spent, by part (``scan`` added here)."""
+    """``sim``: the robot (:class:`LocalizedRobot`); ``render()``: a frame taken now (the
+    latest one is :attr:`frame`); ``on_view(frame, active)``: each view, for the
+    evaluation's coverage; ``detect(frame)``: the passive detector; ``timing``: seconds
+    spent, by part (``scan`` added here)."""
 
     def __init__(self, sim, base: NavigatorBase, driver: ExplorationDriver, semantic_map: SemanticMap,
                  render: Callable[[], object], detect: Callable[[object], List[Detection]],
