@@ -43,7 +43,12 @@ class BagWriter:
         from placard_discovery.ros.sim_msgs import base_transforms, sim_odometry_msg, static_transforms
         sim, f, stamp = self.sim, FRAMES, self._stamp()
         if not self.static_written:
-            self.bag.write("/tf_static", TFMessage(transforms=static_transforms(sim, f, stamp)), stamp)
+            # latched, as rosbag record keeps it: rosbag play then latches it again, and a
+            # node that subscribes after the first instant still gets the static frames
+            msg = TFMessage(transforms=static_transforms(sim, f, stamp))
+            self.bag.write("/tf_static", msg, stamp, connection_header={
+                "topic": "/tf_static", "type": msg._type, "md5sum": msg._md5sum,
+                "message_definition": msg._full_text, "callerid": "/sim", "latching": "1"})
             self.static_written = True
         self.localizer.update(sim.time, sim.T_odom_base())
         self.bag.write("/tf", TFMessage(transforms=base_transforms(sim, f, stamp, self.localizer.T_map_odom)), stamp)
