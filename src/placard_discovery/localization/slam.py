@@ -221,7 +221,7 @@ class Slam(Localizer):
             self.poses[kf.index] = (p.x(), p.y(), p.theta())
 
     def _loop_closures(self, kf: Keyframe, pose_now, graph) -> None:
-        g, p = self._gtsam, self.params
+        p = self.params
         cands = []
         for old in self.keyframes[:max(0, kf.index - p.loop_min_gap)]:
             if old.cloud is None:
@@ -245,9 +245,14 @@ class Slam(Localizer):
                 self.stats["loops_rejected"] += 1
                 continue
             self.stats["loops_accepted"] += 1
-            noise = g.noiseModel.Robust.Create(g.noiseModel.mEstimator.Cauchy.Create(1.0),
-                                               g.noiseModel.Gaussian.Information(info))
-            graph.add(self._between(old.index, kf.index, T, noise))
+            graph.add(self._loop_factor(old.index, kf.index, T, info))
+
+    def _loop_factor(self, i: int, j: int, T: np.ndarray, info: np.ndarray):
+        """A loop closure between keyframes i and j: the registration's pose and
+        information, under a Cauchy kernel (a wrong match weighs little)."""
+        g = self._gtsam
+        return self._between(i, j, T, g.noiseModel.Robust.Create(
+            g.noiseModel.mEstimator.Cauchy.Create(1.0), g.noiseModel.Gaussian.Information(info)))
 
     def landmark(self, name: str, position, normal, anchor: Optional[Anchor]) -> Optional[str]:
         """A placard's text seen at ``position``/``normal`` (map, on ``anchor``). Seen before
@@ -283,8 +288,7 @@ class Slam(Localizer):
             return f"'{name}' seen again: keyframes {i} and {k} registered {math.hypot(dx, dy):.2f} m from its guess"
         before = planar_matrix(self.poses[k])
         graph = g.NonlinearFactorGraph()
-        graph.add(self._between(i, k, T, g.noiseModel.Robust.Create(
-            g.noiseModel.mEstimator.Cauchy.Create(1.0), g.noiseModel.Gaussian.Information(info))))
+        graph.add(self._loop_factor(i, k, T, info))
         self._isam.update(graph, g.Values())
         self._isam.update()
         self._read_estimate()
