@@ -179,6 +179,36 @@ def test_slam_takes_the_heading_error_out_of_a_turn_in_place(world):
         s.close()
 
 
+@pytest.mark.parametrize("calibrate", [True, False])
+def test_slam_learns_the_rotation_scale_and_keeps_it_through_a_blind_turn(world, calibrate):
+    """A turn and a quarter in place with a 5 % rotation scale error, seen by the camera,
+    then a full turn with the camera blind (no depth: nothing to register). The seen turn's
+    registrations calibrate the odometry, so the blind turn costs the SLAM under 2 deg;
+    without the calibration it costs the odometry's 18 deg."""
+    from placard_discovery.localization.slam import Slam, SlamParams
+    s = Simulator(world, seed=0, odometry_noise=OdometryNoise(rotation_scale=0.05))
+    try:
+        x0, y0, _ = s.pose
+        s.set_pose(x0, y0, 0.0)
+        slam = Slam(s.T_base_optical(), SlamParams(calibrate_odometry=calibrate))
+        for k in range(160):               # 0.5 rad/s for 16 s: seen
+            s.step(0.1, 0.0, 0.5)
+            slam.update(s.time, s.T_odom_base(), s.render() if k % 2 == 0 else None)
+        before = slam.pose[2] - s.pose[2]
+        for k in range(126):               # one more turn, blind
+            s.step(0.1, 0.0, 0.5)
+            slam.update(s.time, s.T_odom_base(), None)
+        after = slam.pose[2] - s.pose[2]
+        cost = abs(math.degrees(math.atan2(math.sin(after - before), math.cos(after - before))))
+        if calibrate:
+            assert abs(slam.calibration.rotation_scale - 1.05) < 0.01, slam.calibration.rotation_scale
+            assert cost < 2.0, cost
+        else:
+            assert cost > 15.0, cost
+    finally:
+        s.close()
+
+
 def test_a_placard_read_again_closes_a_loop_the_clouds_confirm(world):
     """A turn and a quarter in place with 5 % rotation error, a landmark (a point on the
     room's wall, as a placard's reading would give it) seen at the start and again at the

@@ -16,9 +16,11 @@ docs/localization.md):
 
 A keyframe is made every ``keyframe_distance_m`` or ``keyframe_angle_rad`` of odometry
 motion. Its cloud is the depth frame (every ``pixel_step``-th pixel, 0.5 to
-``max_depth_m``) in base_link, voxel-downsampled. The pose between keyframes is the
-latest keyframe's estimate times the odometry since; so ``T_map_odom`` =
-X_k O_k^-1 changes only at keyframes (and jumps when a loop closes). Each keyframe keeps
+``max_depth_m``) in base_link, voxel-downsampled. The odometry's scale errors (a wheel
+radius, a track width) are estimated from the registrations and taken out of every step
+(:mod:`.odometry_calibration`). The pose between keyframes is the latest keyframe's
+estimate times the odometry since, so corrected; ``T_map_odom`` jumps when a loop
+closes. Each keyframe keeps
 its stamp and its cloud; the latest keyframe is the **anchor** of what is placed in map on
 the estimate (:meth:`Slam.anchor`), so that what was built on the old poses follows the
 graph (:mod:`placard_discovery.mapping.keyframe_rebuild`, the semantic map).
@@ -34,6 +36,7 @@ import numpy as np
 
 from placard_discovery.geometry import planar_matrix, planar_pose
 from placard_discovery.localization import Anchor, Localizer, Pose2
+from placard_discovery.localization.odometry_calibration import OdometryCalibration
 
 
 @dataclass
@@ -43,7 +46,7 @@ class SlamParams:
     pixel_step: int = 4                    # every n-th depth pixel in each direction
     max_depth_m: float = 4.0               # farther readings are left out [m]
     voxel_m: float = 0.05                  # downsampling of each keyframe's cloud [m]
-    min_points: int = 200                  # a sparser cloud is not registered (blank wall, no depth)
+    min_points: int = 200                  # a sparser cloud (points, then voxels) is not registered
     max_correspondence_m: float = 0.25     # VGICP's pairing distance [m]
     local_map_keyframes: int = 8           # the last keyframes the new one is aligned to
     local_voxel_m: float = 0.1             # the local map's voxels [m]
@@ -54,6 +57,11 @@ class SlamParams:
     odom_rotation_sigma: float = 0.06      # of the angle turned
     odom_heading_per_m: float = 0.01       # heading sigma per metre driven [rad/m]
     odom_sigma_floor: Tuple[float, float, float] = (0.005, 0.005, 0.003)   # [m, m, rad]
+    # a registration this far (chi-square, 3 dof: 99.9 %) from the calibrated odometry's
+    # step, over the odometry's sigmas and the registrations' own (a p90 of those measured
+    # on the development worlds' keyframes), is not believed; 0: no gate
+    registration_gate_chi2: float = 16.27
+    registration_sigma_floor: Tuple[float, float, float] = (0.03, 0.03, 0.009)   # [m, m, rad]
     # loop closures
     loop_radius_m: float = 2.0             # older keyframes this near the estimate are tried
     loop_min_gap: int = 15                 # ... and at least this many keyframes older
@@ -65,6 +73,9 @@ class SlamParams:
     landmark_loops: bool = True
     landmark_max_correction_m: float = 0.5  # registered this far from the landmarks' guess: not it
     landmark_max_correction_rad: float = 0.2
+    # the odometry's scale errors, estimated from the registrations and taken out of each
+    # step before it goes into the graph (:mod:`.odometry_calibration`)
+    calibrate_odometry: bool = True
 
 
 @dataclass
@@ -72,6 +83,7 @@ class Keyframe:
     index: int
     stamp: float
     odom: np.ndarray        # 4x4 T_odom_base at the stamp
+    odom_turn: float        # the odometry's heading then, unwrapped (turns counted) [rad]
     cloud: object           # small_gicp.PointCloud in base_link (with covariances)
     n_points: int
 
@@ -94,14 +106,21 @@ class Slam(Localizer):
         self.poses: Dict[int, Tuple[float, float, float]] = {}   # keyframe -> (x, y, yaw) in map
         self._gtsam = gtsam
         self._isam = gtsam.ISAM2(gtsam.ISAM2Params())
+        self.calibration = OdometryCalibration()
+        self._odom_turn = 0.0       # the odometry's heading, unwrapped [rad]
         self.landmarks: Dict[str, List[Tuple[int, np.ndarray]]] = {}   # name -> [(keyframe, T_kf_landmark)]
-        self.stats = {"keyframes": 0, "registrations": 0, "registration_failed": 0, "loops_tried": 0,
+        self.stats = {"keyframes": 0, "registrations": 0, "registration_failed": 0,
+                      "registration_gated": 0, "loops_tried": 0,
                       "loops_accepted": 0, "loops_rejected": 0, "corrections_m": 0.0,
                       "landmark_loops_tried": 0, "landmark_loops_accepted": 0}
 
     # ------------------------------------------------------------------ Localizer
     def update(self, stamp: float, T_odom_base: np.ndarray, frame=None) -> None:
+        yaw_before = planar_pose(self.T_odom_base)[2]
         super().update(stamp, T_odom_base, frame)
+        dyaw = planar_pose(self.T_odom_base)[2] - yaw_before
+        self._odom_turn += math.atan2(math.sin(dyaw), math.cos(dyaw))
+        self._follow_odometry()
         if frame is None or frame.depth is None:
             return
         if self.keyframes:
@@ -111,6 +130,17 @@ class Slam(Localizer):
                     and abs(d[2]) < self.params.keyframe_angle_rad):
                 return
         self._add_keyframe(stamp, frame)
+
+    def _follow_odometry(self) -> None:
+        """map -> odom for the pose now: the latest keyframe's estimate times the odometry
+        since it, with the odometry's scales taken out."""
+        if not self.keyframes:
+            return
+        kf = self.keyframes[-1]
+        T_since = np.linalg.inv(kf.odom) @ self.T_odom_base
+        if self.params.calibrate_odometry:
+            T_since = self.calibration.correct(T_since, self._odom_turn - kf.odom_turn)
+        self.T_map_odom = planar_matrix(self.poses[kf.index]) @ T_since @ np.linalg.inv(self.T_odom_base)
 
     # ------------------------------------------------------------------ keyframes
     def _cloud(self, frame):
@@ -130,6 +160,8 @@ class Slam(Localizer):
         if len(pts) < p.min_points:
             return None, len(pts)
         cloud, _ = small_gicp.preprocess_points(pts, downsampling_resolution=p.voxel_m, num_neighbors=10)
+        if cloud.size() < p.min_points:     # a pole, a corner: too few voxels to register on
+            return None, cloud.size()
         return cloud, cloud.size()
 
     def _register(self, anchor: Keyframe, around: List[Keyframe], source: Keyframe, guess: np.ndarray):
@@ -158,13 +190,23 @@ class Slam(Localizer):
         info = (V * np.maximum(w, 1e-6)) @ V.T
         return np.asarray(r.T_target_source, float), info
 
-    def _odometry_noise(self, d: Tuple[float, float, float]):
+    def _odometry_sigmas(self, d: Tuple[float, float, float]) -> np.ndarray:
         p = self.params
         dist, ang = math.hypot(d[0], d[1]), abs(d[2])
         fx, fy, fth = p.odom_sigma_floor
-        sig = np.array([max(fx, p.odom_distance_sigma * dist), max(fy, p.odom_distance_sigma * dist),
-                        max(fth, p.odom_rotation_sigma * ang + p.odom_heading_per_m * dist)])
-        return self._gtsam.noiseModel.Diagonal.Sigmas(sig)
+        return np.array([max(fx, p.odom_distance_sigma * dist), max(fy, p.odom_distance_sigma * dist),
+                         max(fth, p.odom_rotation_sigma * ang + p.odom_heading_per_m * dist)])
+
+    def _disagrees(self, T_odo: np.ndarray, T_reg: np.ndarray, odo_sigmas: np.ndarray) -> bool:
+        """A registration farther from the (calibrated) odometry's step than both their
+        errors allow: its Mahalanobis distance over the odometry's sigmas and the
+        registrations' own floor beyond ``registration_gate_chi2``."""
+        p = self.params
+        if p.registration_gate_chi2 <= 0:
+            return False
+        r = np.array(planar_pose(np.linalg.inv(T_odo) @ T_reg))
+        var = np.square(odo_sigmas) + np.square(p.registration_sigma_floor)
+        return float(r @ (r / var)) > p.registration_gate_chi2
 
     def _between(self, i: int, j: int, T: np.ndarray, noise):
         g = self._gtsam
@@ -177,7 +219,7 @@ class Slam(Localizer):
         if cloud is None and self.keyframes:
             return   # nothing to register: wait for a frame with depth
         k = len(self.keyframes)
-        kf = Keyframe(k, float(stamp), self.T_odom_base.copy(), cloud, n)
+        kf = Keyframe(k, float(stamp), self.T_odom_base.copy(), self._odom_turn, cloud, n)
         graph, values = g.NonlinearFactorGraph(), g.Values()
         pose_now = planar_pose(self.T_map_odom @ self.T_odom_base)   # the odometry's prediction
         if k == 0:
@@ -185,9 +227,12 @@ class Slam(Localizer):
                                          g.noiseModel.Diagonal.Sigmas(np.array([1e-4, 1e-4, 1e-5]))))
         else:
             prev = self.keyframes[-1]
-            T_odo = np.linalg.inv(prev.odom) @ kf.odom
+            T_raw = np.linalg.inv(prev.odom) @ kf.odom
+            T_odo = (self.calibration.correct(T_raw, kf.odom_turn - prev.odom_turn)
+                     if self.params.calibrate_odometry else T_raw)
             d = planar_pose(T_odo)
-            graph.add(self._between(prev.index, k, T_odo, self._odometry_noise(d)))
+            sig = self._odometry_sigmas(d)
+            graph.add(self._between(prev.index, k, T_odo, g.noiseModel.Diagonal.Sigmas(sig)))
             self.stats["registrations"] += 1
             around = self.keyframes[-self.params.local_map_keyframes:]
             reg = (self._register(prev, around, kf, T_odo)
@@ -196,9 +241,13 @@ class Slam(Localizer):
                 self.stats["registration_failed"] += 1
             else:
                 T, info = reg
-                noise = g.noiseModel.Robust.Create(g.noiseModel.mEstimator.Huber.Create(1.345),
-                                                   g.noiseModel.Gaussian.Information(info))
-                graph.add(self._between(prev.index, k, T, noise))
+                self.calibration.observe(T_raw, T, info)   # every one: the median sorts them
+                if self._disagrees(T_odo, T, sig):
+                    self.stats["registration_gated"] += 1
+                else:
+                    noise = g.noiseModel.Robust.Create(g.noiseModel.mEstimator.Huber.Create(1.345),
+                                                       g.noiseModel.Gaussian.Information(info))
+                    graph.add(self._between(prev.index, k, T, noise))
             xp = self.poses[prev.index]
             pose_now = planar_pose(planar_matrix(xp) @ T_odo)
         values.insert(k, g.Pose2(*pose_now))
@@ -212,7 +261,7 @@ class Slam(Localizer):
         if before is not None:
             self.stats["corrections_m"] = max(self.stats["corrections_m"], math.hypot(
                 before[0] - self.poses[k - 1][0], before[1] - self.poses[k - 1][1]))
-        self.T_map_odom = planar_matrix(self.poses[k]) @ np.linalg.inv(kf.odom)
+        self._follow_odometry()
 
     def _read_estimate(self) -> None:
         est = self._isam.calculateEstimate()
@@ -292,7 +341,7 @@ class Slam(Localizer):
         self._isam.update(graph, g.Values())
         self._isam.update()
         self._read_estimate()
-        self.T_map_odom = planar_matrix(self.poses[self.keyframes[-1].index]) @ np.linalg.inv(self.keyframes[-1].odom)
+        self._follow_odometry()
         self.stats["landmark_loops_accepted"] += 1
         moved = planar_pose(np.linalg.inv(before) @ planar_matrix(self.poses[k]))
         return (f"'{name}' seen again: loop closed between keyframes {i} and {k}; keyframe {k} moved "
