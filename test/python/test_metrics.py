@@ -112,6 +112,8 @@ def test_a_trial_record_scores_a_run_without_a_strategy(tmp_path):
     u, v = (K @ P[:3])[:2] / P[2]
     record.detections(SimpleNamespace(T_map_camera=T, K=K), [Detection(u - 20, v - 8, u + 20, v + 8, 0.9)])
     record.pose(0)
+    record.log("exploring")
+    assert (tmp_path / "run.log").read_text() == "[      0.0] exploring\n"   # kept as it goes: a killed run has it
     truth.time = 10.0
     m = record.finish({"world": world.name, "strategy": "ife", "seed": 0, "runtime_s": 10.0, "wall_s": 1.0,
                        "rtf": 10.0, "n_interrupts": 0, "collisions": 0},

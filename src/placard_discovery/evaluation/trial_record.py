@@ -3,8 +3,9 @@
 The runner's loop and the ROS graph's evaluator node hand every view, detection,
 collision and pose to a :class:`TrialRecord`; the record holds everything that needs the
 true world (wall coverage, the floor seen, which true placards were detected or seen, why a
-collision happened) and, at the end, writes ``metrics.json``, ``run.log``,
-``trajectory.csv`` and the report. Nothing here feeds back into the robot.
+collision happened), writes ``run.log`` and ``trajectory.csv`` as the run goes (a run
+killed before its end keeps them) and, at the end, ``metrics.json`` and the report.
+Nothing here feeds back into the robot.
 """
 
 from __future__ import annotations
@@ -45,12 +46,17 @@ class TrialRecord:
         self._gt_centres = np.array([p.centre for p in world.placards], float).reshape(-1, 3)
         self._gt_detected = np.zeros(len(self._gt_centres), bool)
         self._traj = self._open_trajectory(resume)
+        self._log = self._open_log(resume)
         from placard_discovery.evaluation.provenance import git_state
         self._git = git_state()       # the code this run loaded, not what is checked out at its end
 
     # ------------------------------------------------------------------ during the run
     def log(self, message: str) -> None:
-        self.log_lines.append(f"[{self.sim.time:9.1f}] {message}")
+        line = f"[{self.sim.time:9.1f}] {message}"
+        self.log_lines.append(line)
+        if self._log is not None:
+            self._log.write(line + "\n")
+            self._log.flush()
 
     def view(self, frame, active: bool) -> None:
         """A camera view (where the camera truly was; ``active``: during an active scan) for
@@ -139,6 +145,9 @@ class TrialRecord:
         from placard_discovery.evaluation.provenance import provenance
         if self._traj is not None:
             self._traj[0].close()
+        if self._log is not None:
+            self._log.close()
+            self._log = None
         scores = score_placards(registered, [(p.centre, p.text) for p in self.world.placards])
         first = ("world", "strategy", "seed", "runtime_s")
         m = {k: metrics[k] for k in first if k in metrics}
@@ -169,8 +178,6 @@ class TrialRecord:
             if entry["fate"] == "detected_not_attempted":   # what stopped its detections
                 entry["dropped"] = drops_near(drops, p.centre[:2])
         if self.out_dir:
-            with open(os.path.join(self.out_dir, "run.log"), "w") as f:
-                f.write("\n".join(self.log_lines) + "\n")
             write_json_atomic(os.path.join(self.out_dir, "metrics.json"), m)  # last: complete
             from placard_discovery.evaluation.report import write_run_report
             write_run_report(self.out_dir, self.world, m, scores, registered=registered,
@@ -188,6 +195,12 @@ class TrialRecord:
             r, c = self.world.world_to_cell(x, y)
             out[i] = bool(seen[max(r - 2, 0):min(r + 3, h), max(c - 2, 0):min(c + 3, w)].any())
         return out
+
+    def _open_log(self, resume: bool):
+        if not self.out_dir:
+            return None
+        os.makedirs(self.out_dir, exist_ok=True)
+        return open(os.path.join(self.out_dir, "run.log"), "a" if resume else "w")
 
     def _open_trajectory(self, resume: bool):
         if not self.out_dir:
