@@ -6,10 +6,10 @@ its CPU time per frame and its counts (keyframes, registrations that did not hol
 disagreed with the odometry, loop closures tried, accepted and rejected), and the
 odometry's scales as the SLAM calibrated them beside the simulator's true ones.
 
-Arms: ``odometry`` (the baseline), ``slam`` (the default :class:`SlamParams`), and
-``slam_uncalibrated`` (no odometry calibration and no registration gate: the SLAM before
-them). Every arm reads each depth frame at the SLAM's pixel step, in millimetres (as a
-16UC1 camera gives it). ``--frames F.npz`` keeps the drive (those depths, each frame's
+Arms: ``odometry`` (the baseline), ``slam`` (the default :class:`SlamParams`, or as
+``--param NAME=VALUE`` changes it), and ``slam_uncalibrated`` (no odometry calibration and
+no registration gate: the SLAM before them). Every arm reads each depth frame at the
+SLAM's pixel step, in millimetres (as a 16UC1 camera gives it). ``--frames F.npz`` keeps the drive (those depths, each frame's
 stamp, odometry and true pose): the first run writes it, a later run replays it and gets
 the same figures, so arms and changes compare on the very same frames in a fraction of the
 time.
@@ -34,6 +34,8 @@ def add_arguments(parser) -> None:
     parser.add_argument("--frames", default=None,
                         help="drive file (.npz): replayed when it exists, written by the drive when not")
     parser.add_argument("--arms", default=",".join(ARMS), help=f"comma-separated, of {', '.join(ARMS)}")
+    parser.add_argument("--param", action="append", default=[], metavar="NAME=VALUE",
+                        help="a SlamParams field for the slam arm (repeatable), e.g. loop_radius_m=3")
 
 
 def _decimated_K(K, step):
@@ -50,7 +52,28 @@ def _frame(depth_mm, K):
     return SimpleNamespace(depth=depth, K=K)
 
 
-def _arm(name, T_base_camera):
+def slam_overrides(pairs):
+    """``NAME=VALUE`` strings as SlamParams fields, each parsed as its default's type."""
+    from placard_discovery.localization.slam import SlamParams
+    d, out = SlamParams(), {}
+    for pair in pairs:
+        name, _, value = pair.partition("=")
+        if not hasattr(d, name) or name == "pixel_step":
+            raise SystemExit(f"bench slam: --param {pair}: no such SlamParams field")
+        kind = type(getattr(d, name))
+        try:
+            if kind is bool:
+                out[name] = value.lower() in ("1", "true", "yes", "on")
+            elif kind is tuple:
+                out[name] = tuple(float(v) for v in value.split(","))
+            else:
+                out[name] = kind(value)
+        except ValueError:
+            raise SystemExit(f"bench slam: --param {pair}: not a {kind.__name__}")
+    return out
+
+
+def _arm(name, T_base_camera, overrides):
     """The arm's localizer; a SLAM reads every pixel of the decimated frames."""
     from dataclasses import replace
     from placard_discovery.localization import make_localizer
@@ -58,6 +81,8 @@ def _arm(name, T_base_camera):
     if name == "odometry":
         return make_localizer("odometry")
     p = replace(SlamParams(), pixel_step=1)
+    if name == "slam":
+        p = replace(p, **overrides)
     if name == "slam_uncalibrated":
         p = replace(p, calibrate_odometry=False, registration_gate_chi2=0.0)
     return Slam(T_base_camera, p)
@@ -89,6 +114,7 @@ def run(args) -> dict:
     if not arms or any(a not in ARMS for a in arms):
         raise SystemExit(f"bench slam: --arms must name some of {', '.join(ARMS)}")
     step = SlamParams().pixel_step
+    overrides = slam_overrides(args.param)
     rows = {a: [] for a in arms}
     cpu = {a: 0.0 for a in arms}
     locs = {}
@@ -100,14 +126,14 @@ def run(args) -> dict:
             cpu[a] += time.process_time() - t0
             rows[a].append((stamp,) + tuple(true) + tuple(loc.pose))
 
-    doc = {"world": args.world, "seed": args.seed, "seconds": args.seconds}
+    doc = {"world": args.world, "seed": args.seed, "seconds": args.seconds, "slam_params": overrides}
     if args.frames and os.path.exists(args.frames):
         d = dict(np.load(args.frames, allow_pickle=False))
         if int(d["pixel_step"]) != step:
             raise SystemExit(f"bench slam: {args.frames} holds every {int(d['pixel_step'])}th pixel, "
                              f"the SLAM reads every {step}th")
         K = _decimated_K(d["K"], step)
-        locs.update({a: _arm(a, d["T_base_camera"]) for a in arms})
+        locs.update({a: _arm(a, d["T_base_camera"], overrides) for a in arms})
         for i in range(len(d["stamp"])):
             feed(float(d["stamp"][i]), d["true"][i], d["odom"][i], _frame(d["depth_mm"][i], K))
         doc.update(frames_file=args.frames, distance_m=round(float(d["distance_m"]), 1),
@@ -117,7 +143,7 @@ def run(args) -> dict:
 
         def record(sim, frame):
             if not locs:
-                locs.update({a: _arm(a, sim.T_base_optical()) for a in arms})
+                locs.update({a: _arm(a, sim.T_base_optical(), overrides) for a in arms})
                 keep["K"] = frame.K
             stamp, true, T_odom_base = sim.time, tuple(sim.pose), sim.T_odom_base()
             depth = frame.depth[::step, ::step]

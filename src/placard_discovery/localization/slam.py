@@ -68,6 +68,8 @@ class SlamParams:
     loop_max_candidates: int = 2           # per keyframe, the nearest
     loop_max_correction_m: float = 1.0     # a match this far from the estimate is not believed
     loop_max_correction_rad: float = 0.35
+    loop_coarse_voxel_m: float = 0.0       # loop closures first aligned on voxels this big (0: not)
+    loop_coarse_correspondence_m: float = 1.0   # ... pairing this far [m]
     # loop closures proposed by a landmark seen again (a placard's text read twice): the
     # two sightings give the keyframes' relative pose, the clouds' registration checks it
     landmark_loops: bool = True
@@ -164,17 +166,29 @@ class Slam(Localizer):
             return None, cloud.size()
         return cloud, cloud.size()
 
-    def _register(self, anchor: Keyframe, around: List[Keyframe], source: Keyframe, guess: np.ndarray):
+    def _register(self, anchor: Keyframe, around: List[Keyframe], source: Keyframe, guess: np.ndarray,
+                  coarse: bool = False):
         """``source``'s pose in ``anchor``'s frame (4x4) and its 3x3 planar information,
         aligned to the map of the keyframes ``around`` (at their estimates), or None when it
-        did not hold; ``guess``: the initial pose in ``anchor``'s frame."""
+        did not hold; ``guess``: the initial pose in ``anchor``'s frame; ``coarse``: first
+        aligned on a coarser map with a wider pairing, for a guess farther off."""
         import small_gicp
         p = self.params
         T_anchor_map = np.linalg.inv(planar_matrix(self.poses[anchor.index]))
-        local = small_gicp.GaussianVoxelMap(p.local_voxel_m)
-        for kf in around:
-            if kf.cloud is not None:
-                local.insert(kf.cloud, T_anchor_map @ planar_matrix(self.poses[kf.index]))
+
+        def voxel_map(size):
+            m = small_gicp.GaussianVoxelMap(size)
+            for kf in around:
+                if kf.cloud is not None:
+                    m.insert(kf.cloud, T_anchor_map @ planar_matrix(self.poses[kf.index]))
+            return m
+
+        local = voxel_map(p.local_voxel_m)
+        if coarse and p.loop_coarse_voxel_m > 0:
+            c = small_gicp.align(voxel_map(p.loop_coarse_voxel_m), source.cloud, init_T_target_source=guess,
+                                 max_correspondence_distance=p.loop_coarse_correspondence_m, max_iterations=30)
+            if c.converged:
+                guess = np.asarray(c.T_target_source, float)
         r = small_gicp.align(local, source.cloud, init_T_target_source=guess,
                              max_correspondence_distance=p.max_correspondence_m, max_iterations=30)
         # not converged in max_iterations: measured to be off (gdc_3ne: 15 cm median), dropped
@@ -283,7 +297,7 @@ class Slam(Localizer):
             self.stats["loops_tried"] += 1
             guess = np.linalg.inv(planar_matrix(self.poses[old.index])) @ planar_matrix(pose_now)
             lo = max(0, old.index - p.local_map_keyframes // 2)
-            reg = self._register(old, self.keyframes[lo:lo + p.local_map_keyframes], kf, guess)
+            reg = self._register(old, self.keyframes[lo:lo + p.local_map_keyframes], kf, guess, coarse=True)
             if reg is None:
                 self.stats["loops_rejected"] += 1
                 continue
