@@ -3,16 +3,16 @@ localization, so every localizer sees the same drive) while each arm takes every
 frame and odometry reading. Figures: each arm's absolute trajectory error against the
 truth at the camera's frames (RMSE, max, final; no alignment: map is fixed at the start),
 its CPU time per frame and its counts (keyframes, registrations that did not hold or
-disagreed with the odometry, loop closures tried, accepted and rejected), and the
-odometry's scales as the SLAM calibrated them beside the simulator's true ones.
+disagreed with the odometry, loop closures tried, accepted and rejected, the odometry's
+scales as the SLAM calibrated them: beside the simulator's true ones, ``odometry_noise``).
 
 Arms: ``odometry`` (the baseline), ``slam`` (the default :class:`SlamParams`, or as
 ``--param NAME=VALUE`` changes it), and ``slam_uncalibrated`` (no odometry calibration and
 no registration gate: the SLAM before them). Every arm reads each depth frame at the
-SLAM's pixel step, in millimetres (as a 16UC1 camera gives it). ``--frames F.npz`` keeps the drive (those depths, each frame's
-stamp, odometry and true pose): the first run writes it, a later run replays it and gets
-the same figures, so arms and changes compare on the very same frames in a fraction of the
-time.
+SLAM's pixel step, in millimetres (as a 16UC1 camera gives it). ``--frames F.npz`` keeps
+the drive (those depths, each frame's stamp, odometry and true pose): the first run writes
+it, a later run replays it and gets the same figures, so arms and changes compare on the
+very same frames in a fraction of the time.
 """
 
 from __future__ import annotations
@@ -170,8 +170,6 @@ def run(args) -> dict:
         fig = {**trajectory_error(rows[a]), "ms_per_frame": round(1e3 * cpu[a] / max(doc["frames"], 1), 2)}
         loc = locs.get(a)
         if hasattr(loc, "stats"):
-            fig.update({k: (round(v, 3) if isinstance(v, float) else v) for k, v in loc.stats.items()})
-            fig["calibrated_scales"] = {"distance": round(loc.calibration.distance_scale, 4),
-                                        "rotation": round(loc.calibration.rotation_scale, 4)}
+            fig.update(loc.stats)
         doc[a] = fig
     return doc

@@ -140,6 +140,7 @@ def test_a_trial_on_the_slam_rebuilds_its_map_and_goes_on(tmp_path):
     log = (tmp_path / "run.log").read_text()
     assert m["map_rebuild"]["rebuilds"] >= 1 and "map rebuilt from" in log, m["map_rebuild"]
     assert m["map_rebuild"]["frames_kept"] >= 10
+    assert m["slam"]["keyframes"] >= 10 and abs(m["slam"]["odometry_rotation_scale"] - 1.0) < 0.1
     # the map the explorer and the costmap had after the last rebuild is the rebuilt one
     assert trial.explorer.detector.grid.width == trial.map.grid().width
     assert m["runtime_s"] >= 39.0 and m["collisions"] == 0

@@ -274,6 +274,7 @@ class Trial:
              "ended": reason, "timing_s": {k: round(v, 1) for k, v in self.timing.items()},
              "camera": describe(self.sim.camera_model), "localization": cfg.localization,
              "map_rebuild": self.rebuild.stats() if self.rebuild is not None else None,
+             "slam": dict(getattr(self.robot.localizer, "stats", {})) or None,
              "odometry": dict(self.sim.odometry.noise.as_dict(), slips=self.sim.odometry.n_slips)}
         models = model_paths(cfg.detector_weights, cfg.verifier_weights, cfg.segmenter_weights,
                              use_detector=cfg.detector == "yolo", use_segmenter=self.scanner is not None)

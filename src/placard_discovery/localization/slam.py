@@ -114,7 +114,8 @@ class Slam(Localizer):
         self.stats = {"keyframes": 0, "registrations": 0, "registration_failed": 0,
                       "registration_gated": 0, "loops_tried": 0,
                       "loops_accepted": 0, "loops_rejected": 0, "corrections_m": 0.0,
-                      "landmark_loops_tried": 0, "landmark_loops_accepted": 0}
+                      "landmark_loops_tried": 0, "landmark_loops_accepted": 0,
+                      "odometry_distance_scale": 1.0, "odometry_rotation_scale": 1.0}   # as calibrated
 
     # ------------------------------------------------------------------ Localizer
     def update(self, stamp: float, T_odom_base: np.ndarray, frame=None) -> None:
@@ -256,6 +257,8 @@ class Slam(Localizer):
             else:
                 T, info = reg
                 self.calibration.observe(T_raw, T, info)   # every one: the median sorts them
+                self.stats["odometry_distance_scale"] = round(self.calibration.distance_scale, 5)
+                self.stats["odometry_rotation_scale"] = round(self.calibration.rotation_scale, 5)
                 if self._disagrees(T_odo, T, sig):
                     self.stats["registration_gated"] += 1
                 else:
@@ -273,8 +276,8 @@ class Slam(Localizer):
         before = self.poses.get(k - 1)
         self._read_estimate()
         if before is not None:
-            self.stats["corrections_m"] = max(self.stats["corrections_m"], math.hypot(
-                before[0] - self.poses[k - 1][0], before[1] - self.poses[k - 1][1]))
+            self.stats["corrections_m"] = round(max(self.stats["corrections_m"], math.hypot(
+                before[0] - self.poses[k - 1][0], before[1] - self.poses[k - 1][1])), 4)
         self._follow_odometry()
 
     def _read_estimate(self) -> None:
