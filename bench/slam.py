@@ -7,8 +7,8 @@ disagreed with the odometry, loop closures tried, accepted and rejected, the odo
 scales as the SLAM calibrated them: beside the simulator's true ones, ``odometry_noise``).
 
 Arms: ``odometry`` (the baseline), ``slam`` (the default :class:`SlamParams`, or as
-``--param NAME=VALUE`` changes it), and ``slam_uncalibrated`` (no odometry calibration and
-no registration gate: the SLAM before them). Every arm reads each depth frame at the
+``--param NAME=VALUE`` changes it), and ``slam_uncalibrated`` (no odometry calibration, no
+registration gate, no heading from the walls: the SLAM before them). Every arm reads each depth frame at the
 SLAM's pixel step, in millimetres (as a 16UC1 camera gives it). ``--frames F.npz`` keeps
 the drive (those depths, each frame's stamp, odometry and true pose): the first run writes
 it, a later run replays it and gets the same figures, so arms and changes compare on the
@@ -84,7 +84,7 @@ def _arm(name, T_base_camera, overrides):
     if name == "slam":
         p = replace(p, **overrides)
     if name == "slam_uncalibrated":
-        p = replace(p, calibrate_odometry=False, registration_gate_chi2=0.0)
+        p = replace(p, calibrate_odometry=False, registration_gate_chi2=0.0, manhattan=False)
     return Slam(T_base_camera, p)
 
 

@@ -36,6 +36,7 @@ import numpy as np
 
 from placard_discovery.geometry import planar_matrix, planar_pose
 from placard_discovery.localization import Anchor, Localizer, Pose2
+from placard_discovery.localization.manhattan import ManhattanHeading
 from placard_discovery.localization.odometry_calibration import OdometryCalibration
 
 
@@ -78,6 +79,8 @@ class SlamParams:
     # the odometry's scale errors, estimated from the registrations and taken out of each
     # step before it goes into the graph (:mod:`.odometry_calibration`)
     calibrate_odometry: bool = True
+    # a heading prior from the building's wall directions (:mod:`.manhattan`)
+    manhattan: bool = True
 
 
 @dataclass
@@ -109,13 +112,15 @@ class Slam(Localizer):
         self._gtsam = gtsam
         self._isam = gtsam.ISAM2(gtsam.ISAM2Params())
         self.calibration = OdometryCalibration()
+        self.manhattan = ManhattanHeading()
         self._odom_turn = 0.0       # the odometry's heading, unwrapped [rad]
         self.landmarks: Dict[str, List[Tuple[int, np.ndarray]]] = {}   # name -> [(keyframe, T_kf_landmark)]
         self.stats = {"keyframes": 0, "registrations": 0, "registration_failed": 0,
                       "registration_gated": 0, "loops_tried": 0,
                       "loops_accepted": 0, "loops_rejected": 0, "corrections_m": 0.0,
                       "landmark_loops_tried": 0, "landmark_loops_accepted": 0,
-                      "odometry_distance_scale": 1.0, "odometry_rotation_scale": 1.0}   # as calibrated
+                      "odometry_distance_scale": 1.0, "odometry_rotation_scale": 1.0,   # as calibrated
+                      "manhattan_priors": 0}
 
     # ------------------------------------------------------------------ Localizer
     def update(self, stamp: float, T_odom_base: np.ndarray, frame=None) -> None:
@@ -272,6 +277,8 @@ class Slam(Localizer):
         self.stats["keyframes"] += 1
         if k > 0 and cloud is not None:
             self._loop_closures(kf, pose_now, graph)
+        if cloud is not None and self.params.manhattan:
+            self._heading_prior(k, pose_now, cloud, graph)
         self._isam.update(graph, values)
         before = self.poses.get(k - 1)
         self._read_estimate()
@@ -279,6 +286,19 @@ class Slam(Localizer):
             self.stats["corrections_m"] = round(max(self.stats["corrections_m"], math.hypot(
                 before[0] - self.poses[k - 1][0], before[1] - self.poses[k - 1][1])), 4)
         self._follow_odometry()
+
+    def _heading_prior(self, k: int, pose_now, cloud, graph) -> None:
+        """A heading prior on keyframe k from its walls (:mod:`.manhattan`), Cauchy kernel,
+        the position left free."""
+        yaw = self.manhattan.heading(np.asarray(cloud.covs()), pose_now[2])
+        if yaw is None:
+            return
+        g = self._gtsam
+        sig = np.array([1e3, 1e3, self.manhattan.params.sigma_rad])
+        noise = g.noiseModel.Robust.Create(g.noiseModel.mEstimator.Cauchy.Create(1.0),
+                                           g.noiseModel.Diagonal.Sigmas(sig))
+        graph.add(g.PriorFactorPose2(k, g.Pose2(pose_now[0], pose_now[1], yaw), noise))
+        self.stats["manhattan_priors"] += 1
 
     def _read_estimate(self) -> None:
         est = self._isam.calculateEstimate()
