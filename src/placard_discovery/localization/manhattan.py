@@ -2,13 +2,14 @@
 
 The walls of most buildings run in two perpendicular directions. A keyframe's cloud that
 sees enough wall tells its own heading modulo 90 deg: the walls' normals, in base_link,
-against the building's wall direction in map. That direction is learned from the first
-keyframes (the circular mean of their estimated heading plus their walls' direction,
-while the estimate is still good), so nothing assumes the map's axes. Later a keyframe's
-heading measured this way, of the four candidates the one nearest its estimate, goes into
-the pose graph as a heading prior, when it lies within ``window_rad`` of the estimate: the
-heading the registrations let drift along a corridor (each registered against keyframes
-that share its error) is pulled back wherever the walls agree.
+against the building's wall direction in map. That direction is a variable of the pose
+graph (first guessed from the first keyframe that sees walls, then estimated with every
+keyframe: the first keyframe's heading is exact, map being fixed at the start), so
+nothing assumes the map's axes and an early heading error is not frozen into it. Each
+keyframe's heading relative to it, of the four candidates the one nearest the estimate's,
+is a factor between the two, used when it lies within ``window_rad`` of the estimate:
+the heading the registrations let drift along a corridor (each registered against
+keyframes that share its error) is pulled back wherever the walls agree.
 
 A keyframe whose walls do not agree (a round hall, clutter, a wing at 45 deg: the mean of
 exp(4 i alpha) under ``min_strength``) gives nothing, and a measurement farther than the
@@ -35,7 +36,6 @@ class ManhattanParams:
     min_strength: float = 0.6          # |mean exp(4 i alpha)| of its walls' directions, in [0, 1]
     max_normal_z: float = 0.2          # a wall's normal is this near horizontal
     max_flatness: float = 0.1          # smallest over middle eigenvalue of a wall patch
-    init_keyframes: int = 10           # the building's direction: the mean over this many
     window_rad: float = math.radians(4.0)   # a heading this far from the estimate is not used
     sigma_rad: float = math.radians(0.5)    # the prior's sigma
 
@@ -57,29 +57,10 @@ def wall_direction(covs: np.ndarray, params: ManhattanParams) -> Optional[float]
     return float(np.angle(z)) / 4.0
 
 
-class ManhattanHeading:
-    """The building's wall direction in map and the keyframes' headings it gives."""
-
-    def __init__(self, params: Optional[ManhattanParams] = None):
-        self.params = params or ManhattanParams()
-        self._init = []          # exp(4 i (yaw + phi)) of the first keyframes
-        self.direction: Optional[float] = None   # in map, modulo 90 deg
-
-    def heading(self, covs: np.ndarray, yaw_estimate: float) -> Optional[float]:
-        """The heading [rad] of a keyframe whose cloud has these covariances (base_link),
-        near ``yaw_estimate``; None while the building's direction is being learned, when
-        its walls do not agree, or when the heading is beyond the window."""
-        p = self.params
-        phi = wall_direction(covs, p)
-        if phi is None:
-            return None
-        if self.direction is None:
-            self._init.append(np.exp(4j * (yaw_estimate + phi)))
-            if len(self._init) >= p.init_keyframes:
-                self.direction = float(np.angle(np.mean(self._init))) / 4.0
-            return None
-        yaw = self.direction - phi
-        yaw += QUARTER * round((yaw_estimate - yaw) / QUARTER)
-        if abs(math.atan2(math.sin(yaw - yaw_estimate), math.cos(yaw - yaw_estimate))) > p.window_rad:
-            return None
-        return yaw
+def relative_heading(phi: float, yaw_estimate: float, direction: float) -> float:
+    """A keyframe's heading relative to the building's wall direction (yaw - direction),
+    from its walls' direction ``phi`` in its own frame: of the four candidates
+    (-phi + k 90 deg), the one nearest the estimates' ``yaw_estimate - direction``."""
+    est = yaw_estimate - direction
+    rel = -phi
+    return rel + QUARTER * round((est - rel) / QUARTER)

@@ -36,7 +36,7 @@ import numpy as np
 
 from placard_discovery.geometry import planar_matrix, planar_pose
 from placard_discovery.localization import Anchor, Localizer, Pose2
-from placard_discovery.localization.manhattan import ManhattanHeading
+from placard_discovery.localization.manhattan import ManhattanParams, relative_heading, wall_direction
 from placard_discovery.localization.odometry_calibration import OdometryCalibration
 
 
@@ -79,8 +79,9 @@ class SlamParams:
     # the odometry's scale errors, estimated from the registrations and taken out of each
     # step before it goes into the graph (:mod:`.odometry_calibration`)
     calibrate_odometry: bool = True
-    # a heading prior from the building's wall directions (:mod:`.manhattan`)
-    manhattan: bool = True
+    # heading factors from the building's wall directions (:mod:`.manhattan`); off: they
+    # mended floor_d1 and lost on gdc_3ne seed 1 (docs/localization.md)
+    manhattan: bool = False
 
 
 @dataclass
@@ -112,7 +113,9 @@ class Slam(Localizer):
         self._gtsam = gtsam
         self._isam = gtsam.ISAM2(gtsam.ISAM2Params())
         self.calibration = OdometryCalibration()
-        self.manhattan = ManhattanHeading()
+        self.manhattan = ManhattanParams()
+        self.walls: Optional[float] = None   # the building's wall direction in map (a graph variable)
+        self._walls_key = gtsam.symbol("w", 0)
         self._odom_turn = 0.0       # the odometry's heading, unwrapped [rad]
         self.landmarks: Dict[str, List[Tuple[int, np.ndarray]]] = {}   # name -> [(keyframe, T_kf_landmark)]
         self.stats = {"keyframes": 0, "registrations": 0, "registration_failed": 0,
@@ -278,7 +281,7 @@ class Slam(Localizer):
         if k > 0 and cloud is not None:
             self._loop_closures(kf, pose_now, graph)
         if cloud is not None and self.params.manhattan:
-            self._heading_prior(k, pose_now, cloud, graph)
+            self._heading_prior(k, pose_now, cloud, graph, values)
         self._isam.update(graph, values)
         before = self.poses.get(k - 1)
         self._read_estimate()
@@ -287,17 +290,29 @@ class Slam(Localizer):
                 before[0] - self.poses[k - 1][0], before[1] - self.poses[k - 1][1])), 4)
         self._follow_odometry()
 
-    def _heading_prior(self, k: int, pose_now, cloud, graph) -> None:
-        """A heading prior on keyframe k from its walls (:mod:`.manhattan`), Cauchy kernel,
-        the position left free."""
-        yaw = self.manhattan.heading(np.asarray(cloud.covs()), pose_now[2])
-        if yaw is None:
+    def _heading_prior(self, k: int, pose_now, cloud, graph, values) -> None:
+        """Keyframe k's heading from its walls (:mod:`.manhattan`): a factor (Cauchy kernel,
+        the position free) between the building's wall direction, a variable of the graph
+        (a Pose2 whose heading is it), and the keyframe."""
+        p = self.manhattan
+        phi = wall_direction(np.asarray(cloud.covs()), p)
+        if phi is None:
             return
         g = self._gtsam
-        sig = np.array([1e3, 1e3, self.manhattan.params.sigma_rad])
+        if self.walls is None:           # its first guess; estimated with every keyframe after
+            self.walls = pose_now[2] + phi
+            values.insert(self._walls_key, g.Pose2(0.0, 0.0, self.walls))
+            graph.add(g.PriorFactorPose2(self._walls_key, g.Pose2(0.0, 0.0, self.walls),
+                                         g.noiseModel.Diagonal.Sigmas(np.array([1e-3, 1e-3, 10.0]))))
+        rel = relative_heading(phi, pose_now[2], self.walls)
+        off = rel - (pose_now[2] - self.walls)
+        if abs(math.atan2(math.sin(off), math.cos(off))) > p.window_rad:
+            return
+        c, s = math.cos(self.walls), math.sin(self.walls)
+        x, y = c * pose_now[0] + s * pose_now[1], -s * pose_now[0] + c * pose_now[1]   # position: free
         noise = g.noiseModel.Robust.Create(g.noiseModel.mEstimator.Cauchy.Create(1.0),
-                                           g.noiseModel.Diagonal.Sigmas(sig))
-        graph.add(g.PriorFactorPose2(k, g.Pose2(pose_now[0], pose_now[1], yaw), noise))
+                                           g.noiseModel.Diagonal.Sigmas(np.array([1e3, 1e3, p.sigma_rad])))
+        graph.add(g.BetweenFactorPose2(self._walls_key, k, g.Pose2(x, y, rel), noise))
         self.stats["manhattan_priors"] += 1
 
     def _read_estimate(self) -> None:
@@ -305,6 +320,8 @@ class Slam(Localizer):
         for kf in self.keyframes:
             p = est.atPose2(kf.index)
             self.poses[kf.index] = (p.x(), p.y(), p.theta())
+        if self.walls is not None:
+            self.walls = est.atPose2(self._walls_key).theta()
 
     def _loop_closures(self, kf: Keyframe, pose_now, graph) -> None:
         p = self.params
