@@ -18,7 +18,9 @@ A keyframe is made every ``keyframe_distance_m`` or ``keyframe_angle_rad`` of od
 motion. Its cloud is the depth frame (every ``pixel_step``-th pixel, 0.5 to
 ``max_depth_m``) in base_link, voxel-downsampled. The odometry's scale errors (a wheel
 radius, a track width) are estimated from the registrations and taken out of every step
-(:mod:`.odometry_calibration`). The pose between keyframes is the latest keyframe's
+(:mod:`.odometry_calibration`), and a registration the calibrated step does not allow is
+not believed. Optional (``manhattan``, off): heading factors from the building's wall
+directions (:mod:`.manhattan`). The pose between keyframes is the latest keyframe's
 estimate times the odometry since, so corrected; ``T_map_odom`` jumps when a loop
 closes. Each keyframe keeps
 its stamp and its cloud; the latest keyframe is the **anchor** of what is placed in map on
@@ -281,7 +283,7 @@ class Slam(Localizer):
         if k > 0 and cloud is not None:
             self._loop_closures(kf, pose_now, graph)
         if cloud is not None and self.params.manhattan:
-            self._heading_prior(k, pose_now, cloud, graph, values)
+            self._wall_heading(k, pose_now, cloud, graph, values)
         self._isam.update(graph, values)
         before = self.poses.get(k - 1)
         self._read_estimate()
@@ -290,7 +292,7 @@ class Slam(Localizer):
                 before[0] - self.poses[k - 1][0], before[1] - self.poses[k - 1][1])), 4)
         self._follow_odometry()
 
-    def _heading_prior(self, k: int, pose_now, cloud, graph, values) -> None:
+    def _wall_heading(self, k: int, pose_now, cloud, graph, values) -> None:
         """Keyframe k's heading from its walls (:mod:`.manhattan`): a factor (Cauchy kernel,
         the position free) between the building's wall direction, a variable of the graph
         (a Pose2 whose heading is it), and the keyframe."""
