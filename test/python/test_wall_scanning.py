@@ -179,3 +179,20 @@ def test_wd_attempts_are_its_waypoints_at_their_wall_points_for_the_fates():
     fates = placard_fates(score_placards([], [(g, "x") for g in gt]), gt, records, [True] * 3, [True] * 3,
                           unattempted=wd.unattempted_fate)
     assert fates == ["scanned_not_read", "drive_failed", "no_waypoint"]
+
+
+def test_wd_waits_for_the_first_map_when_exploration_ends_before_it():
+    """A node that starts and finds the explorer done before its first /map came (a
+    respawn): WD waits for the map instead of failing on it, then plans its waypoints."""
+    from placard_discovery.discovery.wall_scanning import WallScanningDiscovery
+    port = _WallPort()
+    cells, port.cells = port.cells, None
+    port.costmap = lambda: None
+    wd = WallScanningDiscovery(port, WallScanParams(spacing_m=1.0, distance_m=0.8))
+    port.done = True
+    wd.tick()
+    assert wd.state == "exploring" and port.goal is None and port.held == []
+    del port.costmap                       # the map came
+    port.cells = cells
+    wd.tick()
+    assert wd.state == "scanning" and wd.n_waypoints > 0 and port.goal is not None

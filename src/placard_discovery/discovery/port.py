@@ -48,7 +48,7 @@ class DiscoveryPort(Protocol):
 
     def costmap(self):
         """The current costmap: an object with ``cells`` ((H, W) int8), ``resolution``
-        and ``origin`` ((x, y) [m])."""
+        and ``origin`` ((x, y) [m]); None before the first map came."""
 
     def interrupt_exploration(self, reason: str) -> bool:
         """Pause frontier exploration (its current goal is abandoned)."""

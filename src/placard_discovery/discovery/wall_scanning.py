@@ -225,6 +225,8 @@ class WallScanningDiscovery(Strategy):
     def tick(self) -> None:
         if self.state == "exploring" and self.port.exploration_done():
             c = self.port.costmap()
+            if c is None:          # exploration ended before the first map came: wait for it
+                return
             self.waypoints = get_waypoints(c.cells, c.resolution, c.origin, self.params)
             self.n_waypoints = len(self.waypoints)
             self.port.log(f"wd: exploration done; {self.n_waypoints} wall waypoints")
