@@ -38,6 +38,7 @@ import numpy as np
 
 from placard_discovery.geometry import planar_matrix, planar_pose
 from placard_discovery.localization import Anchor, Localizer, Pose2
+from placard_discovery.localization.correlative_scan_match import CorrelativeParams, floor_points, match
 from placard_discovery.localization.manhattan import ManhattanParams, relative_heading, wall_direction
 from placard_discovery.localization.odometry_calibration import OdometryCalibration
 
@@ -71,6 +72,12 @@ class SlamParams:
     loop_max_candidates: int = 2           # per keyframe, the nearest
     loop_max_correction_m: float = 1.0     # a match this far from the estimate is not believed
     loop_max_correction_rad: float = 0.35
+    # a loop closure's first alignment: a correlative scan match of the floor-plane points
+    # (:mod:`.correlative_scan_match`) over a window of +-1 m and +-4.6 deg around the
+    # estimate, where it is unambiguous; VGICP refines it and must stay near it
+    loop_correlative: bool = False
+    loop_correlative_agree_m: float = 0.15     # VGICP this far from the match: not it [m]
+    loop_correlative_agree_rad: float = 0.05
     loop_coarse_voxel_m: float = 0.0       # loop closures first aligned on voxels this big (0: not)
     loop_coarse_correspondence_m: float = 1.0   # ... pairing this far [m]
     # loop closures proposed by a landmark seen again (a placard's text read twice): the
@@ -116,6 +123,7 @@ class Slam(Localizer):
         self._isam = gtsam.ISAM2(gtsam.ISAM2Params())
         self.calibration = OdometryCalibration()
         self.manhattan = ManhattanParams()
+        self.correlative = CorrelativeParams()
         self.walls: Optional[float] = None   # the building's wall direction in map (a graph variable)
         self._walls_key = gtsam.symbol("w", 0)
         self._odom_turn = 0.0       # the odometry's heading, unwrapped [rad]
@@ -123,6 +131,7 @@ class Slam(Localizer):
         self.stats = {"keyframes": 0, "registrations": 0, "registration_failed": 0,
                       "registration_gated": 0, "loops_tried": 0,
                       "loops_accepted": 0, "loops_rejected": 0, "corrections_m": 0.0,
+                      "loops_correlative": 0, "loops_correlative_refused": 0,
                       "landmark_loops_tried": 0, "landmark_loops_accepted": 0,
                       "odometry_distance_scale": 1.0, "odometry_rotation_scale": 1.0,   # as calibrated
                       "manhattan_priors": 0}
@@ -339,11 +348,18 @@ class Slam(Localizer):
             self.stats["loops_tried"] += 1
             guess = np.linalg.inv(planar_matrix(self.poses[old.index])) @ planar_matrix(pose_now)
             lo = max(0, old.index - p.local_map_keyframes // 2)
-            reg = self._register(old, self.keyframes[lo:lo + p.local_map_keyframes], kf, guess, coarse=True)
+            around = self.keyframes[lo:lo + p.local_map_keyframes]
+            start = self._correlative_match(old, around, kf, guess) if p.loop_correlative else None
+            reg = self._register(old, around, kf, guess if start is None else start, coarse=True)
             if reg is None:
                 self.stats["loops_rejected"] += 1
                 continue
             T, info = reg
+            if start is not None:
+                ax, ay, ath = planar_pose(np.linalg.inv(start) @ T)
+                if math.hypot(ax, ay) > p.loop_correlative_agree_m or abs(ath) > p.loop_correlative_agree_rad:
+                    self.stats["loops_rejected"] += 1
+                    continue
             corr = np.linalg.inv(guess) @ T
             dx, dy, dth = planar_pose(corr)
             if math.hypot(dx, dy) > p.loop_max_correction_m or abs(dth) > p.loop_max_correction_rad:
@@ -351,6 +367,26 @@ class Slam(Localizer):
                 continue
             self.stats["loops_accepted"] += 1
             graph.add(self._loop_factor(old.index, kf.index, T, info))
+
+    def _correlative_match(self, anchor: Keyframe, around: List[Keyframe], source: Keyframe,
+                           guess: np.ndarray) -> Optional[np.ndarray]:
+        """``source``'s pose in ``anchor``'s frame (4x4) by a correlative scan match of its
+        floor-plane points to those of ``around`` (at their estimates) near ``guess``, or
+        None when the match is poor or ambiguous."""
+        T_anchor_map = np.linalg.inv(planar_matrix(self.poses[anchor.index]))
+        target = []
+        for a in around:
+            if a.cloud is not None:
+                T = T_anchor_map @ planar_matrix(self.poses[a.index])
+                pts = np.asarray(a.cloud.points())[:, :3]
+                target.append(floor_points(pts @ T[:3, :3].T + T[:3, 3], self.correlative))
+        source = floor_points(np.asarray(source.cloud.points()), self.correlative)
+        m, _why = match(np.vstack(target), source, planar_pose(guess), self.correlative)
+        if m is None:
+            self.stats["loops_correlative_refused"] += 1
+            return None
+        self.stats["loops_correlative"] += 1
+        return planar_matrix(m.pose)
 
     def _loop_factor(self, i: int, j: int, T: np.ndarray, info: np.ndarray):
         """A loop closure between keyframes i and j: the registration's pose and
