@@ -144,11 +144,11 @@ def run(args) -> dict:
         def record(sim, frame):
             if not locs:
                 locs.update({a: _arm(a, sim.T_base_optical(), overrides) for a in arms})
-                keep["K"] = frame.K
+                keep["K"], keep["K_step"] = frame.K, _decimated_K(frame.K, step)
             stamp, true, T_odom_base = sim.time, tuple(sim.pose), sim.T_odom_base()
             depth = frame.depth[::step, ::step]
             mm = np.where(np.isfinite(depth), np.clip(np.round(depth * 1e3), 0, 65535), 0).astype(np.uint16)
-            feed(stamp, true, T_odom_base, _frame(mm, _decimated_K(frame.K, step)))
+            feed(stamp, true, T_odom_base, _frame(mm, keep["K_step"]))
             if args.frames:
                 keep["stamp"].append(stamp)
                 keep["true"].append(true)

@@ -246,3 +246,43 @@ def test_a_placard_read_again_closes_a_loop_the_clouds_confirm(world):
         assert slam.stats["landmark_loops_tried"] == 2
     finally:
         s.close()
+
+
+def _hall(tmp_path, size_m=15.0):
+    """A world of one empty hall (walls ``size_m`` apart), the start in its middle."""
+    import cv2
+    n = int(round(size_m / 0.05))
+    img = np.full((n, n), 255, np.uint8)
+    img[:6] = img[-6:] = 0
+    img[:, :6] = img[:, -6:] = 0
+    cv2.imwrite(str(tmp_path / "hall.walls.png"), img)
+    (tmp_path / "hall.yaml").write_text(
+        "format: placard_discovery_world\nversion: 1\nname: hall\nrole: development\n"
+        "walls:\n  image: hall.walls.png\n  resolution: 0.05\n  origin: [0.0, 0.0, 0.0]\n"
+        "  negate: 0\n  occupied_thresh: 0.65\n  free_thresh: 0.196\n  unknown: wall\n"
+        f"  height: 2.5\nstart: [{size_m / 2}, {size_m / 2}, 0.0]\ndoors: []\n")
+    return load_world(str(tmp_path / "hall.yaml"))
+
+
+def test_floor_and_ceiling_alone_are_not_registered(tmp_path):
+    """A turn in place in the middle of a hall whose walls are beyond the camera's range:
+    with only the floor and the ceiling in view nothing can tell the turn, and the SLAM
+    follows the odometry. Registered, the floor and the ceiling (whose disparity steps move
+    with the camera) pull the estimate toward no motion."""
+    from placard_discovery.localization.slam import Slam, SlamParams
+    world = _hall(tmp_path)
+    off = {}
+    for name, params in (("band", SlamParams()),
+                         ("everything", SlamParams(min_height_m=-math.inf, max_height_m=math.inf))):
+        s = Simulator(world, seed=0)
+        try:
+            slam = Slam(s.T_base_optical(), params)
+            for k in range(130):                 # 0.5 rad/s for 13 s
+                s.step(0.1, 0.0, 0.5)
+                slam.update(s.time, s.T_odom_base(), s.render() if k % 2 == 0 else None)
+            d = slam.pose[2] - s.odom_pose[2]
+            off[name] = abs(math.degrees(math.atan2(math.sin(d), math.cos(d))))
+        finally:
+            s.close()
+    assert off["band"] < 0.01, off
+    assert off["everything"] > 0.2, off

@@ -16,7 +16,8 @@ docs/localization.md):
 
 A keyframe is made every ``keyframe_distance_m`` or ``keyframe_angle_rad`` of odometry
 motion. Its cloud is the depth frame (every ``pixel_step``-th pixel, 0.5 to
-``max_depth_m``) in base_link, voxel-downsampled. The odometry's scale errors (a wheel
+``max_depth_m``) in base_link between ``min_height_m`` and ``max_height_m`` (no floor, no
+ceiling), voxel-downsampled. The odometry's scale errors (a wheel
 radius, a track width) are estimated from the registrations and taken out of every step
 (:mod:`.odometry_calibration`), and a registration the calibrated step does not allow is
 not believed. Optional (``manhattan``, off): heading factors from the building's wall
@@ -49,6 +50,12 @@ class SlamParams:
     keyframe_angle_rad: float = 0.3        # ... or this much turn
     pixel_step: int = 4                    # every n-th depth pixel in each direction
     max_depth_m: float = 4.0               # farther readings are left out [m]
+    # only readings between these heights in base_link are registered: the floor and the
+    # ceiling say nothing of x, y or the heading, and a depth camera's disparity steps lay
+    # terraces on them that move with the camera and pull a registration toward no motion
+    # (gdc_3ne seed 1: turns in place registered 20 % short; docs/localization.md)
+    min_height_m: float = 0.05             # [m]
+    max_height_m: float = 2.3              # [m]
     voxel_m: float = 0.05                  # downsampling of each keyframe's cloud [m]
     min_points: int = 200                  # a sparser cloud (points, then voxels) is not registered
     max_correspondence_m: float = 0.25     # VGICP's pairing distance [m]
@@ -179,6 +186,7 @@ class Slam(Localizer):
         z, u, v = z[ok], u[ok], v[ok]
         pts = np.stack([(u - K[0, 2]) * z / K[0, 0], (v - K[1, 2]) * z / K[1, 1], z], axis=1)
         pts = pts @ self.T_base_camera[:3, :3].T + self.T_base_camera[:3, 3]
+        pts = pts[(pts[:, 2] >= p.min_height_m) & (pts[:, 2] <= p.max_height_m)]
         if len(pts) < p.min_points:
             return None, len(pts)
         cloud, _ = small_gicp.preprocess_points(pts, downsampling_resolution=p.voxel_m, num_neighbors=10)
