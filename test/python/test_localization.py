@@ -286,3 +286,35 @@ def test_floor_and_ceiling_alone_are_not_registered(tmp_path):
             s.close()
     assert off["band"] < 0.01, off
     assert off["everything"] > 0.2, off
+
+
+@pytest.mark.parametrize("tolerance", [0.002, 0.0])
+def test_a_blind_turn_before_the_calibration_is_mended_once_it_has_warmed_up(world, tolerance):
+    """One frame, a full turn in place with the camera blind and a 5 % rotation scale error
+    (18 deg: its one odometry step goes in uncalibrated), then a turn and a quarter seen,
+    which calibrates the odometry: the blind step is put in again with the learned scale
+    (``recalibrate_tolerance``) and the heading is mended; without, it keeps the 18 deg.
+    (No loop closures, so that nothing else could mend it.)"""
+    from placard_discovery.localization.slam import Slam, SlamParams
+    s = Simulator(world, seed=0, odometry_noise=OdometryNoise(rotation_scale=0.05))
+    try:
+        x0, y0, _ = s.pose
+        s.set_pose(x0, y0, 0.0)
+        slam = Slam(s.T_base_optical(), SlamParams(recalibrate_tolerance=tolerance, loop_min_gap=10 ** 6))
+        slam.update(s.time, s.T_odom_base(), s.render())
+        for k in range(126):               # 0.5 rad/s for 12.6 s: a full turn, blind
+            s.step(0.1, 0.0, 0.5)
+            slam.update(s.time, s.T_odom_base(), None)
+        for k in range(160):               # a turn and a quarter, seen
+            s.step(0.1, 0.0, 0.5)
+            slam.update(s.time, s.T_odom_base(), s.render() if k % 2 == 0 else None)
+        d = slam.pose[2] - s.pose[2]
+        error = abs(math.degrees(math.atan2(math.sin(d), math.cos(d))))
+        if tolerance > 0:
+            assert slam.stats["odometry_factors_recalibrated"] >= 1
+            assert error < 2.0, (error, slam.stats)
+        else:
+            assert slam.stats["odometry_factors_recalibrated"] == 0
+            assert error > 15.0, (error, slam.stats)
+    finally:
+        s.close()

@@ -95,6 +95,9 @@ class SlamParams:
     # the odometry's scale errors, estimated from the registrations and taken out of each
     # step before it goes into the graph (:mod:`.odometry_calibration`)
     calibrate_odometry: bool = True
+    # odometry factors put in with scales this far from the current ones are put in again
+    # with the current ones (the steps before the calibration warmed up above all); 0: never
+    recalibrate_tolerance: float = 0.002
     # heading factors from the building's wall directions (:mod:`.manhattan`); off: they
     # mended floor_d1 and lost on gdc_3ne seed 1 (docs/localization.md)
     manhattan: bool = False
@@ -108,6 +111,19 @@ class Keyframe:
     odom_turn: float        # the odometry's heading then, unwrapped (turns counted) [rad]
     cloud: object           # small_gicp.PointCloud in base_link (with covariances)
     n_points: int
+
+
+@dataclass
+class _OdometryFactor:
+    """An odometry factor in the graph: between keyframes i and j, its index in iSAM2, the
+    raw step and turn, and the scales it was put in with."""
+    i: int
+    j: int
+    index: int
+    T_raw: np.ndarray
+    turn: float
+    rotation_scale: float
+    distance_scale: float
 
 
 class Slam(Localizer):
@@ -135,13 +151,14 @@ class Slam(Localizer):
         self._walls_key = gtsam.symbol("w", 0)
         self._odom_turn = 0.0       # the odometry's heading, unwrapped [rad]
         self.landmarks: Dict[str, List[Tuple[int, np.ndarray]]] = {}   # name -> [(keyframe, T_kf_landmark)]
+        self._odometry_factors: List[_OdometryFactor] = []
         self.stats = {"keyframes": 0, "registrations": 0, "registration_failed": 0,
                       "registration_gated": 0, "loops_tried": 0,
                       "loops_accepted": 0, "loops_rejected": 0, "corrections_m": 0.0,
                       "loops_correlative": 0, "loops_correlative_refused": 0,
                       "landmark_loops_tried": 0, "landmark_loops_accepted": 0,
                       "odometry_distance_scale": 1.0, "odometry_rotation_scale": 1.0,   # as calibrated
-                      "manhattan_priors": 0}
+                      "manhattan_priors": 0, "odometry_factors_recalibrated": 0}
 
     # ------------------------------------------------------------------ Localizer
     def update(self, stamp: float, T_odom_base: np.ndarray, frame=None) -> None:
@@ -274,6 +291,8 @@ class Slam(Localizer):
                      if self.params.calibrate_odometry else T_raw)
             d = planar_pose(T_odo)
             sig = self._odometry_sigmas(d)
+            odometry = _OdometryFactor(prev.index, k, graph.size(), T_raw, kf.odom_turn - prev.odom_turn,
+                                       self.calibration.rotation_scale, self.calibration.distance_scale)
             graph.add(self._between(prev.index, k, T_odo, g.noiseModel.Diagonal.Sigmas(sig)))
             self.stats["registrations"] += 1
             around = self.keyframes[-self.params.local_map_keyframes:]
@@ -301,13 +320,41 @@ class Slam(Localizer):
             self._loop_closures(kf, pose_now, graph)
         if cloud is not None and self.params.manhattan:
             self._wall_heading(k, pose_now, cloud, graph, values)
-        self._isam.update(graph, values)
+        result = self._isam.update(graph, values)
+        if k > 0:
+            odometry.index = result.getNewFactorsIndices()[odometry.index]
+            self._odometry_factors.append(odometry)
+            self._recalibrate()
         before = self.poses.get(k - 1)
         self._read_estimate()
         if before is not None:
             self.stats["corrections_m"] = round(max(self.stats["corrections_m"], math.hypot(
                 before[0] - self.poses[k - 1][0], before[1] - self.poses[k - 1][1])), 4)
         self._follow_odometry()
+
+    def _recalibrate(self) -> None:
+        """Put the odometry factors whose scales are more than ``recalibrate_tolerance``
+        off the calibration's now in again with its scales: the first steps went in before
+        it had warmed up (gdc_3ne seed 1: 3.5 turns in the first 50 s, 3 % off)."""
+        p, cal = self.params, self.calibration
+        if not p.calibrate_odometry or p.recalibrate_tolerance <= 0:
+            return
+        rot, dist = cal.rotation_scale, cal.distance_scale
+        stale = [f for f in self._odometry_factors
+                 if abs(f.rotation_scale - rot) > p.recalibrate_tolerance
+                 or abs(f.distance_scale - dist) > p.recalibrate_tolerance]
+        if not stale:
+            return
+        g = self._gtsam
+        graph = g.NonlinearFactorGraph()
+        for f in stale:
+            T = cal.correct(f.T_raw, f.turn)
+            graph.add(self._between(f.i, f.j, T, g.noiseModel.Diagonal.Sigmas(
+                self._odometry_sigmas(planar_pose(T)))))
+        result = self._isam.update(graph, g.Values(), [f.index for f in stale])
+        for f, index in zip(stale, result.getNewFactorsIndices()):
+            f.index, f.rotation_scale, f.distance_scale = index, rot, dist
+        self.stats["odometry_factors_recalibrated"] += len(stale)
 
     def _wall_heading(self, k: int, pose_now, cloud, graph, values) -> None:
         """Keyframe k's heading from its walls (:mod:`.manhattan`): a factor (Cauchy kernel,
