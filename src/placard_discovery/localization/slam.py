@@ -82,7 +82,7 @@ class SlamParams:
     # a loop closure's first alignment: a correlative scan match of the floor-plane points
     # (:mod:`.correlative_scan_match`) over a window of +-1 m and +-4.6 deg around the
     # estimate, where it is unambiguous; VGICP refines it and must stay near it
-    loop_correlative: bool = False
+    loop_correlative: bool = True
     loop_correlative_agree_m: float = 0.15     # VGICP this far from the match: not it [m]
     loop_correlative_agree_rad: float = 0.05
     loop_coarse_voxel_m: float = 0.0       # loop closures first aligned on voxels this big (0: not)
