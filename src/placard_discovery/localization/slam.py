@@ -410,11 +410,9 @@ class Slam(Localizer):
                 self.stats["loops_rejected"] += 1
                 continue
             T, info = reg
-            if start is not None:
-                ax, ay, ath = planar_pose(np.linalg.inv(start) @ T)
-                if math.hypot(ax, ay) > p.loop_correlative_agree_m or abs(ath) > p.loop_correlative_agree_rad:
-                    self.stats["loops_rejected"] += 1
-                    continue
+            if start is not None and self._strays(start, T):
+                self.stats["loops_rejected"] += 1
+                continue
             corr = np.linalg.inv(guess) @ T
             dx, dy, dth = planar_pose(corr)
             if math.hypot(dx, dy) > p.loop_max_correction_m or abs(dth) > p.loop_max_correction_rad:
@@ -443,6 +441,13 @@ class Slam(Localizer):
         self.stats["loops_correlative"] += 1
         return planar_matrix(m.pose)
 
+    def _strays(self, start: np.ndarray, T: np.ndarray) -> bool:
+        """VGICP ended farther from the correlative match it started at than
+        ``loop_correlative_agree``: not the match's basin."""
+        p = self.params
+        dx, dy, dth = planar_pose(np.linalg.inv(start) @ T)
+        return math.hypot(dx, dy) > p.loop_correlative_agree_m or abs(dth) > p.loop_correlative_agree_rad
+
     def _loop_factor(self, i: int, j: int, T: np.ndarray, info: np.ndarray):
         """A loop closure between keyframes i and j: the registration's pose and
         information, under a Cauchy kernel (a wrong match weighs little)."""
@@ -454,8 +459,9 @@ class Slam(Localizer):
         """A placard's text seen at ``position``/``normal`` (map, on ``anchor``). Seen before
         from a keyframe at least ``loop_min_gap`` older, the two sightings give the keyframes'
         relative pose (a loop closure proposed wherever the estimate has drifted to); the
-        registration of the new keyframe's cloud to the old one's map from that guess must
-        converge within ``landmark_max_correction`` of it, and the factor (Cauchy kernel, the
+        new keyframe's cloud is matched to the old one's map around that guess (with
+        ``loop_correlative``: correlatively, refused where ambiguous, VGICP refining it),
+        and the registration must converge within ``landmark_max_correction`` of the guess, and the factor (Cauchy kernel, the
         registration's information) goes into the graph. Two doors of one lab read the same:
         the registration is what tells them apart."""
         p = self.params
@@ -474,11 +480,21 @@ class Slam(Localizer):
         guess = T_i_lm @ np.linalg.inv(T_k_lm)    # keyframe k in keyframe i's frame
         self.stats["landmark_loops_tried"] += 1
         lo = max(0, i - p.local_map_keyframes // 2)
-        reg = self._register(self.keyframes[i], self.keyframes[lo:lo + p.local_map_keyframes],
-                             self.keyframes[k], guess)
+        around = self.keyframes[lo:lo + p.local_map_keyframes]
+        if p.loop_correlative:
+            # the sightings' guess is as good as the placard's fitted normal (degrees): an
+            # exhaustive match around it, where it is unambiguous, is where VGICP starts
+            start = self._correlative_match(self.keyframes[i], around, self.keyframes[k], guess)
+            if start is None:
+                return f"'{name}' seen again: keyframes {i} and {k} matched nowhere unambiguous"
+        else:
+            start = guess
+        reg = self._register(self.keyframes[i], around, self.keyframes[k], start)
         if reg is None:
             return f"'{name}' seen again: keyframes {i} and {k} did not register"
         T, info = reg
+        if p.loop_correlative and self._strays(start, T):
+            return f"'{name}' seen again: keyframes {i} and {k} registered away from their match"
         dx, dy, dth = planar_pose(np.linalg.inv(guess) @ T)
         if math.hypot(dx, dy) > p.landmark_max_correction_m or abs(dth) > p.landmark_max_correction_rad:
             return f"'{name}' seen again: keyframes {i} and {k} registered {math.hypot(dx, dy):.2f} m from its guess"
