@@ -291,6 +291,7 @@ class Slam(Localizer):
                      if self.params.calibrate_odometry else T_raw)
             d = planar_pose(T_odo)
             sig = self._odometry_sigmas(d)
+            # its index: its place in this graph until iSAM2 gives it one (below)
             odometry = _OdometryFactor(prev.index, k, graph.size(), T_raw, kf.odom_turn - prev.odom_turn,
                                        self.calibration.rotation_scale, self.calibration.distance_scale)
             graph.add(self._between(prev.index, k, T_odo, g.noiseModel.Diagonal.Sigmas(sig)))
@@ -404,7 +405,7 @@ class Slam(Localizer):
             guess = np.linalg.inv(planar_matrix(self.poses[old.index])) @ planar_matrix(pose_now)
             lo = max(0, old.index - p.local_map_keyframes // 2)
             around = self.keyframes[lo:lo + p.local_map_keyframes]
-            start = self._correlative_match(old, around, kf, guess) if p.loop_correlative else None
+            start = self._correlative_match(old, around, kf, guess)[0] if p.loop_correlative else None
             reg = self._register(old, around, kf, guess if start is None else start, coarse=True)
             if reg is None:
                 self.stats["loops_rejected"] += 1
@@ -422,10 +423,10 @@ class Slam(Localizer):
             graph.add(self._loop_factor(old.index, kf.index, T, info))
 
     def _correlative_match(self, anchor: Keyframe, around: List[Keyframe], source: Keyframe,
-                           guess: np.ndarray) -> Optional[np.ndarray]:
+                           guess: np.ndarray) -> Tuple[Optional[np.ndarray], str]:
         """``source``'s pose in ``anchor``'s frame (4x4) by a correlative scan match of its
         floor-plane points to those of ``around`` (at their estimates) near ``guess``, or
-        None when the match is poor or ambiguous."""
+        None and why (too few points, a poor or an ambiguous match)."""
         T_anchor_map = np.linalg.inv(planar_matrix(self.poses[anchor.index]))
         target = []
         for a in around:
@@ -434,12 +435,12 @@ class Slam(Localizer):
                 pts = np.asarray(a.cloud.points())[:, :3]
                 target.append(floor_points(pts @ T[:3, :3].T + T[:3, 3], self.correlative))
         source = floor_points(np.asarray(source.cloud.points()), self.correlative)
-        m, _why = match(np.vstack(target), source, planar_pose(guess), self.correlative)
+        m, why = match(np.vstack(target), source, planar_pose(guess), self.correlative)
         if m is None:
             self.stats["loops_correlative_refused"] += 1
-            return None
+            return None, why
         self.stats["loops_correlative"] += 1
-        return planar_matrix(m.pose)
+        return planar_matrix(m.pose), ""
 
     def _strays(self, start: np.ndarray, T: np.ndarray) -> bool:
         """VGICP ended farther from the correlative match it started at than
@@ -461,8 +462,8 @@ class Slam(Localizer):
         relative pose (a loop closure proposed wherever the estimate has drifted to); the
         new keyframe's cloud is matched to the old one's map around that guess (with
         ``loop_correlative``: correlatively, refused where ambiguous, VGICP refining it),
-        and the registration must converge within ``landmark_max_correction`` of the guess, and the factor (Cauchy kernel, the
-        registration's information) goes into the graph. Two doors of one lab read the same:
+        the registration must converge within ``landmark_max_correction`` of the guess,
+        and the factor (Cauchy kernel, the registration's information) goes into the graph. Two doors of one lab read the same:
         the registration is what tells them apart."""
         p = self.params
         if not name or anchor is None or anchor[0] not in self.poses:
@@ -484,9 +485,9 @@ class Slam(Localizer):
         if p.loop_correlative:
             # the sightings' guess is as good as the placard's fitted normal (degrees): an
             # exhaustive match around it, where it is unambiguous, is where VGICP starts
-            start = self._correlative_match(self.keyframes[i], around, self.keyframes[k], guess)
+            start, why = self._correlative_match(self.keyframes[i], around, self.keyframes[k], guess)
             if start is None:
-                return f"'{name}' seen again: keyframes {i} and {k} matched nowhere unambiguous"
+                return f"'{name}' seen again: keyframes {i} and {k} not matched ({why})"
         else:
             start = guess
         reg = self._register(self.keyframes[i], around, self.keyframes[k], start)
