@@ -318,3 +318,37 @@ def test_a_blind_turn_before_the_calibration_is_mended_once_it_has_warmed_up(wor
             assert error > 15.0, (error, slam.stats)
     finally:
         s.close()
+
+
+def test_the_source_depth_cut_registers_only_the_nearer_readings(world):
+    """``source_depth_cut``: a keyframe that drove forward is registered with its readings
+    nearer than the depth cut by that distance and a map voxel (so its far edge lies inside
+    the older keyframes' view); the whole cloud stays the keyframe's, for the map."""
+    from placard_discovery.localization.slam import Slam, SlamParams
+    s = Simulator(world, seed=0)
+    try:
+        slam = Slam(s.T_base_optical(), SlamParams(source_depth_cut=True))
+        frame = s.render()
+        cloud, n, source = slam._cloud(frame, 1.0)
+        T_camera_base = np.linalg.inv(s.T_base_optical())
+
+        def depths(c):
+            pts = np.asarray(c.points())[:, :3]
+            return pts @ T_camera_base[2, :3] + T_camera_base[2, 3]      # along the optical axis
+
+        p = slam.params
+        assert source is not None and 0 < source.size() < n
+        assert depths(source).max() <= p.max_depth_m - 1.0 + p.voxel_m
+        assert depths(cloud).max() > p.max_depth_m - 1.0 + p.voxel_m
+        slam.update(s.time, s.T_odom_base(), frame)
+        for k in range(10):                 # forward: one keyframe, cut by its travel + a voxel
+            s.step(0.1, 0.5, 0.0)
+            slam.update(s.time, s.T_odom_base(), s.render() if k == 9 else None)
+        kf = slam.keyframes[-1]
+        assert len(slam.keyframes) == 2 and kf.source is not None and kf.registered is kf.source
+        ahead = (np.linalg.inv(slam.keyframes[0].odom) @ kf.odom)[0, 3]
+        assert ahead > 0.3
+        assert depths(kf.source).max() <= p.max_depth_m - ahead - p.local_voxel_m + p.voxel_m
+        assert Slam(s.T_base_optical())._cloud(frame, 0.0)[2] is None   # no cut: the cloud itself
+    finally:
+        s.close()

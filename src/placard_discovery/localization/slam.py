@@ -57,6 +57,14 @@ class SlamParams:
     min_height_m: float = 0.05             # [m]
     max_height_m: float = 2.3              # [m]
     voxel_m: float = 0.05                  # downsampling of each keyframe's cloud [m]
+    # register each keyframe with its readings cut nearer by the distance it drove forward
+    # since the previous one plus one map voxel: the depth cut moves with the camera, so
+    # the new view reaches past the older ones' far edge, and the points just past it pair
+    # with the edge's voxels and pull the registration toward no motion (gdc_3ne seed 1:
+    # 9 % of the drives registered 10-60 % short). The cut takes most of that bias out but
+    # also the far points that pin the heading: off, it lost on two of three drives
+    # (docs/localization.md). The full cloud always goes into the map
+    source_depth_cut: bool = False
     min_points: int = 200                  # a sparser cloud (points, then voxels) is not registered
     max_correspondence_m: float = 0.25     # VGICP's pairing distance [m]
     local_map_keyframes: int = 8           # the last keyframes the new one is aligned to
@@ -111,6 +119,12 @@ class Keyframe:
     odom_turn: float        # the odometry's heading then, unwrapped (turns counted) [rad]
     cloud: object           # small_gicp.PointCloud in base_link (with covariances)
     n_points: int
+    source: object = None   # the cloud it is registered with, cut nearer (source_depth_cut;
+                            # None: the cloud itself)
+
+    @property
+    def registered(self):
+        return self.cloud if self.source is None else self.source
 
 
 @dataclass
@@ -189,7 +203,10 @@ class Slam(Localizer):
         self.T_map_odom = planar_matrix(self.poses[kf.index]) @ T_since @ np.linalg.inv(self.T_odom_base)
 
     # ------------------------------------------------------------------ keyframes
-    def _cloud(self, frame):
+    def _cloud(self, frame, cut_m: float = 0.0):
+        """The frame's cloud in base_link (None when too sparse), its size, and the cloud
+        it is registered with: the readings nearer than ``max_depth_m - cut_m`` (None: the
+        same)."""
         import small_gicp
         p = self.params
         s = max(1, int(p.pixel_step))
@@ -203,22 +220,31 @@ class Slam(Localizer):
         z, u, v = z[ok], u[ok], v[ok]
         pts = np.stack([(u - K[0, 2]) * z / K[0, 0], (v - K[1, 2]) * z / K[1, 1], z], axis=1)
         pts = pts @ self.T_base_camera[:3, :3].T + self.T_base_camera[:3, 3]
-        pts = pts[(pts[:, 2] >= p.min_height_m) & (pts[:, 2] <= p.max_height_m)]
+        band = (pts[:, 2] >= p.min_height_m) & (pts[:, 2] <= p.max_height_m)
+        pts, z = pts[band], z[band]
         if len(pts) < p.min_points:
-            return None, len(pts)
+            return None, len(pts), None
         cloud, _ = small_gicp.preprocess_points(pts, downsampling_resolution=p.voxel_m, num_neighbors=10)
         if cloud.size() < p.min_points:     # a pole, a corner: too few voxels to register on
-            return None, cloud.size()
-        return cloud, cloud.size()
+            return None, cloud.size(), None
+        source = None
+        near = z <= p.max_depth_m - cut_m
+        if cut_m > 0 and not near.all():
+            source, _ = small_gicp.preprocess_points(pts[near], downsampling_resolution=p.voxel_m,
+                                                     num_neighbors=10)
+            if source.size() < p.min_points:
+                source = None
+        return cloud, cloud.size(), source
 
     def _register(self, anchor: Keyframe, around: List[Keyframe], source: Keyframe, guess: np.ndarray,
-                  coarse: bool = False):
+                  coarse: bool = False, cut: bool = False):
         """``source``'s pose in ``anchor``'s frame (4x4) and its 3x3 planar information,
         aligned to the map of the keyframes ``around`` (at their estimates), or None when it
         did not hold; ``guess``: the initial pose in ``anchor``'s frame; ``coarse``: first
         aligned on a coarser map with a wider pairing, for a guess farther off."""
         import small_gicp
         p = self.params
+        cloud = source.registered if cut else source.cloud
         T_anchor_map = np.linalg.inv(planar_matrix(self.poses[anchor.index]))
 
         def voxel_map(size):
@@ -230,14 +256,14 @@ class Slam(Localizer):
 
         local = voxel_map(p.local_voxel_m)
         if coarse and p.loop_coarse_voxel_m > 0:
-            c = small_gicp.align(voxel_map(p.loop_coarse_voxel_m), source.cloud, init_T_target_source=guess,
+            c = small_gicp.align(voxel_map(p.loop_coarse_voxel_m), cloud, init_T_target_source=guess,
                                  max_correspondence_distance=p.loop_coarse_correspondence_m, max_iterations=30)
             if c.converged:
                 guess = np.asarray(c.T_target_source, float)
-        r = small_gicp.align(local, source.cloud, init_T_target_source=guess,
+        r = small_gicp.align(local, cloud, init_T_target_source=guess,
                              max_correspondence_distance=p.max_correspondence_m, max_iterations=30)
         # not converged in max_iterations: measured to be off (gdc_3ne: 15 cm median), dropped
-        if not r.converged or r.num_inliers < p.min_inlier_fraction * source.n_points:
+        if not r.converged or r.num_inliers < p.min_inlier_fraction * cloud.size():
             return None
         H = np.asarray(r.H, float)
         # small_gicp's tangent is (rx, ry, rz, tx, ty, tz); keep (tx, ty, rz), marginalize the rest
@@ -274,11 +300,15 @@ class Slam(Localizer):
 
     def _add_keyframe(self, stamp: float, frame) -> None:
         g = self._gtsam
-        cloud, n = self._cloud(frame)
+        cut = 0.0
+        if self.keyframes and self.params.source_depth_cut:
+            ahead = (np.linalg.inv(self.keyframes[-1].odom) @ self.T_odom_base)[0, 3]   # base x: the camera's axis
+            cut = ahead + self.params.local_voxel_m if ahead > 0 else 0.0
+        cloud, n, source = self._cloud(frame, cut)
         if cloud is None and self.keyframes:
             return   # nothing to register: wait for a frame with depth
         k = len(self.keyframes)
-        kf = Keyframe(k, float(stamp), self.T_odom_base.copy(), self._odom_turn, cloud, n)
+        kf = Keyframe(k, float(stamp), self.T_odom_base.copy(), self._odom_turn, cloud, n, source)
         graph, values = g.NonlinearFactorGraph(), g.Values()
         pose_now = planar_pose(self.T_map_odom @ self.T_odom_base)   # the odometry's prediction
         if k == 0:
@@ -297,7 +327,7 @@ class Slam(Localizer):
             graph.add(self._between(prev.index, k, T_odo, g.noiseModel.Diagonal.Sigmas(sig)))
             self.stats["registrations"] += 1
             around = self.keyframes[-self.params.local_map_keyframes:]
-            reg = (self._register(prev, around, kf, T_odo)
+            reg = (self._register(prev, around, kf, T_odo, cut=True)
                    if cloud is not None and any(a.cloud is not None for a in around) else None)
             if reg is None:
                 self.stats["registration_failed"] += 1
