@@ -60,10 +60,10 @@ class SlamParams:
     # register each keyframe with its readings cut nearer by the distance it drove forward
     # since the previous one plus one map voxel: the depth cut moves with the camera, so
     # the new view reaches past the older ones' far edge, and the points just past it pair
-    # with the edge's voxels and pull the registration toward no motion (gdc_3ne seed 1:
-    # 9 % of the drives registered 10-60 % short). The cut takes most of that bias out but
-    # also the far points that pin the heading: off, it lost on two of three drives
-    # (docs/localization.md). The full cloud always goes into the map
+    # with the edge's voxels and pull the registration toward no motion (gdc_3ne: drives
+    # registered 3.8-4.5 mm short on average, 1.5 mm with the cut; floor_d1's flat walls:
+    # no bias). The cut also takes the far points that pin the heading: off, it lost on
+    # two of three drives (docs/localization.md). The full cloud always goes into the map
     source_depth_cut: bool = False
     min_points: int = 200                  # a sparser cloud (points, then voxels) is not registered
     max_correspondence_m: float = 0.25     # VGICP's pairing distance [m]
