@@ -66,7 +66,11 @@ class SlamParams:
     # two of three drives (docs/localization.md). The full cloud always goes into the map
     source_depth_cut: bool = False
     min_points: int = 200                  # a sparser cloud (points, then voxels) is not registered
-    max_correspondence_m: float = 0.25     # VGICP's pairing distance [m]
+    # VGICP's pairing distance [m]; small_gicp's Gaussian voxel map pairs a point only with
+    # the voxel it falls in, so the local voxel, not this, bounds a registration's reach: a
+    # guess a voxel off at the walls' range (2.8 deg at 3 m) pairs nothing
+    # (docs/localization.md, "Registrations that fail")
+    max_correspondence_m: float = 0.25
     local_map_keyframes: int = 8           # the last keyframes the new one is aligned to
     local_voxel_m: float = 0.1             # the local map's voxels [m]
     min_inlier_fraction: float = 0.3       # a registration pairs at least this much of its source
@@ -228,8 +232,8 @@ class Slam(Localizer):
         if cloud.size() < p.min_points:     # a pole, a corner: too few voxels to register on
             return None, cloud.size(), None
         source = None
-        near = z <= p.max_depth_m - cut_m
-        if cut_m > 0 and not near.all():
+        near = z <= p.max_depth_m - cut_m if cut_m > 0 else None
+        if near is not None and not near.all():
             source, _ = small_gicp.preprocess_points(pts[near], downsampling_resolution=p.voxel_m,
                                                      num_neighbors=10)
             if source.size() < p.min_points:
@@ -301,8 +305,9 @@ class Slam(Localizer):
     def _add_keyframe(self, stamp: float, frame) -> None:
         g = self._gtsam
         cut = 0.0
-        if self.keyframes and self.params.source_depth_cut:
-            ahead = (np.linalg.inv(self.keyframes[-1].odom) @ self.T_odom_base)[0, 3]   # base x: the camera's axis
+        T_raw = np.linalg.inv(self.keyframes[-1].odom) @ self.T_odom_base if self.keyframes else None
+        if T_raw is not None and self.params.source_depth_cut:
+            ahead = T_raw[0, 3]                      # base x: the camera's axis
             cut = ahead + self.params.local_voxel_m if ahead > 0 else 0.0
         cloud, n, source = self._cloud(frame, cut)
         if cloud is None and self.keyframes:
@@ -316,7 +321,6 @@ class Slam(Localizer):
                                          g.noiseModel.Diagonal.Sigmas(np.array([1e-4, 1e-4, 1e-5]))))
         else:
             prev = self.keyframes[-1]
-            T_raw = np.linalg.inv(prev.odom) @ kf.odom
             T_odo = (self.calibration.correct(T_raw, kf.odom_turn - prev.odom_turn)
                      if self.params.calibrate_odometry else T_raw)
             d = planar_pose(T_odo)
@@ -493,8 +497,8 @@ class Slam(Localizer):
         new keyframe's cloud is matched to the old one's map around that guess (with
         ``loop_correlative``: correlatively, refused where ambiguous, VGICP refining it),
         the registration must converge within ``landmark_max_correction`` of the guess,
-        and the factor (Cauchy kernel, the registration's information) goes into the graph. Two doors of one lab read the same:
-        the registration is what tells them apart."""
+        and the factor (Cauchy kernel, the registration's information) goes into the graph.
+        Two doors of one lab read the same: the registration is what tells them apart."""
         p = self.params
         if not name or anchor is None or anchor[0] not in self.poses:
             return None
