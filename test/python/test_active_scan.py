@@ -59,6 +59,40 @@ def test_corners_on_drawn_placards(method, bound_px):
     assert np.median(errs) < bound_px, (method, np.median(errs))
 
 
+
+@pytest.fixture(scope="module")
+def low_contrast_view():
+    """office_small seed 3's placard_2 from 1.2 m: a beige plate in a thin dark frame on a
+    wall of nearly its colour (the view of scanner.test). (rgb, its true mask, corners)."""
+    pytest.importorskip("mujoco")
+    from placard_discovery.sim import Simulator
+    from placard_discovery.world import load_world
+    with Simulator(load_world("office_small"), seed=3) as sim:
+        f = sim.render(pose=(7.174, 8.751, -math.pi / 2), mask=True)
+    inst = [k for k, v in f.labels.items() if v.get("id") == "placard_2"]
+    mask = np.isin(f.mask, inst).astype(np.uint8)
+    (truth,) = extract_corners(mask, "refined", rgb=f.rgb)
+    return f.rgb, mask, truth
+
+
+@pytest.mark.parametrize("grow", [(6, 2, 2), (8, 2, 2), (6, 6, 2), (-0.3, 0, 0)],
+                         ids=["bleeds-6px", "bleeds-8px", "bleeds-both-sides", "covers-70pc"])
+def test_refined_corners_complete_a_partial_mask_and_do_not_grow_over_the_wall(low_contrast_view, grow):
+    """A network mask that spills a few px onto the wall (left, right, up/down [px]) or
+    covers only part of the plate (negative: the share of its width cut from the right)
+    still gives the plate's corners."""
+    rgb, mask, truth = low_contrast_view
+    ys, xs = np.nonzero(mask)
+    left, right, v = grow
+    net = np.zeros_like(mask)
+    if left < 0:
+        net[ys.min():ys.max() + 1, xs.min():int(xs.max() + left * (xs.max() - xs.min()))] = 1
+    else:
+        net[ys.min() - v:ys.max() + v + 1, xs.min() - left:xs.max() + right + 1] = 1
+    out = extract_corners(net, "refined", rgb=rgb)
+    assert len(out) == 1
+    assert np.abs(out[0] - truth).max() < 0.5, out[0].round(1).tolist()
+
 def test_two_placards_two_regions_and_box_filter():
     _, _, c1 = next(_views(1, seed=3))
     c2 = c1 + [150.0, 120.0]

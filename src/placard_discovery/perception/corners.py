@@ -286,28 +286,23 @@ def _vertical_sides(lines, vertical: np.ndarray, params: CornerParams):
     return out
 
 
-def corners_refined(mask: np.ndarray, contour: np.ndarray, params: CornerParams = CornerParams(),
-                    rgb: Optional[np.ndarray] = None,
-                    vertical: Optional[np.ndarray] = None) -> Optional[np.ndarray]:
-    """Line fits to the region's contour (and, with ``rgb``, to the image edge next to
-    each side), with ``vertical`` (the homogeneous vertical vanishing point, see
-    :func:`vertical_vanishing_point`) the short sides through it, sub-pixel intersections
-    of consecutive sides. None on failure."""
-    if rgb is not None and params.complete_by_colour:
-        contour = complete_region(rgb, contour, params)
+def _image_gradient(rgb: np.ndarray):
+    gray = cv2.cvtColor(rgb, cv2.COLOR_RGB2GRAY) if rgb.ndim == 3 else rgb
+    gray = cv2.GaussianBlur(gray.astype(np.float32), (0, 0), 0.8)
+    gx = cv2.Sobel(gray, cv2.CV_32F, 1, 0, ksize=3) / 8.0
+    gy = cv2.Sobel(gray, cv2.CV_32F, 0, 1, ksize=3) / 8.0
+    return gx, gy, cv2.magnitude(gx, gy)
+
+
+def _sides(contour: np.ndarray, params: CornerParams, grad) -> Optional[list]:
+    """The four sides (outward normal, offset) of a region's contour: line fits to the
+    contour, snapped to the image edge when ``grad`` is given. None on failure."""
     quad = _rough_quad(contour, params.approx_eps_frac)
     if quad is None:
         return None
     quad = order_corners(quad)
     pts = contour[:, 0, :].astype(float)
     centre = quad.mean(axis=0)
-    grad = None
-    if rgb is not None and params.snap_to_image:
-        gray = cv2.cvtColor(rgb, cv2.COLOR_RGB2GRAY) if rgb.ndim == 3 else rgb
-        gray = cv2.GaussianBlur(gray.astype(np.float32), (0, 0), 0.8)
-        gx = cv2.Sobel(gray, cv2.CV_32F, 1, 0, ksize=3) / 8.0
-        gy = cv2.Sobel(gray, cv2.CV_32F, 0, 1, ksize=3) / 8.0
-        grad = (gx, gy, cv2.magnitude(gx, gy))
     lines = []
     for i in range(4):
         a, b = quad[i], quad[(i + 1) % 4]
@@ -329,14 +324,18 @@ def corners_refined(mask: np.ndarray, contour: np.ndarray, params: CornerParams 
         lines.append((n, rho))
     if grad is not None:
         # Snap each side to the intensity edge next to it, twice: the second pass starts
-        # from the corners of the first (a coarse network mask can be a few px off).
+        # from the corners of the first (a coarse network mask can be a few px off). A
+        # side with no edge in the band (out on a plain wall) looks twice as far.
         for band in (params.snap_band_px, 0.5 * params.snap_band_px):
             quad_now = _corners_of(lines)
             if quad_now is None:
                 return None
             for i in range(4):
                 n, rho = lines[i]
-                snapped = _snap_side(grad, (n, rho), quad_now[i], quad_now[(i + 1) % 4], band)
+                a, b = quad_now[i], quad_now[(i + 1) % 4]
+                snapped = _snap_side(grad, (n, rho), a, b, band)
+                if snapped is None and band == params.snap_band_px:
+                    snapped = _snap_side(grad, (n, rho), a, b, 2.0 * band)
                 if snapped is None:
                     continue
                 n2, rho2 = snapped
@@ -350,12 +349,60 @@ def corners_refined(mask: np.ndarray, contour: np.ndarray, params: CornerParams 
     # a corner may not move far from the rough quad: guards against a bad snap
     if np.max(np.linalg.norm(out - quad, axis=1)) > max(10.0, 0.25 * np.linalg.norm(quad[1] - quad[0])):
         return None
+    return lines
+
+
+def _edge_support(grad, lines) -> float:
+    """How well a quadrilateral's sides lie on image edges: per side, the median over
+    samples along it of the gradient across it [grey levels/px]; the weakest side's. A
+    side out on a plain wall scores near zero, one on the placard's outline high; a side
+    across the text (strokes here and there) has a low median."""
+    gx, gy, _ = grad
+    quad = _corners_of(lines)
+    if quad is None:
+        return 0.0
+    H, W = gx.shape
+    support = []
+    for i, (n, _) in enumerate(lines):
+        a, b = quad[i], quad[(i + 1) % 4]
+        ts = np.linspace(0.15, 0.85, max(5, int(0.7 * np.linalg.norm(b - a))))
+        p = a[None, :] + (b - a)[None, :] * ts[:, None]
+        inside = (p[:, 0] >= 0) & (p[:, 0] <= W - 1) & (p[:, 1] >= 0) & (p[:, 1] <= H - 1)
+        if not inside.any():
+            return 0.0
+        sx, sy = p[inside, 0].astype(np.float32)[None], p[inside, 1].astype(np.float32)[None]
+        g = cv2.remap(gx, sx, sy, cv2.INTER_LINEAR) * n[0] + cv2.remap(gy, sx, sy, cv2.INTER_LINEAR) * n[1]
+        support.append(float(np.median(np.abs(g))))
+    return min(support)
+
+
+def corners_refined(mask: np.ndarray, contour: np.ndarray, params: CornerParams = CornerParams(),
+                    rgb: Optional[np.ndarray] = None,
+                    vertical: Optional[np.ndarray] = None) -> Optional[np.ndarray]:
+    """Line fits to the region's contour (and, with ``rgb``, to the image edge next to
+    each side), with ``vertical`` (the homogeneous vertical vanishing point, see
+    :func:`vertical_vanishing_point`) the short sides through it, sub-pixel intersections
+    of consecutive sides. With ``rgb`` and ``params.complete_by_colour`` the region grown
+    over the placard's colour (:func:`complete_region`) is fitted too, and its sides are
+    kept when they lie on stronger image edges than the network region's own (a partial
+    mask is completed; a mask that already reaches the wall is not grown over it).
+    None on failure."""
+    grad = _image_gradient(rgb) if rgb is not None and params.snap_to_image else None
+    lines = _sides(contour, params, grad)
+    if rgb is not None and params.complete_by_colour:
+        grown = complete_region(rgb, contour, params)
+        if grown is not contour:
+            grown_lines = _sides(grown, params, grad)
+            if grown_lines is not None and (lines is None or grad is None
+                                            or _edge_support(grad, grown_lines) > _edge_support(grad, lines)):
+                lines = grown_lines
+    if lines is None:
+        return None
     if vertical is not None:  # (bounded by its own turn limit: it corrects a sheared mask)
         lines = _vertical_sides(lines, vertical, params)
         if lines is None:
             return None
-        out = _corners_of(lines)
-    return out
+    return _corners_of(lines)
 
 
 def extract_corners(mask: np.ndarray, method: str = DEFAULT_METHOD, rgb: Optional[np.ndarray] = None,
