@@ -32,6 +32,8 @@ struct PlannerOptions {
   double cost_weight = 3.0;      ///< a step into a cell of cost c costs len * (1 + w * c / 98)
   double shortcut_cost_slack = 0; ///< a shortcut may cross cells up to this much costlier than the stretch it replaces
   int start_escape_cells = 10;   ///< a start in the inscribed zone or unknown space may first leave it within this many cells
+  int pocket_max_cells = 800;    ///< a search from a traversable start that fails after expanding at most this many cells
+                                 ///< (a pocket sealed by the inscribed zone) is run again escaping over known non-lethal cells within start_escape_cells; 0: never
 };
 
 /// The result of a plan.
@@ -52,7 +54,8 @@ double cellCostFactor(const Grid2D& costmap, Cell c, const PlannerOptions& optio
 /// 8-connected A* from start to goal, never cutting the corner of an untraversable cell.
 /// The start may lie in the inscribed zone (the robot was pushed against a wall) or in unknown
 /// space (unseen floor around the robot): the search then leaves it through non-lethal cells
-/// (unknown included) within start_escape_cells. Returns found = false with
+/// (unknown included) within start_escape_cells; so may a start in a pocket of at most
+/// pocket_max_cells traversable cells sealed by the inscribed zone. Returns found = false with
 /// a reason for a start or goal outside the grid, a goal in an obstacle, or no path.
 GridPath planPath(const Grid2D& costmap, Cell start, Cell goal, const PlannerOptions& options);
 

@@ -41,7 +41,7 @@ PD_BINDING(grid_planner) {
   py::class_<PlannerOptions>(m, "PlannerOptions", "Options of the grid planner (see grid_planner.hpp).")
       .def(py::init<>())
       .def(py::init([](int lethal_cost, bool allow_unknown, int unknown_cost, double cost_weight,
-                       double shortcut_cost_slack, int start_escape_cells) {
+                       double shortcut_cost_slack, int start_escape_cells, int pocket_max_cells) {
              PlannerOptions o;
              o.lethal_cost = lethal_cost;
              o.allow_unknown = allow_unknown;
@@ -49,17 +49,19 @@ PD_BINDING(grid_planner) {
              o.cost_weight = cost_weight;
              o.shortcut_cost_slack = shortcut_cost_slack;
              o.start_escape_cells = start_escape_cells;
+             o.pocket_max_cells = pocket_max_cells;
              return o;
            }),
            py::arg("lethal_cost") = 99, py::arg("allow_unknown") = false, py::arg("unknown_cost") = 50,
            py::arg("cost_weight") = 3.0, py::arg("shortcut_cost_slack") = 0.0,
-           py::arg("start_escape_cells") = 10)
+           py::arg("start_escape_cells") = 10, py::arg("pocket_max_cells") = 800)
       .def_readwrite("lethal_cost", &PlannerOptions::lethal_cost)
       .def_readwrite("allow_unknown", &PlannerOptions::allow_unknown)
       .def_readwrite("unknown_cost", &PlannerOptions::unknown_cost)
       .def_readwrite("cost_weight", &PlannerOptions::cost_weight)
       .def_readwrite("shortcut_cost_slack", &PlannerOptions::shortcut_cost_slack)
-      .def_readwrite("start_escape_cells", &PlannerOptions::start_escape_cells);
+      .def_readwrite("start_escape_cells", &PlannerOptions::start_escape_cells)
+      .def_readwrite("pocket_max_cells", &PlannerOptions::pocket_max_cells);
 
   py::class_<GridPath>(m, "GridPath", "A planned path of cells, or why there is none.")
       .def_readonly("found", &GridPath::found)

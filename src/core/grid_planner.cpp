@@ -67,64 +67,79 @@ GridPath planPath(const Grid2D& g, Cell start, Cell goal, const PlannerOptions& 
 
   // The start may sit in the inscribed zone, or in unknown space (a camera does not see the
   // floor right around the robot); while the search is still in such cells near the start,
-  // it may cross any non-lethal cell (escape), at the highest step cost.
+  // it may cross any non-lethal cell (escape), at the highest step cost. With `pocket`, a
+  // search that starts in a sliver of traversable cells sealed by the inscribed zone (a
+  // speck on a doorway the robot drove through) may escape from traversable cells too,
+  // over known cells only.
   const double escape_factor = 1.0 + o.cost_weight * 99.0 / 98.0;
-  auto escapable = [&](int x, int y) {
+  auto escapable = [&](int x, int y, bool pocket) {
     if (std::max(std::abs(x - start.x), std::abs(y - start.y)) > o.start_escape_cells) return false;
-    return g.at(x, y) < kLethal;
+    const int v = g.at(x, y);
+    return v < kLethal && (!pocket || v >= 0);
   };
   // Step-cost factor of entering (x, y) from a node that is (or is not) still escaping.
-  auto factor = [&](int x, int y, bool escaping) {
+  auto factor = [&](int x, int y, bool escaping, bool pocket) {
     const double f = cellCostFactor(g, Cell{x, y}, o);
     if (f < kInf) return f;
-    return escaping && escapable(x, y) ? escape_factor : kInf;
+    return escaping && escapable(x, y, pocket) ? escape_factor : kInf;
   };
 
   const long n = long(g.width) * g.height;
-  std::vector<double> cost_so_far(size_t(n), kInf);
-  std::vector<int32_t> parent(size_t(n), -1);
-  std::vector<uint8_t> closed(size_t(n), 0);
-  std::priority_queue<Node> open;
+  std::vector<double> cost_so_far;
+  std::vector<int32_t> parent;
+  std::vector<uint8_t> closed;
   const long s = g.index(start.x, start.y);
   const long t = g.index(goal.x, goal.y);
-  cost_so_far[size_t(s)] = 0.0;
-  open.push(Node{octile(goal.x - start.x, goal.y - start.y), 0.0, s});
-
-  static const int kDx[8] = {1, -1, 0, 0, 1, 1, -1, -1};
-  static const int kDy[8] = {0, 0, 1, -1, 1, -1, 1, -1};
-  while (!open.empty()) {
-    const Node cur = open.top();
-    open.pop();
-    if (closed[size_t(cur.index)]) continue;
-    closed[size_t(cur.index)] = 1;
-    ++out.expanded;
-    if (cur.index == t) break;
-    const int cx = int(cur.index % g.width);
-    const int cy = int(cur.index / g.width);
-    const bool escaping = !traversable(g, Cell{cx, cy}, o);
-    for (int k = 0; k < 8; ++k) {
-      const int nx = cx + kDx[k];
-      const int ny = cy + kDy[k];
-      if (!g.inBounds(nx, ny)) continue;
-      const long ni = g.index(nx, ny);
-      if (closed[size_t(ni)]) continue;
-      const double fac = factor(nx, ny, escaping);
-      if (fac == kInf) continue;
-      double len = 1.0;
-      if (k >= 4) {
-        // A diagonal step may not cut the corner of a blocked cell.
-        if (factor(cx + kDx[k], cy, escaping) == kInf || factor(cx, cy + kDy[k], escaping) == kInf)
-          continue;
-        len = kSqrt2;
-      }
-      const double ng = cur.g + len * fac;
-      if (ng < cost_so_far[size_t(ni)]) {
-        cost_so_far[size_t(ni)] = ng;
-        parent[size_t(ni)] = int32_t(cur.index);
-        open.push(Node{ng + octile(goal.x - nx, goal.y - ny), ng, ni});
+  auto search = [&](bool pocket) {
+    cost_so_far.assign(size_t(n), kInf);
+    parent.assign(size_t(n), -1);
+    closed.assign(size_t(n), 0);
+    long expanded = 0;
+    std::priority_queue<Node> open;
+    cost_so_far[size_t(s)] = 0.0;
+    open.push(Node{octile(goal.x - start.x, goal.y - start.y), 0.0, s});
+    static const int kDx[8] = {1, -1, 0, 0, 1, 1, -1, -1};
+    static const int kDy[8] = {0, 0, 1, -1, 1, -1, 1, -1};
+    while (!open.empty()) {
+      const Node cur = open.top();
+      open.pop();
+      if (closed[size_t(cur.index)]) continue;
+      closed[size_t(cur.index)] = 1;
+      ++expanded;
+      if (cur.index == t) break;
+      const int cx = int(cur.index % g.width);
+      const int cy = int(cur.index / g.width);
+      const bool escaping = !traversable(g, Cell{cx, cy}, o) || (pocket && escapable(cx, cy, true));
+      for (int k = 0; k < 8; ++k) {
+        const int nx = cx + kDx[k];
+        const int ny = cy + kDy[k];
+        if (!g.inBounds(nx, ny)) continue;
+        const long ni = g.index(nx, ny);
+        if (closed[size_t(ni)]) continue;
+        const double fac = factor(nx, ny, escaping, pocket);
+        if (fac == kInf) continue;
+        double len = 1.0;
+        if (k >= 4) {
+          // A diagonal step may not cut the corner of a blocked cell.
+          if (factor(cx + kDx[k], cy, escaping, pocket) == kInf ||
+              factor(cx, cy + kDy[k], escaping, pocket) == kInf)
+            continue;
+          len = kSqrt2;
+        }
+        const double ng = cur.g + len * fac;
+        if (ng < cost_so_far[size_t(ni)]) {
+          cost_so_far[size_t(ni)] = ng;
+          parent[size_t(ni)] = int32_t(cur.index);
+          open.push(Node{ng + octile(goal.x - nx, goal.y - ny), ng, ni});
+        }
       }
     }
-  }
+    return expanded;
+  };
+  out.expanded = search(false);
+  if (!closed[size_t(t)] && o.pocket_max_cells > 0 && out.expanded <= o.pocket_max_cells &&
+      traversable(g, start, o))
+    out.expanded += search(true);
   if (!closed[size_t(t)]) {
     out.reason = "no path: the goal is not reachable from the start";
     return out;

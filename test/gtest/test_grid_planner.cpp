@@ -185,3 +185,26 @@ TEST(GridPlanner, ExhaustsALargeClosedRoomQuickly) {
   EXPECT_FALSE(p.found);
   EXPECT_EQ(p.expanded, 600L * 520L);
 }
+
+TEST(GridPlanner, AStartInAPocketSealedByTheInscribedZoneLeavesIt) {
+  // A 6 x 6 pocket of free cells (the start) walled in by inscribed cells (99), two cells
+  // thick, in a free 60 x 30 grid: escape over them within start_escape_cells; with a
+  // lethal ring, or pocket_max_cells 0, no path; unknown cells are no way out of a pocket.
+  Grid2D g = freeGrid(60, 30);
+  for (int y = 10; y <= 19; ++y)
+    for (int x = 10; x <= 19; ++x)
+      if (x < 12 || x > 17 || y < 12 || y > 17) g.at(x, y) = 99;
+  PlannerOptions o;
+  GridPath p = planPath(g, Cell{14, 14}, Cell{50, 14}, o);
+  ASSERT_TRUE(p.found);
+  EXPECT_TRUE(eightConnected(p.cells));
+  o.pocket_max_cells = 0;
+  EXPECT_FALSE(planPath(g, Cell{14, 14}, Cell{50, 14}, o).found);
+  o.pocket_max_cells = 800;
+  for (int y = 10; y <= 19; ++y) g.at(10, y) = g.at(19, y) = -1;
+  for (int x = 10; x <= 19; ++x) g.at(x, 10) = g.at(x, 19) = -1;
+  EXPECT_FALSE(planPath(g, Cell{14, 14}, Cell{50, 14}, o).found);
+  for (int y = 10; y <= 19; ++y) g.at(10, y) = g.at(19, y) = 100;
+  for (int x = 10; x <= 19; ++x) g.at(x, 10) = g.at(x, 19) = 100;
+  EXPECT_FALSE(planPath(g, Cell{14, 14}, Cell{50, 14}, o).found);
+}

@@ -451,3 +451,36 @@ def test_a_wandering_frontier_counts_its_failures_on_one_entry():
     assert e.next_goal() is None and e.done     # two failures: blacklisted for good
     with pytest.raises(ValueError):
         Explorer(blacklist_overlap=1.5)
+
+
+def closet_map():
+    """A 1.3 m^2 closet (x 1..9, y 13..26) in the corner of a hall whose right end is
+    unknown; the closet's door, 0.6 m in the wall x = 10, is exactly twice the 0.3 m goal
+    clearance: the jambs' clearance zones meet on the door's line."""
+    cells = np.full((40, 60), 100, np.int8)
+    cells[1:39, 1:59] = 0
+    cells[1:39, 59] = -1
+    cells[12, 0:11] = 100
+    cells[27, 0:11] = 100
+    cells[12:28, 10] = 100
+    cells[17:23, 10] = 0
+    return cells
+
+
+def test_a_robot_in_a_pocket_sealed_by_the_clearance_is_not_done():
+    # The robot stands in the closet, whose clear cells the clearance zone seals off
+    # (a speck on a ragged doorway it drove through does the same): the hall's frontier
+    # is reachable the way the planner leaves such a pocket (over non-lethal cells
+    # within START_ESCAPE_M), so exploration goes on instead of ending "unreachable".
+    e = make(closet_map(), (0.75, 1.95))
+    goal = e.next_goal()
+    assert goal is not None and goal.centroid[0] > 5.0, (e.reason, e.drops)
+    assert e.drops["unreachable"] == 0
+    # In a room larger than a pocket (the closet 4 m deep) the clearance still holds.
+    big = np.full((80, 60), 100, np.int8)
+    big[1:79, 1:59] = 0
+    big[1:79, 59] = -1
+    big[:, 10] = 100
+    big[37:43, 10] = 0
+    e = make(big, (0.45, 3.95))
+    assert e.next_goal() is None and e.drops["unreachable"] == 1

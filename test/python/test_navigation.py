@@ -460,3 +460,28 @@ def test_clear_costmaps_forgets_the_swept_cells():
     nav.clear_costmaps()
     assert not nav._swept.any() and nav._grid is costmap
     assert unknown()              # the map's unknown cell again
+
+
+def test_planner_leaves_a_pocket_sealed_by_the_inscribed_zone():
+    # A 1.3 m^2 closet whose 0.6 m door is exactly twice the inscribed radius: the start's
+    # traversable cells are sealed in. The search leaves such a pocket through non-lethal
+    # cells near the start (as from a start in the inscribed zone); never through a wall.
+    g = np.zeros((80, 120), np.int8)
+    g[0, :] = g[-1, :] = g[:, 0] = g[:, -1] = 100
+    g[24, 0:21] = 100
+    g[54, 0:21] = 100
+    g[24:55, 20] = 100
+    g[34:45, 20] = 0                          # the door: 11 cells, its jambs 0.6 m apart
+    costmap = _core.inflate(_core.Grid2D(g, RES, 0.0, 0.0),
+                            _core.InflationParams(inscribed_radius=0.30, inflation_radius=0.30))
+    start, goal = (0.75, 1.97), (5.0, 1.97)
+    assert not GlobalPlanner(pocket_max_m2=0.0).plan(costmap, start, goal).found
+    plan = GlobalPlanner().plan(costmap, start, goal)
+    assert plan.found
+    values = _core.grid_values(costmap, plan.cells[:, 1].astype(np.int64) * 120 + plan.cells[:, 0])
+    assert np.all(values < 100)
+    # A closed closet stays closed.
+    g[34:45, 20] = 100
+    closed = _core.inflate(_core.Grid2D(g, RES, 0.0, 0.0),
+                           _core.InflationParams(inscribed_radius=0.30, inflation_radius=0.30))
+    assert not GlobalPlanner().plan(closed, start, goal).found

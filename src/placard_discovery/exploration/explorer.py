@@ -63,6 +63,7 @@ import numpy as np
 
 from placard_discovery import _core
 from placard_discovery.exploration.ewfd import Blob, FrontierDetector
+from placard_discovery.navigation.global_planner import POCKET_MAX_M2, START_ESCAPE_M
 
 GOAL_RULES = ("nearest", "path")
 GOAL_POINTS = ("centroid", "closest", "free_centroid")
@@ -399,7 +400,49 @@ class Explorer:
         if xs.size == 0:
             return None
         i = int(np.argmin((xs - cell[0]) ** 2 + (ys - cell[1]) ** 2))
-        return _core.path_distance_field(costmap, int(xs[i]), int(ys[i]), self.params.free_max).ravel()
+        reach = _core.path_distance_field(costmap, int(xs[i]), int(ys[i]), self.params.free_max).ravel()
+        if np.count_nonzero(np.isfinite(reach)) * grid.resolution ** 2 <= POCKET_MAX_M2:
+            reach = self._reach_out_of_pocket(costmap, cell, reach)
+        return reach
+
+    def _reach_out_of_pocket(self, costmap, cell: Tuple[int, int], reach: np.ndarray) -> np.ndarray:
+        """The robot stands in a pocket of clear cells sealed by the inscribed zone (specks
+        on a doorway it drove through): as the planner does from such a start, it may leave
+        over non-lethal cells within START_ESCAPE_M, so the clear cells it reaches that way
+        seed the path lengths too (plus their straight-line distance)."""
+        grid = self.detector.grid
+        w, res = costmap.width, grid.resolution
+        r = max(1, int(math.ceil(START_ESCAPE_M / res)))
+        x0, y0 = max(cell[0] - r, 0), max(cell[1] - r, 0)
+        x1, y1 = min(cell[0] + r, w - 1), min(cell[1] + r, costmap.height - 1)
+        idx = (np.arange(y0, y1 + 1, dtype=np.int64)[:, None] * w + np.arange(x0, x1 + 1)).ravel()
+        v = _core.grid_values(costmap, idx).reshape(y1 - y0 + 1, x1 - x0 + 1)
+        passable = (v >= 0) & (v < 100)     # known and not an obstacle cell
+        seen = np.zeros_like(passable)
+        todo = [(cell[1] - y0, cell[0] - x0)]
+        if not passable[todo[0]]:
+            return reach
+        seen[todo[0]] = True
+        while todo:                          # 8-connected flood over passable cells
+            cy, cx = todo.pop()
+            for dy in (-1, 0, 1):
+                for dx in (-1, 0, 1):
+                    ny, nx = cy + dy, cx + dx
+                    if 0 <= ny < seen.shape[0] and 0 <= nx < seen.shape[1] and passable[ny, nx] \
+                            and not seen[ny, nx]:
+                        seen[ny, nx] = True
+                        todo.append((ny, nx))
+        clear = seen & (v <= self.params.free_max)
+        seeds = idx.reshape(v.shape)[clear]
+        sx, sy = seeds % w, seeds // w
+        order = np.argsort((sx - cell[0]) ** 2 + (sy - cell[1]) ** 2)
+        for k in order[:64]:
+            if np.isfinite(reach[seeds[k]]):
+                continue
+            more = _core.path_distance_field(costmap, int(sx[k]), int(sy[k]), self.params.free_max).ravel()
+            more += res * math.hypot(float(sx[k] - cell[0]), float(sy[k] - cell[1]))
+            reach = np.minimum(reach, more)
+        return reach
 
     def _goal_point(self, blob: Blob) -> Optional[Tuple[float, float]]:
         """Where to send the robot for a blob (cached per refresh); None when there is no

@@ -32,22 +32,35 @@ class Plan:
     reason: str = ""
 
 
+# The largest sliver of traversable cells around the robot taken for a pocket [m^2]: sealed
+# by the inscribed zone (specks on a ragged doorway it drove through), not a room. From such
+# a start the planner, and the explorer's reachability, may leave through non-lethal cells.
+POCKET_MAX_M2 = 2.0
+# How far a start in the inscribed zone, unknown space or such a pocket may go through
+# non-lethal cells before the search keeps to traversable ones [m].
+START_ESCAPE_M = 0.5
+
+
 class GlobalPlanner:
     """A* + shortcutting in map coordinates.
 
     lethal_cost: costmap values >= this are never traversed (99: inscribed and lethal);
     cost_weight: a step into a cell of cost c costs length * (1 + cost_weight * c / 98);
     allow_unknown: traverse unknown cells (at unknown_cost); shortcut: smooth the path.
+    start_escape_m: a start in the inscribed zone or unknown space may leave it within this
+    [m]; so may a start in a pocket of at most pocket_max_m2 of traversable cells sealed by
+    the inscribed zone (:data:`POCKET_MAX_M2`).
     """
 
     def __init__(self, cost_weight: float = 3.0, allow_unknown: bool = False, lethal_cost: int = 99,
-                 unknown_cost: int = 50, shortcut: bool = True, start_escape_m: float = 0.5,
-                 goal_tolerance_m: float = 0.0):
+                 unknown_cost: int = 50, shortcut: bool = True, start_escape_m: float = START_ESCAPE_M,
+                 goal_tolerance_m: float = 0.0, pocket_max_m2: Optional[float] = None):
         self.options = _core.PlannerOptions(
             lethal_cost=int(lethal_cost), allow_unknown=bool(allow_unknown),
             unknown_cost=int(unknown_cost), cost_weight=float(cost_weight))
         self.shortcut = shortcut
         self.start_escape_m = start_escape_m
+        self.pocket_max_m2 = POCKET_MAX_M2 if pocket_max_m2 is None else float(pocket_max_m2)
         # A goal cell that cannot be entered is replaced by the nearest one that can within
         # this radius (navfn's default_tolerance); 0: the goal must be traversable.
         self.goal_tolerance_m = goal_tolerance_m
@@ -59,6 +72,7 @@ class GlobalPlanner:
         tolerance = self.goal_tolerance_m if goal_tolerance_m is None else float(goal_tolerance_m)
         t0 = time.perf_counter()
         self.options.start_escape_cells = max(1, int(math.ceil(self.start_escape_m / costmap.resolution)))
+        self.options.pocket_max_cells = int(self.pocket_max_m2 / costmap.resolution ** 2)
         start = costmap.world_to_cell(float(start_xy[0]), float(start_xy[1]))
         goal = costmap.world_to_cell(float(goal_xy[0]), float(goal_xy[1]))
         if start is None:
