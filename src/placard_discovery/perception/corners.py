@@ -154,13 +154,19 @@ def _fit_line(pts: np.ndarray) -> Optional[Tuple[np.ndarray, float]]:
     return n, float(n @ m)
 
 
+def _gradient_across(grad, n, sx, sy) -> np.ndarray:
+    """The image gradient's component along the unit normal ``n`` [grey levels/px],
+    bilinearly sampled at the float32 pixel arrays (sx, sy)."""
+    gx, gy = grad[0], grad[1]
+    return cv2.remap(gx, sx, sy, cv2.INTER_LINEAR) * n[0] + cv2.remap(gy, sx, sy, cv2.INTER_LINEAR) * n[1]
+
+
 def _snap_side(gray_grad, line, a, b, band_px):
     """Move a side onto the image's intensity edge: for samples along the segment a-b,
     the gradient-magnitude peak (parabolic sub-pixel) along the normal within the band;
     a line fit of the peaks. None when too few peaks."""
-    gx, gy, mag = gray_grad
     n, rho = line
-    H, W = mag.shape
+    H, W = gray_grad[2].shape
     L = float(np.linalg.norm(b - a))
     if L < 4:
         return None
@@ -173,8 +179,7 @@ def _snap_side(gray_grad, line, a, b, band_px):
     if sx.min() < 1 or sy.min() < 1 or sx.max() > W - 2 or sy.max() > H - 2:
         return None
     # gradient component along the normal (the edge crosses the side along n)
-    g = cv2.remap(gx, sx, sy, cv2.INTER_LINEAR) * n[0] + cv2.remap(gy, sx, sy, cv2.INTER_LINEAR) * n[1]
-    g = np.abs(g)
+    g = np.abs(_gradient_across(gray_grad, n, sx, sy))
     pts = []
     centre_i = len(offs) // 2
     for k in range(len(ts)):
@@ -357,11 +362,10 @@ def _edge_support(grad, lines) -> float:
     samples along it of the gradient across it [grey levels/px]; the weakest side's. A
     side out on a plain wall scores near zero, one on the placard's outline high; a side
     across the text (strokes here and there) has a low median."""
-    gx, gy, _ = grad
     quad = _corners_of(lines)
     if quad is None:
         return 0.0
-    H, W = gx.shape
+    H, W = grad[0].shape
     support = []
     for i, (n, _) in enumerate(lines):
         a, b = quad[i], quad[(i + 1) % 4]
@@ -371,8 +375,7 @@ def _edge_support(grad, lines) -> float:
         if not inside.any():
             return 0.0
         sx, sy = p[inside, 0].astype(np.float32)[None], p[inside, 1].astype(np.float32)[None]
-        g = cv2.remap(gx, sx, sy, cv2.INTER_LINEAR) * n[0] + cv2.remap(gy, sx, sy, cv2.INTER_LINEAR) * n[1]
-        support.append(float(np.median(np.abs(g))))
+        support.append(float(np.median(np.abs(_gradient_across(grad, n, sx, sy)))))
     return min(support)
 
 
