@@ -371,16 +371,22 @@ class Explorer:
         v = _core.grid_values(costmap, cells)
         return (v >= 0) & (v <= self.params.free_max)
 
-    def _clear_in_box(self, costmap, x0: int, y0: int, x1: int, y1: int):
-        """(xs, ys) of the clear cells in the box [x0, x1] x [y0, y1] (clipped to the
-        grid), looked up without copying the costmap."""
+    @staticmethod
+    def _box_indices(costmap, x0: int, y0: int, x1: int, y1: int) -> np.ndarray:
+        """Flat cell indices of the box [x0, x1] x [y0, y1] clipped to the grid, as a
+        (rows, cols) array (empty when the box lies outside)."""
         w, h = costmap.width, costmap.height
         x0, y0, x1, y1 = max(x0, 0), max(y0, 0), min(x1, w - 1), min(y1, h - 1)
         if x1 < x0 or y1 < y0:
-            return np.zeros(0, np.int64), np.zeros(0, np.int64)
-        idx = (np.arange(y0, y1 + 1, dtype=np.int64)[:, None] * w + np.arange(x0, x1 + 1)).ravel()
+            return np.zeros((0, 0), np.int64)
+        return np.arange(y0, y1 + 1, dtype=np.int64)[:, None] * w + np.arange(x0, x1 + 1)
+
+    def _clear_in_box(self, costmap, x0: int, y0: int, x1: int, y1: int):
+        """(xs, ys) of the clear cells in the box [x0, x1] x [y0, y1] (clipped to the
+        grid), looked up without copying the costmap."""
+        idx = self._box_indices(costmap, x0, y0, x1, y1).ravel()
         idx = idx[self._clear(costmap, idx)]
-        return idx % w, idx // w
+        return idx % costmap.width, idx // costmap.width
 
     def _reachability(self):
         """Path lengths [m] over clear cells from the robot's nearest clear cell ((h, w)
@@ -413,10 +419,9 @@ class Explorer:
         grid = self.detector.grid
         w, res = costmap.width, grid.resolution
         r = max(1, int(math.ceil(START_ESCAPE_M / res)))
-        x0, y0 = max(cell[0] - r, 0), max(cell[1] - r, 0)
-        x1, y1 = min(cell[0] + r, w - 1), min(cell[1] + r, costmap.height - 1)
-        idx = (np.arange(y0, y1 + 1, dtype=np.int64)[:, None] * w + np.arange(x0, x1 + 1)).ravel()
-        v = _core.grid_values(costmap, idx).reshape(y1 - y0 + 1, x1 - x0 + 1)
+        box = self._box_indices(costmap, cell[0] - r, cell[1] - r, cell[0] + r, cell[1] + r)
+        x0, y0 = int(box[0, 0] % w), int(box[0, 0] // w)
+        v = _core.grid_values(costmap, box.ravel()).reshape(box.shape)
         passable = (v >= 0) & (v < 100)     # known and not an obstacle cell
         seen = np.zeros_like(passable)
         todo = [(cell[1] - y0, cell[0] - x0)]
@@ -433,7 +438,7 @@ class Explorer:
                         seen[ny, nx] = True
                         todo.append((ny, nx))
         clear = seen & (v <= self.params.free_max)
-        seeds = idx.reshape(v.shape)[clear]
+        seeds = box[clear]
         sx, sy = seeds % w, seeds // w
         order = np.argsort((sx - cell[0]) ** 2 + (sy - cell[1]) ** 2)
         for k in order[:64]:
