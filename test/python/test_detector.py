@@ -134,6 +134,22 @@ def test_slam_building_parts_render_gdc_2_alone_in_looks_of_their_own(tmp_path):
     assert np.array_equal(again.images, fs.images)                  # read back from the cache
 
 
+def test_realistic_parts_see_the_same_poses_through_a_realistic_camera(tiny_set, tmp_path):
+    from placard_discovery.training import frames as dd
+    worlds = dd.training_worlds(1, seed=3)[:1]
+    real = dd.render_dataset(worlds, [4], seed=3, realistic=True)
+    ideal = tiny_set.subset(range(4))
+    assert np.array_equal(real.boxes, ideal.boxes)           # the poses' labels
+    assert real.meta["realistic"] and not tiny_set.meta["realistic"]
+    diff = np.abs(real.images.astype(np.int16) - ideal.images.astype(np.int16)).mean(axis=(1, 2, 3))
+    assert np.all(diff > 1.0)                                 # every frame through the camera
+    fs = dd.training_set(6, 1, seed=3, cache_dir=tmp_path, looks=1, realistic_looks=1)
+    assert dd.realistic_look_ids(1, 0, 0, 1) == [1]
+    assert sorted(p.name for p in tmp_path.iterdir()) == [
+        "detector_train_6_1_3.npz", "detector_train_realistic_6_1_3_look1.npz"]
+    assert len(fs) == 9 and fs.meta["frame_look"] == [0] * 6 + [1] * 3
+
+
 def test_scale_jitter_keeps_boxes_on_their_placards(tiny_set):
     """A box of a zoomed crop, scaled back and matched against its source frame, lands on
     one of the frame's placard boxes."""

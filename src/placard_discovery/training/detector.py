@@ -50,6 +50,10 @@ def add_arguments(p) -> None:
     p.add_argument("--ragged-looks", type=int, default=2,
                    help="parts of --frames/2 frames over SLAM-map-like copies of the procedural "
                         "offices (rotated against the grid, ragged walls), a look each (default: 2)")
+    p.add_argument("--realistic-looks", type=int, default=0,
+                   help="more parts of frames/2 frames over the training worlds, each frame "
+                        "through a realistic camera drawn per frame (motion blur, auto-exposure, "
+                        "gain noise, rectified distortion, JPEG; default: 0)")
     p.add_argument("--jobs", type=int, default=2, help="processes rendering the looks (default: 2)")
     p.add_argument("--width", type=int, default=16, help="network width (default: 16)")
     p.add_argument("--epochs", type=int, default=30, help="epochs (default: 30)")
@@ -311,15 +315,16 @@ def main(args) -> int:
     results = SOURCE_ROOT / "results" / "detector"
     cache = Path(args.cache) if args.cache else results / "cache"
     if args.quick:
-        frames, worlds, epochs, looks, slam_looks, ragged_looks = 60, 2, 3, 1, 0, 0
+        frames, worlds, epochs, looks, slam_looks, ragged_looks, realistic_looks = 60, 2, 3, 1, 0, 0, 0
         out = Path(args.out) if args.out else results / "quick" / "detector.pt"
     else:
         frames, worlds, epochs, looks = args.frames, args.worlds, args.epochs, args.looks
-        slam_looks, ragged_looks = args.slam_looks, args.ragged_looks
+        slam_looks, ragged_looks, realistic_looks = args.slam_looks, args.ragged_looks, args.realistic_looks
         out = Path(args.out) if args.out else data_path("models", "detector.pt")
     t0 = time.perf_counter()
     fs = dd.training_set(frames, worlds, args.seed, cache_dir=cache, looks=looks, jobs=args.jobs,
-                         slam_looks=slam_looks, slam_frames=args.slam_frames, ragged_looks=ragged_looks)
+                         slam_looks=slam_looks, slam_frames=args.slam_frames, ragged_looks=ragged_looks,
+                         realistic_looks=realistic_looks)
     render_s = time.perf_counter() - t0
     # hold out whole worlds, every 10th procedural world (never fewer than one), and with
     # two or more SLAM-building parts the last one: gdc_2 in a look training never saw
@@ -353,7 +358,8 @@ def main(args) -> int:
     config["score_threshold"] = float(val["threshold"])
     info = {"frames_train": len(train_fs), "frames_val": len(val_fs), "boxes_train": len(wh),
             "worlds": world_names, "looks": looks, "slam_looks": slam_looks,
-            "slam_frames": args.slam_frames, "ragged_looks": ragged_looks, "val_slam_look": val_look, "width": int(args.width), "val_worlds": sorted(val_worlds), "epochs": epochs,
+            "slam_frames": args.slam_frames, "ragged_looks": ragged_looks,
+            "realistic_looks": realistic_looks, "val_slam_look": val_look, "width": int(args.width), "val_worlds": sorted(val_worlds), "epochs": epochs,
             "epochs_done": int(history[-1]["epoch"]) + 1 if history else 0, "batch": args.batch,
             "crop": list(crop_wh), "steps": len(history),
             "lr": args.lr, "seed": args.seed, "render_s": round(render_s, 1), "train_s": round(train_s, 1),

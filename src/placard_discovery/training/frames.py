@@ -174,15 +174,30 @@ def label_frame(sim, frame) -> List[list]:
     return rows
 
 
-def iter_frames(sim, n: int, rng: np.random.Generator, spec: RenderSpec):
+def iter_frames(sim, n: int, rng: np.random.Generator, spec: RenderSpec,
+                camera_rng: Optional[np.random.Generator] = None):
     """Render ``n`` labelled frames in ``sim``: yields (rgb at the camera's size, rows,
-    pose) per frame."""
+    pose) per frame. With ``camera_rng`` each frame is seen through a realistic camera
+    and motion drawn from it (:func:`realistic_view`: blur from the motion, settled
+    auto-exposure, gain noise, distortion rectified, JPEG), at the poses ``rng`` gives
+    without it; the labels are the pinhole frame's, which the rectified image (P = K)
+    shares."""
     uniform = free_poses_sampler(sim.world, spec.clearance_m)
+    realistic = camera_rng is not None
+    if realistic:
+        from placard_discovery.perception.rectify import Rectifier
+        from placard_discovery.sim.camera_model import camera_model_for_seed
+        rectifier, T_base_cam = Rectifier(), sim.T_base_optical()
     for _ in range(n):
         pose = sample_pose(sim, rng, spec, uniform)
         sim.set_pose(*pose, check=False)
-        frame = sim.render(mask=True, pose=pose)
-        yield frame.rgb, label_frame(sim, frame), pose
+        frame = sim.render(mask=True, pose=pose, noise=not realistic)
+        rgb = frame.rgb
+        if realistic:
+            k = int(camera_rng.integers(1 << 30))
+            rgb = realistic_view(camera_model_for_seed(k), frame.rgb, frame.depth_true, frame.K,
+                                 T_base_cam, realistic_motion(camera_rng), seed=k, rectifier=rectifier)
+        yield rgb, label_frame(sim, frame), pose
 
 
 def training_worlds(n_procedural: int, seed: int, ragged: bool = False) -> List[Tuple[str, Callable]]:
@@ -225,9 +240,10 @@ def refuse_test_role(world, name: str) -> None:
 
 def iter_dataset(worlds: Iterable[Tuple[str, Callable]], frames_per_world: Sequence[int],
                  seed: int, spec: Optional[RenderSpec] = None, test: bool = False,
-                 appearance: int = 0):
+                 appearance: int = 0, realistic: bool = False):
     """Labelled frames over ``worlds`` (one simulator appearance seed per world, drawn from
-    ``seed`` and ``appearance``; ``frames_per_world[k]`` frames from world k): yields
+    ``seed`` and ``appearance``; ``frames_per_world[k]`` frames from world k; through a
+    realistic camera per frame when ``realistic``, see :func:`iter_frames`): yields
     (world name, rgb at the camera's size, rows). Test worlds only when ``test`` (and
     then only them)."""
     from placard_discovery.sim import Simulator
@@ -243,7 +259,9 @@ def iter_dataset(worlds: Iterable[Tuple[str, Callable]], frames_per_world: Seque
             refuse_test_role(world, name)
         sim = Simulator(world, seed=int(np.random.default_rng(key(k)).integers(1 << 30)))
         try:
-            for rgb, rows, _ in iter_frames(sim, int(n), np.random.default_rng(key(k, 7)), spec):
+            camera_rng = np.random.default_rng(key(k, 11)) if realistic else None
+            for rgb, rows, _ in iter_frames(sim, int(n), np.random.default_rng(key(k, 7)), spec,
+                                            camera_rng):
                 yield name, rgb, rows
         finally:
             sim.close()
@@ -251,7 +269,8 @@ def iter_dataset(worlds: Iterable[Tuple[str, Callable]], frames_per_world: Seque
 
 def render_dataset(worlds: Iterable[Tuple[str, Callable]], frames_per_world: Sequence[int],
                    seed: int, spec: Optional[RenderSpec] = None, test: bool = False,
-                   desc: str = "render", appearance: int = 0, position: int = 0) -> FrameSet:
+                   desc: str = "render", appearance: int = 0, position: int = 0,
+                   realistic: bool = False) -> FrameSet:
     """Render a labelled :class:`FrameSet` (see :func:`iter_dataset`), frames stored at
     ``spec.input_size``."""
     import cv2
@@ -264,14 +283,15 @@ def render_dataset(worlds: Iterable[Tuple[str, Callable]], frames_per_world: Seq
     all_rows, names = [], []
     with tqdm(total=total, desc=desc, unit="frame", dynamic_ncols=True, position=position) as bar:
         for i, (name, rgb, rows) in enumerate(iter_dataset(worlds, frames_per_world, seed, spec,
-                                                           test, appearance)):
+                                                           test, appearance, realistic)):
             images[i] = rgb if rgb.shape[:2] == (H, W) else cv2.resize(rgb, (W, H), interpolation=cv2.INTER_AREA)
             all_rows += [[i] + r for r in rows]
             names.append(name)
             bar.update(1)
     boxes = np.array(all_rows, np.float32).reshape(-1, len(COLUMNS))
     meta = {"worlds": [w[0] for w in worlds], "frames_per_world": [int(v) for v in frames_per_world],
-            "frame_world": names, "seed": seed, "appearance": appearance, "spec": asdict(spec), "columns": list(COLUMNS)}
+            "frame_world": names, "seed": seed, "appearance": appearance, "realistic": realistic,
+            "spec": asdict(spec), "columns": list(COLUMNS)}
     return FrameSet(images, boxes, (640, 480), meta)
 
 
@@ -288,13 +308,16 @@ def frames_per_world(n_frames: int, n_procedural: int, gdc_share: float) -> List
 
 
 def _render_part(n_procedural: int, per: List[int], seed: int, look: int,
-                 path: Optional[str], ragged: bool = False) -> FrameSet:
+                 path: Optional[str], ragged: bool = False, realistic: bool = False) -> FrameSet:
     """One part of the training set (see :func:`training_set`), saved to ``path``:
     every training world (``n_procedural`` > 0), the SLAM-map buildings alone (0), or
-    (``ragged``) the offices' SLAM-map-like copies."""
+    (``ragged``) the offices' SLAM-map-like copies; seen through realistic cameras when
+    ``realistic``."""
     what = "SLAM buildings, " if n_procedural == 0 else ("ragged offices, " if ragged else "")
+    what += "realistic camera, " if realistic else ""
     fs = render_dataset(training_worlds(n_procedural, seed, ragged), per, seed, appearance=look,
-                        desc=f"render train ({what}look {look})", position=look % 8)
+                        desc=f"render train ({what}look {look})", position=look % 8,
+                        realistic=realistic)
     if path is not None:
         fs.save(path)
     return fs
@@ -353,10 +376,16 @@ def ragged_look_ids(looks: int, slam_looks: int, ragged_looks: int) -> List[int]
     return list(range(start, start + ragged_looks))
 
 
+def realistic_look_ids(looks: int, slam_looks: int, ragged_looks: int, realistic_looks: int) -> List[int]:
+    """Appearance ids of the realistic-camera parts of :func:`training_set`."""
+    start = looks + slam_looks + ragged_looks
+    return list(range(start, start + realistic_looks))
+
+
 def training_set(n_frames: int, n_procedural: int, seed: int, gdc_share: float = 0.15,
                  cache_dir: Optional[Path] = None, looks: int = 1, extra_gdc_share: float = 0.3,
                  jobs: int = 1, slam_looks: int = 0, slam_frames: int = 0,
-                 ragged_looks: int = 0) -> FrameSet:
+                 ragged_looks: int = 0, realistic_looks: int = 0) -> FrameSet:
     """The training frames: ``n_frames`` over the training worlds with one simulator
     appearance ("look": materials, lights, placard style) each, then ``looks - 1`` more
     parts of ``n_frames // 2`` frames over the same worlds with other looks
@@ -366,10 +395,14 @@ def training_set(n_frames: int, n_procedural: int, seed: int, gdc_share: float =
     walls, door frames and narrow corridors are what the procedural offices lack; then
     ``ragged_looks`` parts of ``n_frames // 2`` frames over SLAM-map-like copies of the
     procedural offices (:mod:`~placard_discovery.world.ragged`: rotated against the grid,
-    ragged faces), a look each (ids :func:`ragged_look_ids`). Each part is cached as
+    ragged faces), a look each (ids :func:`ragged_look_ids`); then ``realistic_looks`` parts
+    of ``n_frames // 2`` frames over the training worlds as the first part spreads them,
+    each frame through a realistic camera drawn per frame (:func:`iter_frames`), a look
+    each (ids :func:`realistic_look_ids`). Each part is cached as
     ``cache_dir/detector_train_<n>_<worlds>_<seed>[_look<a>].npz`` (SLAM parts:
     ``detector_train_slam_<n>_<seed>_look<a>.npz``, ragged ones
-    ``detector_train_ragged_<n>_<worlds>_<seed>_look<a>.npz``); missing parts are
+    ``detector_train_ragged_<n>_<worlds>_<seed>_look<a>.npz``, realistic ones
+    ``detector_train_realistic_<n>_<worlds>_<seed>_look<a>.npz``); missing parts are
     rendered in ``jobs`` processes."""
     parts = [(0, n_frames, gdc_share)] + [(a, n_frames // 2, extra_gdc_share) for a in range(1, looks)]
     def cached(name: str) -> Optional[str]:
@@ -390,6 +423,10 @@ def training_set(n_frames: int, n_procedural: int, seed: int, gdc_share: float =
         per[-1] += n - sum(per)
         todo_all.append((n_procedural, per, seed, a,
                          cached(f"detector_train_ragged_{n_frames}_{n_procedural}_{seed}_look{a}.npz"), True))
+    for a in realistic_look_ids(looks, slam_looks, ragged_looks, realistic_looks):
+        todo_all.append((n_procedural, frames_per_world(n_frames // 2, n_procedural, gdc_share), seed, a,
+                         cached(f"detector_train_realistic_{n_frames}_{n_procedural}_{seed}_look{a}.npz"),
+                         False, True))
     todo = [t for t in todo_all if t[4] is None or not Path(t[4]).is_file()]
     done = {todo[k][3]: fs for k, fs in run_parts(_render_part, todo, jobs if cache_dir is not None else 1).items()}
     return concat_framesets([done[t[3]] if t[3] in done else FrameSet.load(t[4]) for t in todo_all])
