@@ -74,6 +74,8 @@ def add_arguments(parser) -> None:
     parser.add_argument("--views", type=int, default=120, help="active-scan views in all (default: 120)")
     parser.add_argument("--threads", type=int, default=1, help="torch threads (default: 1)")
     parser.add_argument("--figure", default=None, metavar="PNG", help="also plot each metric per strength")
+    parser.add_argument("--detector-weights", default=None, metavar="F",
+                        help="the detector (default: models/detector.pt, with models/verifier.pt)")
     parser.add_argument("--segmenter-weights", default=None, metavar="F",
                         help="the scan's segmenter (default: models/segmenter.pt)")
     parser.add_argument("--readers", default="tesseract,crnn",
@@ -82,7 +84,7 @@ def add_arguments(parser) -> None:
 
 def models(args) -> dict:
     from placard_discovery.evaluation.provenance import model_paths
-    return model_paths(None, "default", args.segmenter_weights)
+    return model_paths(args.detector_weights, "default", args.segmenter_weights)
 
 
 class _Apply:
@@ -144,7 +146,7 @@ def run(args) -> dict:
 
     worlds = [w.strip() for w in args.worlds.split(",") if w.strip()]
     rng = np.random.default_rng(args.seed)
-    detector = Detector.load(None, threads=args.threads, verifier="default")
+    detector = Detector.load(args.detector_weights, threads=args.threads, verifier="default")
     scanner = Scanner(segmenter=Segmenter(args.segmenter_weights, threads=args.threads))
     variants = _variants()
     det_images = {i: [] for i in range(len(variants))}
