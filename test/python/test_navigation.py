@@ -485,3 +485,53 @@ def test_planner_leaves_a_pocket_sealed_by_the_inscribed_zone():
     closed = _core.inflate(_core.Grid2D(g, RES, 0.0, 0.0),
                            _core.InflationParams(inscribed_radius=0.30, inflation_radius=0.30))
     assert not GlobalPlanner().plan(closed, start, goal).found
+
+
+def sealed_room():
+    """A room 2 x 5 m (larger than a pocket) whose 0.6 m door, in the wall x = 2 m, the
+    inscribed zone closes: the jambs' 0.30 m zones meet on the door's line, as specks
+    seen on a doorway after the robot drove through close it."""
+    g = np.zeros((100, 140), np.int8)
+    g[0, :] = g[-1, :] = g[:, 0] = g[:, -1] = 100
+    g[:, 40] = 100
+    g[44:55, 40] = 0                          # the door: 11 cells, its jambs 0.6 m apart
+    return g
+
+
+def test_trail_opens_the_inscribed_zone_it_passed_and_never_a_wall():
+    from placard_discovery.navigation.trail import Trail
+    costmap = _core.inflate(_core.Grid2D(sealed_room(), RES, 0.0, 0.0),
+                            _core.InflationParams(inscribed_radius=0.30, inflation_radius=0.30))
+    trail = Trail()
+    assert trail.opened(costmap, 99, 98) is None                 # no trail: nothing to open
+    trail.add(4.0, 2.475)
+    trail.add(1.5, 2.475)                                        # through the door, filled in
+    trail.add(float("nan"), 1.0)                                 # ignored
+    pts = trail.points()
+    assert len(pts) == 101 and np.all(np.diff(pts[:, 0]) < 0)
+    assert np.max(np.abs(np.diff(pts[:, 0]))) <= trail.spacing_m + 1e-9
+    opened = trail.opened(costmap, 99, 98)
+    a, b = costmap.to_array(), opened.to_array()
+    changed = a != b
+    assert changed.any() and np.all(a[changed] == 99) and np.all(b[changed] == 98)
+    rows, cols = np.nonzero(changed)
+    assert np.all(rows == 49)                                    # the trail's own cells only
+    trail.add(2.5, 1.0)                                          # across the wall x = 2 m
+    a2 = trail.opened(costmap, 99, 98).to_array()
+    assert np.all(a2[costmap.to_array() == 100] == 100)          # a wall cell stays a wall
+
+
+def test_navigator_leaves_a_room_the_inscribed_zone_closed_behind_it():
+    # The robot drove into the room; then the zone closed the door. No plan leaves a room
+    # this large by the pocket escape, but the trail it came in by is open to it.
+    costmap = costmap_of(sealed_room())
+    start, goal = (1.0, 2.475, 0.0), (5.0, 2.475, 0.0)
+    nav = Navigator()
+    assert nav.set_goal(goal, start, costmap, 0.0) == NavStatus.ABORTED
+    assert "not reachable from the start" in nav.reason
+    nav = Navigator()
+    for x in np.arange(5.0, 0.99, -0.1):                       # how it came in
+        nav.trail.add(x, 2.475)
+    status, pose, _, _ = drive(nav, costmap, start, goal, max_t=60.0)
+    assert status == NavStatus.SUCCEEDED, nav.reason
+    assert math.hypot(pose[0] - goal[0], pose[1] - goal[1]) < 0.2

@@ -64,6 +64,7 @@ import numpy as np
 from placard_discovery import _core
 from placard_discovery.exploration.ewfd import Blob, FrontierDetector
 from placard_discovery.navigation.global_planner import POCKET_MAX_M2, START_ESCAPE_M
+from placard_discovery.navigation.trail import Trail
 
 GOAL_RULES = ("nearest", "path")
 GOAL_POINTS = ("centroid", "closest", "free_centroid")
@@ -207,6 +208,7 @@ class Explorer:
         self.on_event: Optional[Callable[[str], None]] = None   # log sink (the driver's log)
         self._last_reached: Optional[Tuple[float, float]] = None
         self._clear_costmap = None         # the map inflated by goal_clearance_m
+        self.trail = Trail()               # where the robot's centre has been
         self._clear_geometry = -1
         self._reach = None                 # path lengths over clear cells from the robot
         self._robot: Optional[Tuple[float, float]] = None
@@ -234,6 +236,7 @@ class Explorer:
     def set_robot(self, x_m: float, y_m: float) -> None:
         """The robot's position in the map frame [m]."""
         self._robot = (float(x_m), float(y_m))
+        self.trail.add(x_m, y_m)
         self.detector.set_robot(x_m, y_m)
 
     # ------------------------------------------------------------------ the blacklist
@@ -395,6 +398,9 @@ class Explorer:
         costmap = self._clearance_costmap()
         if not self.params.check_reachable or costmap is None or self._robot is None:
             return None
+        # where the robot's centre has been it fits, even where the clearance closed after it
+        opened = self.trail.opened(costmap, self.params.free_max + 1, self.params.free_max)
+        costmap = costmap if opened is None else opened
         grid = self.detector.grid
         cell = grid.world_to_cell(*self._robot)
         if cell is None:

@@ -30,6 +30,7 @@ from placard_discovery.navigation.global_planner import GlobalPlanner, Plan
 from placard_discovery.navigation.local_costmap import LocalCostmap
 from placard_discovery.navigation.regulated_pure_pursuit import (ControllerParams, RegulatedPurePursuit,
                                                                  wrap_angle)
+from placard_discovery.navigation.trail import Trail
 
 
 class NavStatus(enum.Enum):
@@ -100,6 +101,8 @@ class Navigator:
         self._grid = None
         self._local: Optional[LocalCostmap] = None
         self._swept: Optional[np.ndarray] = None   # cells the footprint covered, on _grid
+        self.trail = Trail()                       # where the robot's centre has been
+        self._via_trail = False                    # the plan crosses cells only the trail opens
         self._last_cmd = (0.0, 0.0)
         self._last_t: Optional[float] = None
 
@@ -126,6 +129,7 @@ class Navigator:
             return self._abort("robot pose is not finite")
         if costmap is None:
             return self._abort("no costmap yet")
+        self.trail.add(pose[0], pose[1])
         self._use_costmap(costmap, grid)
         if not self._replan(pose, "new goal"):
             return self.status
@@ -184,6 +188,7 @@ class Navigator:
                     return self._command(0.0, 0.0)
 
         self._sweep(pose)
+        self.trail.add(pose[0], pose[1])
         if self._recovery is not None:
             return self._command(*self._recover(t, pose, dt, v_now, w_now))
 
@@ -258,6 +263,16 @@ class Navigator:
 
     def _replan(self, pose, why: str) -> bool:
         plan = self.planner.plan(self._grid, pose[:2], self.goal[:2])
+        self._via_trail = False
+        if not plan.found and "not reachable from the start" in plan.reason:
+            # the inscribed zone closed behind the robot: where its centre has been it fits
+            opened = self.trail.opened(self._grid, self.planner.options.lethal_cost,
+                                       self.planner.options.lethal_cost - 1)
+            if opened is not None:
+                again = self.planner.plan(opened, pose[:2], self.goal[:2])
+                again.plan_ms += plan.plan_ms
+                if again.found:
+                    plan, self._via_trail = again, True
         self.plan_ms.append(plan.plan_ms)
         if not plan.found:
             text = plan.reason if plan.reason.startswith("no path") else f"no path: {plan.reason}"
@@ -288,7 +303,12 @@ class Navigator:
         if here is None:
             return False
         cells = np.vstack([np.asarray(here, np.int32).reshape(1, 2), ahead])
-        return self.planner.path_clear(self._grid, cells)
+        grid = self._grid
+        if self._via_trail:
+            opened = self.trail.opened(grid, self.planner.options.lethal_cost,
+                                       self.planner.options.lethal_cost - 1)
+            grid = opened if opened is not None else grid
+        return self.planner.path_clear(grid, cells)
 
     def _recover(self, t, pose, dt, v_now, w_now):
         """Back off (if the space behind is free), then turn towards the path and replan."""
