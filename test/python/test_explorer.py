@@ -476,7 +476,7 @@ def test_a_robot_in_a_pocket_sealed_by_the_clearance_is_not_done():
     goal = e.next_goal()
     assert goal is not None and goal.centroid[0] > 5.0, (e.reason, e.drops)
     assert e.drops["unreachable"] == 0
-    # In a room larger than a pocket (the closet 4 m deep) the clearance still holds.
+    # In a room larger than a pocket (the closet 4 m deep) the clearance still holds...
     big = np.full((80, 60), 100, np.int8)
     big[1:79, 1:59] = 0
     big[1:79, 59] = -1
@@ -484,22 +484,11 @@ def test_a_robot_in_a_pocket_sealed_by_the_clearance_is_not_done():
     big[37:43, 10] = 0
     e = make(big, (0.45, 3.95))
     assert e.next_goal() is None and e.drops["unreachable"] == 1
-
-
-def test_a_robot_in_a_room_the_clearance_closed_behind_it_is_not_done():
-    # A room behind a door the clearance zone seals, farther from the robot than the pocket
-    # escape reaches: only the trail it came in by (through the door) makes the hall
-    # reachable again.
-    big = np.full((80, 60), 100, np.int8)
-    big[1:79, 1:59] = 0
-    big[1:79, 59] = -1
-    big[:, 10] = 100
-    big[37:43, 10] = 0
-    e = make(big, (0.45, 3.95))
-    assert e.next_goal() is None and e.drops["unreachable"] == 1
+    # ... but not across the trail the robot came in by: it fits where its centre passed.
     e = make(big, (3.0, 4.0))
     for x in np.arange(3.0, 0.44, -0.1):
         e.set_robot(x, 4.0)
     goal = e.next_goal()
     assert goal is not None and goal.centroid[0] > 5.0, (e.reason, e.drops)
     assert e.drops["unreachable"] == 0
+
