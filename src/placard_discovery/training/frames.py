@@ -186,7 +186,6 @@ def iter_frames(sim, n: int, rng: np.random.Generator, spec: RenderSpec,
     realistic = camera_rng is not None
     if realistic:
         from placard_discovery.perception.rectify import Rectifier
-        from placard_discovery.sim.camera_model import camera_model_for_seed
         rectifier, T_base_cam = Rectifier(), sim.T_base_optical()
     for _ in range(n):
         pose = sample_pose(sim, rng, spec, uniform)
@@ -194,9 +193,8 @@ def iter_frames(sim, n: int, rng: np.random.Generator, spec: RenderSpec,
         frame = sim.render(mask=True, pose=pose, noise=not realistic)
         rgb = frame.rgb
         if realistic:
-            k = int(camera_rng.integers(1 << 30))
-            rgb = realistic_view(camera_model_for_seed(k), frame.rgb, frame.depth_true, frame.K,
-                                 T_base_cam, realistic_motion(camera_rng), seed=k, rectifier=rectifier)
+            rgb = drawn_realistic_view(camera_rng, frame.rgb, frame.depth_true, frame.K, T_base_cam,
+                                       rectifier)
         yield rgb, label_frame(sim, frame), pose
 
 
@@ -459,6 +457,16 @@ def realistic_motion(rng: np.random.Generator) -> Tuple[float, float]:
     if kind == 0:
         return 0.0, 0.0
     return (float(rng.uniform(0.1, 0.5)), 0.0) if kind == 1 else (0.0, float(rng.uniform(-0.8, 0.8)))
+
+
+def drawn_realistic_view(rng: np.random.Generator, clean_rgb: np.ndarray, depth_true: np.ndarray,
+                         K: np.ndarray, T_base_cam: np.ndarray, rectifier=None) -> np.ndarray:
+    """:func:`realistic_view` through a camera and a motion drawn from ``rng`` (the camera's
+    seed first, then :func:`realistic_motion`)."""
+    from placard_discovery.sim.camera_model import camera_model_for_seed
+    k = int(rng.integers(1 << 30))
+    return realistic_view(camera_model_for_seed(k), clean_rgb, depth_true, K, T_base_cam,
+                          realistic_motion(rng), seed=k, rectifier=rectifier)
 
 
 def realistic_view(model, clean_rgb: np.ndarray, depth_true: np.ndarray, K: np.ndarray,

@@ -67,8 +67,7 @@ def sample_views(sim, world, rng: np.random.Generator, n: int, max_tries: int = 
     """n (rgb, placard mask) pairs: 70 % aimed at placards, 20 % at distractors, 10 % random;
     ``realistic_share`` of them through a realistic camera drawn per view."""
     from placard_discovery.perception.rectify import Rectifier
-    from placard_discovery.sim.camera_model import camera_model_for_seed
-    from placard_discovery.training.frames import realistic_motion, realistic_view
+    from placard_discovery.training.frames import drawn_realistic_view
     rectifier = Rectifier()
     T_base_cam = sim.T_base_optical()
     signs_p = list(world.placards)
@@ -107,9 +106,7 @@ def sample_views(sim, world, rng: np.random.Generator, n: int, max_tries: int = 
         rgb = f.rgb
         if rng.random() < realistic_share:
             clean = sim.render(pose=(x, y, yaw), noise=False)
-            k = int(rng.integers(1 << 30))
-            rgb = realistic_view(camera_model_for_seed(k), clean.rgb, clean.depth_true, f.K, T_base_cam,
-                                 realistic_motion(rng), seed=k, rectifier=rectifier)
+            rgb = drawn_realistic_view(rng, clean.rgb, clean.depth_true, f.K, T_base_cam, rectifier)
         out.append((rgb, target))
     return out
 
