@@ -266,8 +266,7 @@ class Navigator:
         self._via_trail = False
         if not plan.found and "not reachable from the start" in plan.reason:
             # the inscribed zone closed behind the robot: where its centre has been it fits
-            opened = self.trail.opened(self._grid, self.planner.options.lethal_cost,
-                                       self.planner.options.lethal_cost - 1)
+            opened = self._opened_by_trail(self._grid)
             if opened is not None:
                 again = self.planner.plan(opened, pose[:2], self.goal[:2])
                 again.plan_ms += plan.plan_ms
@@ -305,10 +304,15 @@ class Navigator:
         cells = np.vstack([np.asarray(here, np.int32).reshape(1, 2), ahead])
         grid = self._grid
         if self._via_trail:
-            opened = self.trail.opened(grid, self.planner.options.lethal_cost,
-                                       self.planner.options.lethal_cost - 1)
+            opened = self._opened_by_trail(grid)
             grid = opened if opened is not None else grid
         return self.planner.path_clear(grid, cells)
+
+    def _opened_by_trail(self, grid):
+        """``grid`` with the trail's cells the planner may not enter (the inscribed zone)
+        opened to the costliest traversable value; None when the trail crosses none."""
+        lethal = self.planner.options.lethal_cost
+        return self.trail.opened(grid, lethal, lethal - 1)
 
     def _recover(self, t, pose, dt, v_now, w_now):
         """Back off (if the space behind is free), then turn towards the path and replan."""
