@@ -148,6 +148,28 @@ def test_realistic_parts_see_the_same_poses_through_a_realistic_camera(tiny_set,
     assert sorted(p.name for p in tmp_path.iterdir()) == [
         "detector_train_6_1_3.npz", "detector_train_realistic_6_1_3_look1.npz"]
     assert len(fs) == 9 and fs.meta["frame_look"] == [0] * 6 + [1] * 3
+    dd.training_set(6, 1, seed=3, cache_dir=tmp_path, looks=1, realistic_looks=1,
+                    realistic_motion_mix="turns")
+    assert (tmp_path / "detector_train_realistic_turns_6_1_3_look1.npz").is_file()
+
+
+def test_motion_mixes_draw_their_shares_and_the_bench_mix_is_unchanged(tmp_path):
+    from placard_discovery.training import frames as dd
+    rng, old = np.random.default_rng(5), np.random.default_rng(5)
+    for _ in range(200):          # the bench's draws as before the mixes (its figures stay comparable)
+        kind = int(old.integers(3))
+        want = (0.0, 0.0) if kind == 0 else ((float(old.uniform(0.1, 0.5)), 0.0) if kind == 1
+                                             else (0.0, float(old.uniform(-0.8, 0.8))))
+        assert dd.realistic_motion(rng) == want
+    rng = np.random.default_rng(1)
+    draws = np.array([dd.realistic_motion(rng, "turns") for _ in range(3000)])
+    turning = draws[:, 1] != 0
+    assert abs(turning.mean() - 2 / 3) < 0.03 and abs((draws[:, 0] > 0).mean() - 1 / 6) < 0.03
+    w = np.abs(draws[turning, 1])
+    assert w.min() >= 0.3 and w.max() <= 1.2 and abs(np.median(w) - 0.75) < 0.05
+    assert abs((draws[turning, 1] > 0).mean() - 0.5) < 0.04
+    with pytest.raises(ValueError, match="one of"):
+        dd.training_set(6, 1, seed=3, cache_dir=tmp_path, realistic_looks=1, realistic_motion_mix="spin")
 
 
 def test_scale_jitter_keeps_boxes_on_their_placards(tiny_set):

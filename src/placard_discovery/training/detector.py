@@ -54,6 +54,10 @@ def add_arguments(p) -> None:
                    help="more parts of frames/2 frames over the training worlds, each frame "
                         "through a realistic camera drawn per frame (motion blur, auto-exposure, "
                         "gain noise, rectified distortion, JPEG; default: 0)")
+    p.add_argument("--realistic-motion", choices=("bench", "turns"), default="bench",
+                   help="the robot's motion in the realistic parts: 'bench' as the robustness "
+                        "bench's realistic row (a third each still, driving, turning up to "
+                        "0.8 rad/s), 'turns' two thirds turning at 0.3-1.2 rad/s (default: bench)")
     p.add_argument("--jobs", type=int, default=2, help="processes rendering the looks (default: 2)")
     p.add_argument("--width", type=int, default=16, help="network width (default: 16)")
     p.add_argument("--epochs", type=int, default=30, help="epochs (default: 30)")
@@ -324,7 +328,7 @@ def main(args) -> int:
     t0 = time.perf_counter()
     fs = dd.training_set(frames, worlds, args.seed, cache_dir=cache, looks=looks, jobs=args.jobs,
                          slam_looks=slam_looks, slam_frames=args.slam_frames, ragged_looks=ragged_looks,
-                         realistic_looks=realistic_looks)
+                         realistic_looks=realistic_looks, realistic_motion_mix=args.realistic_motion)
     render_s = time.perf_counter() - t0
     # hold out whole worlds, every 10th procedural world (never fewer than one), and with
     # two or more SLAM-building parts the last one: gdc_2 in a look training never saw
@@ -359,7 +363,7 @@ def main(args) -> int:
     info = {"frames_train": len(train_fs), "frames_val": len(val_fs), "boxes_train": len(wh),
             "worlds": world_names, "looks": looks, "slam_looks": slam_looks,
             "slam_frames": args.slam_frames, "ragged_looks": ragged_looks,
-            "realistic_looks": realistic_looks, "val_slam_look": val_look, "width": int(args.width), "val_worlds": sorted(val_worlds), "epochs": epochs,
+            "realistic_looks": realistic_looks, "realistic_motion": args.realistic_motion, "val_slam_look": val_look, "width": int(args.width), "val_worlds": sorted(val_worlds), "epochs": epochs,
             "epochs_done": int(history[-1]["epoch"]) + 1 if history else 0, "batch": args.batch,
             "crop": list(crop_wh), "steps": len(history),
             "lr": args.lr, "seed": args.seed, "render_s": round(render_s, 1), "train_s": round(train_s, 1),

@@ -175,12 +175,12 @@ def label_frame(sim, frame) -> List[list]:
 
 
 def iter_frames(sim, n: int, rng: np.random.Generator, spec: RenderSpec,
-                camera_rng: Optional[np.random.Generator] = None):
+                camera_rng: Optional[np.random.Generator] = None, motion: str = "bench"):
     """Render ``n`` labelled frames in ``sim``: yields (rgb at the camera's size, rows,
     pose) per frame. With ``camera_rng`` each frame is seen through a realistic camera
     and motion drawn from it (:func:`realistic_view`: blur from the motion, settled
-    auto-exposure, gain noise, distortion rectified, JPEG), at the poses ``rng`` gives
-    without it; the labels are the pinhole frame's, which the rectified image (P = K)
+    auto-exposure, gain noise, distortion rectified, JPEG; the motion from the mix
+    ``motion`` of :func:`realistic_motion`), at the poses ``rng`` gives without it; the labels are the pinhole frame's, which the rectified image (P = K)
     shares."""
     uniform = free_poses_sampler(sim.world, spec.clearance_m)
     realistic = camera_rng is not None
@@ -194,7 +194,7 @@ def iter_frames(sim, n: int, rng: np.random.Generator, spec: RenderSpec,
         rgb = frame.rgb
         if realistic:
             rgb = drawn_realistic_view(camera_rng, frame.rgb, frame.depth_true, frame.K, T_base_cam,
-                                       rectifier)
+                                       rectifier, motion)
         yield rgb, label_frame(sim, frame), pose
 
 
@@ -238,10 +238,11 @@ def refuse_test_role(world, name: str) -> None:
 
 def iter_dataset(worlds: Iterable[Tuple[str, Callable]], frames_per_world: Sequence[int],
                  seed: int, spec: Optional[RenderSpec] = None, test: bool = False,
-                 appearance: int = 0, realistic: bool = False):
+                 appearance: int = 0, realistic: bool = False, motion: str = "bench"):
     """Labelled frames over ``worlds`` (one simulator appearance seed per world, drawn from
     ``seed`` and ``appearance``; ``frames_per_world[k]`` frames from world k; through a
-    realistic camera per frame when ``realistic``, see :func:`iter_frames`): yields
+    realistic camera per frame when ``realistic``, its motion from the mix ``motion``, see
+    :func:`iter_frames`): yields
     (world name, rgb at the camera's size, rows). Test worlds only when ``test`` (and
     then only them)."""
     from placard_discovery.sim import Simulator
@@ -259,7 +260,7 @@ def iter_dataset(worlds: Iterable[Tuple[str, Callable]], frames_per_world: Seque
         try:
             camera_rng = np.random.default_rng(key(k, 11)) if realistic else None
             for rgb, rows, _ in iter_frames(sim, int(n), np.random.default_rng(key(k, 7)), spec,
-                                            camera_rng):
+                                            camera_rng, motion):
                 yield name, rgb, rows
         finally:
             sim.close()
@@ -268,7 +269,7 @@ def iter_dataset(worlds: Iterable[Tuple[str, Callable]], frames_per_world: Seque
 def render_dataset(worlds: Iterable[Tuple[str, Callable]], frames_per_world: Sequence[int],
                    seed: int, spec: Optional[RenderSpec] = None, test: bool = False,
                    desc: str = "render", appearance: int = 0, position: int = 0,
-                   realistic: bool = False) -> FrameSet:
+                   realistic: bool = False, motion: str = "bench") -> FrameSet:
     """Render a labelled :class:`FrameSet` (see :func:`iter_dataset`), frames stored at
     ``spec.input_size``."""
     import cv2
@@ -281,7 +282,7 @@ def render_dataset(worlds: Iterable[Tuple[str, Callable]], frames_per_world: Seq
     all_rows, names = [], []
     with tqdm(total=total, desc=desc, unit="frame", dynamic_ncols=True, position=position) as bar:
         for i, (name, rgb, rows) in enumerate(iter_dataset(worlds, frames_per_world, seed, spec,
-                                                           test, appearance, realistic)):
+                                                           test, appearance, realistic, motion)):
             images[i] = rgb if rgb.shape[:2] == (H, W) else cv2.resize(rgb, (W, H), interpolation=cv2.INTER_AREA)
             all_rows += [[i] + r for r in rows]
             names.append(name)
@@ -289,7 +290,7 @@ def render_dataset(worlds: Iterable[Tuple[str, Callable]], frames_per_world: Seq
     boxes = np.array(all_rows, np.float32).reshape(-1, len(COLUMNS))
     meta = {"worlds": [w[0] for w in worlds], "frames_per_world": [int(v) for v in frames_per_world],
             "frame_world": names, "seed": seed, "appearance": appearance, "realistic": realistic,
-            "spec": asdict(spec), "columns": list(COLUMNS)}
+            "motion": motion if realistic else None, "spec": asdict(spec), "columns": list(COLUMNS)}
     return FrameSet(images, boxes, (640, 480), meta)
 
 
@@ -306,16 +307,17 @@ def frames_per_world(n_frames: int, n_procedural: int, gdc_share: float) -> List
 
 
 def _render_part(n_procedural: int, per: List[int], seed: int, look: int,
-                 path: Optional[str], ragged: bool = False, realistic: bool = False) -> FrameSet:
+                 path: Optional[str], ragged: bool = False, realistic: bool = False,
+                 motion: str = "bench") -> FrameSet:
     """One part of the training set (see :func:`training_set`), saved to ``path``:
     every training world (``n_procedural`` > 0), the SLAM-map buildings alone (0), or
     (``ragged``) the offices' SLAM-map-like copies; seen through realistic cameras when
-    ``realistic``."""
+    ``realistic``, moving as the mix ``motion`` draws."""
     what = "SLAM buildings, " if n_procedural == 0 else ("ragged offices, " if ragged else "")
-    what += "realistic camera, " if realistic else ""
+    what += (f"realistic camera ({motion}), " if realistic else "")
     fs = render_dataset(training_worlds(n_procedural, seed, ragged), per, seed, appearance=look,
                         desc=f"render train ({what}look {look})", position=look % 8,
-                        realistic=realistic)
+                        realistic=realistic, motion=motion)
     if path is not None:
         fs.save(path)
     return fs
@@ -383,7 +385,8 @@ def realistic_look_ids(looks: int, slam_looks: int, ragged_looks: int, realistic
 def training_set(n_frames: int, n_procedural: int, seed: int, gdc_share: float = 0.15,
                  cache_dir: Optional[Path] = None, looks: int = 1, extra_gdc_share: float = 0.3,
                  jobs: int = 1, slam_looks: int = 0, slam_frames: int = 0,
-                 ragged_looks: int = 0, realistic_looks: int = 0) -> FrameSet:
+                 ragged_looks: int = 0, realistic_looks: int = 0,
+                 realistic_motion_mix: str = "bench") -> FrameSet:
     """The training frames: ``n_frames`` over the training worlds with one simulator
     appearance ("look": materials, lights, placard style) each, then ``looks - 1`` more
     parts of ``n_frames // 2`` frames over the same worlds with other looks
@@ -395,12 +398,14 @@ def training_set(n_frames: int, n_procedural: int, seed: int, gdc_share: float =
     procedural offices (:mod:`~placard_discovery.world.ragged`: rotated against the grid,
     ragged faces), a look each (ids :func:`ragged_look_ids`); then ``realistic_looks`` parts
     of ``n_frames // 2`` frames over the training worlds as the first part spreads them,
-    each frame through a realistic camera drawn per frame (:func:`iter_frames`), a look
+    each frame through a realistic camera drawn per frame moving as the mix
+    ``realistic_motion_mix`` of :func:`realistic_motion` draws (:func:`iter_frames`), a look
     each (ids :func:`realistic_look_ids`). Each part is cached as
     ``cache_dir/detector_train_<n>_<worlds>_<seed>[_look<a>].npz`` (SLAM parts:
     ``detector_train_slam_<n>_<seed>_look<a>.npz``, ragged ones
     ``detector_train_ragged_<n>_<worlds>_<seed>_look<a>.npz``, realistic ones
-    ``detector_train_realistic_<n>_<worlds>_<seed>_look<a>.npz``); missing parts are
+    ``detector_train_realistic[_<mix>]_<n>_<worlds>_<seed>_look<a>.npz``, the mix named
+    unless "bench"); missing parts are
     rendered in ``jobs`` processes."""
     parts = [(0, n_frames, gdc_share)] + [(a, n_frames // 2, extra_gdc_share) for a in range(1, looks)]
     def cached(name: str) -> Optional[str]:
@@ -421,10 +426,13 @@ def training_set(n_frames: int, n_procedural: int, seed: int, gdc_share: float =
         per[-1] += n - sum(per)
         todo_all.append((n_procedural, per, seed, a,
                          cached(f"detector_train_ragged_{n_frames}_{n_procedural}_{seed}_look{a}.npz"), True))
+    if realistic_motion_mix not in MOTION_MIXES:
+        raise ValueError(f"realistic_motion_mix {realistic_motion_mix!r}: one of {sorted(MOTION_MIXES)}")
+    mix = "" if realistic_motion_mix == "bench" else f"_{realistic_motion_mix}"
     for a in realistic_look_ids(looks, slam_looks, ragged_looks, realistic_looks):
         todo_all.append((n_procedural, frames_per_world(n_frames // 2, n_procedural, gdc_share), seed, a,
-                         cached(f"detector_train_realistic_{n_frames}_{n_procedural}_{seed}_look{a}.npz"),
-                         False, True))
+                         cached(f"detector_train_realistic{mix}_{n_frames}_{n_procedural}_{seed}_look{a}.npz"),
+                         False, True, realistic_motion_mix))
     todo = [t for t in todo_all if t[4] is None or not Path(t[4]).is_file()]
     done = {todo[k][3]: fs for k, fs in run_parts(_render_part, todo, jobs if cache_dir is not None else 1).items()}
     return concat_framesets([done[t[3]] if t[3] in done else FrameSet.load(t[4]) for t in todo_all])
@@ -450,23 +458,38 @@ def test_set(n_frames: int, seed: int, cache_dir: Optional[Path] = None,
     return fs
 
 
-def realistic_motion(rng: np.random.Generator) -> Tuple[float, float]:
-    """A robot's (v [m/s], omega [rad/s]) during an exposure, drawn as the robustness bench
-    draws it: a third each still, driving up to 0.5 m/s, turning up to 0.8 rad/s."""
-    kind = int(rng.integers(3))
-    if kind == 0:
+# (frames drawn in, of them still, of them driving, turn speeds |omega| [rad/s]) of each
+# motion mix; the rest turn, either way
+MOTION_MIXES = {"bench": (3, 1, 1, (0.0, 0.8)), "turns": (6, 1, 1, (0.3, 1.2))}
+
+
+def realistic_motion(rng: np.random.Generator, mix: str = "bench") -> Tuple[float, float]:
+    """A robot's (v [m/s], omega [rad/s]) during an exposure, drawn from the mix ``mix``:
+    "bench" as the robustness bench's realistic row draws it (a third each still, driving
+    at 0.1-0.5 m/s, turning at up to 0.8 rad/s either way); "turns" mostly the fast turns
+    of its motion-blur rows (a sixth still, a sixth driving, two thirds turning at
+    0.3-1.2 rad/s either way)."""
+    n, still, drive, (w_lo, w_hi) = MOTION_MIXES[mix]
+    kind = int(rng.integers(n))
+    if kind < still:
         return 0.0, 0.0
-    return (float(rng.uniform(0.1, 0.5)), 0.0) if kind == 1 else (0.0, float(rng.uniform(-0.8, 0.8)))
+    if kind < still + drive:
+        return float(rng.uniform(0.1, 0.5)), 0.0
+    omega = float(rng.uniform(-w_hi, w_hi))
+    if w_lo > 0:       # |omega| spread over [w_lo, w_hi]
+        omega = math.copysign(w_lo + (w_hi - w_lo) * abs(omega) / w_hi, omega)
+    return 0.0, omega
 
 
 def drawn_realistic_view(rng: np.random.Generator, clean_rgb: np.ndarray, depth_true: np.ndarray,
-                         K: np.ndarray, T_base_cam: np.ndarray, rectifier=None) -> np.ndarray:
+                         K: np.ndarray, T_base_cam: np.ndarray, rectifier=None,
+                         motion: str = "bench") -> np.ndarray:
     """:func:`realistic_view` through a camera and a motion drawn from ``rng`` (the camera's
-    seed first, then :func:`realistic_motion`)."""
+    seed first, then :func:`realistic_motion` of the mix ``motion``)."""
     from placard_discovery.sim.camera_model import camera_model_for_seed
     k = int(rng.integers(1 << 30))
     return realistic_view(camera_model_for_seed(k), clean_rgb, depth_true, K, T_base_cam,
-                          realistic_motion(rng), seed=k, rectifier=rectifier)
+                          realistic_motion(rng, motion), seed=k, rectifier=rectifier)
 
 
 def realistic_view(model, clean_rgb: np.ndarray, depth_true: np.ndarray, K: np.ndarray,
