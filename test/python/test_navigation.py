@@ -529,9 +529,11 @@ def test_navigator_leaves_a_room_the_inscribed_zone_closed_behind_it():
     nav = Navigator()
     assert nav.set_goal(goal, start, costmap, 0.0) == NavStatus.ABORTED
     assert "not reachable from the start" in nav.reason
+    assert nav.trail_plans == 0
     nav = Navigator()
     for x in np.arange(5.0, 0.99, -0.1):                       # how it came in
         nav.trail.add(x, 2.475)
     status, pose, _, _ = drive(nav, costmap, start, goal, max_t=60.0)
     assert status == NavStatus.SUCCEEDED, nav.reason
+    assert nav.trail_plans >= 1                                # counted for the run's metrics
     assert math.hypot(pose[0] - goal[0], pose[1] - goal[1]) < 0.2

@@ -275,7 +275,9 @@ class Trial:
              "camera": describe(self.sim.camera_model), "localization": cfg.localization,
              "map_rebuild": self.rebuild.stats() if self.rebuild is not None else None,
              "slam": dict(getattr(self.robot.localizer, "stats", {})) or None,
-             "odometry": dict(self.sim.odometry.noise.as_dict(), slips=self.sim.odometry.n_slips)}
+             "odometry": dict(self.sim.odometry.noise.as_dict(), slips=self.sim.odometry.n_slips),
+             "navigation": {"trail_plans": self.navigator.trail_plans,
+                            "trail_points": len(self.navigator.trail)}}
         models = model_paths(cfg.detector_weights, cfg.verifier_weights, cfg.segmenter_weights,
                              use_detector=cfg.detector == "yolo", use_segmenter=self.scanner is not None)
         m = self.record.finish(m, [(p.position, p.text) for p in self.semantic_map.placards],

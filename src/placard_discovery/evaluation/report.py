@@ -69,6 +69,10 @@ def write_run_report(out_dir: str, world, metrics: Dict, scores: PlacardScores,
                   f"moved, {ex.get('goals_retried', 0)} retried later, "
                   f"{ex.get('blacklisted_for_good', 0)} for good), {ex.get('goals_invalidated', 0)} "
                   f"dropped as the map changed under them; blobs dropped at the end: {dropped or 'none'}.", ""]
+    nav = metrics.get("navigation")
+    if nav and nav.get("trail_plans"):
+        lines += [f"{nav['trail_plans']} plans went by the robot's trail (cells the inscribed zone "
+                  f"closed after the robot had passed them).", ""]
     fates = metrics.get("placard_fates")
     if fates:
         lines += ["Placard fates: " + ", ".join(f"{n} {k.replace('_', ' ')}" for k, n in fates.items())

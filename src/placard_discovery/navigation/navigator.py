@@ -103,6 +103,7 @@ class Navigator:
         self._swept: Optional[np.ndarray] = None   # cells the footprint covered, on _grid
         self.trail = Trail()                       # where the robot's centre has been
         self._via_trail = False                    # the plan crosses cells only the trail opens
+        self.trail_plans = 0                       # plans (all goals) that went by the trail
         self._last_cmd = (0.0, 0.0)
         self._last_t: Optional[float] = None
 
@@ -272,6 +273,7 @@ class Navigator:
                 again.plan_ms += plan.plan_ms
                 if again.found:
                     plan, self._via_trail = again, True
+                    self.trail_plans += 1
         self.plan_ms.append(plan.plan_ms)
         if not plan.found:
             text = plan.reason if plan.reason.startswith("no path") else f"no path: {plan.reason}"
