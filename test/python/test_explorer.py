@@ -288,6 +288,39 @@ def test_a_blacklisted_goal_is_retried_from_another_side():
     assert e.next_goal().centroid == pytest.approx((0.15, 1.0)) and e.goals_retried == 1
 
 
+def test_another_side_is_every_side_it_failed_from():
+    # Failed from x = 1.5, released at x = 5.0 and failed from there: back near 1.5 (3.5 m
+    # from the last side, 0 m from the first) it is not released; only a third side is.
+    cells = corridor_map()
+    cells[1:19, 59] = 100                     # one frontier: the left end
+    e = make(cells, (1.5, 1.0), retry_changed_cells=0, retry_distance_m=3.0)
+    e.next_goal()
+    e.on_goal_result(False)
+    e.set_robot(5.0, 1.0)
+    assert e.next_goal() is not None and e.goals_retried == 1
+    e.on_goal_result(False)                   # failed from x = 5 as well
+    e.set_robot(1.6, 1.0)
+    assert e.next_goal() is None and e.done
+    assert e.entries[0].failed_from == [pytest.approx((1.5, 1.0)), pytest.approx((5.0, 1.0))]
+
+
+def test_a_goal_failed_at_is_not_retried_from_another_side():
+    # The robot stood at the goal and its frontier stayed: from any side it would stand
+    # there again. It is released by a change of the map near it, not by the robot's side.
+    cells = corridor_map()
+    cells[1:19, 59] = 100
+    e = make(cells, (1.5, 1.0), retry_distance_m=3.0)
+    first = e.next_goal()
+    e.set_robot(first.x + 0.1, first.y)       # at the goal: the drive failed there
+    e.on_goal_result(False, "its frontier survived a look-around")
+    assert e.entries[0].at_goal
+    e.set_robot(5.0, 1.0)                     # 4.7 m away
+    assert e.next_goal() is None and e.done and e.goals_retried == 0
+    cells[2:8, 3:8] = 100                     # the map near it changes: tried again
+    e.set_map(cells, RES, 0.0, 0.0)
+    assert e.next_goal() is not None and e.goals_retried == 1
+
+
 def test_gain_weight_prefers_a_long_frontier_a_little_farther():
     cells = corridor_map()
     cells[19, 30:59] = -1                     # the right end's frontier runs along the top too

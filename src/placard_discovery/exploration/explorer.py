@@ -22,8 +22,13 @@ after, again the best choice within that radius (the sensor cannot clear it from
 ever: a drive fails on the robot's own partial map, and the map changes. A blacklisted goal
 is tried again once at least ``retry_changed_cells`` cells within ``retry_radius_m`` of it
 changed since its last failure, or once the robot stands ``retry_distance_m`` from every
-place it failed from (another side), and stays free to be chosen until a goal there fails
-again (a nearer goal may come first); after ``max_failures`` failures it stays blacklisted.
+place it failed from (another side: every place since the first failure, so a goal is not
+tried from a side it failed from before), and stays free to be chosen until a goal there
+fails again (a nearer goal may come first); after ``max_failures`` failures it stays
+blacklisted. A goal whose last failure came with the robot standing at it (within
+``blacklist_radius_m``: reached, but the frontier stayed, or stuck at the goal) is not
+released from another side: driven there again, the robot would stand where it stood and
+see what it saw; only a change of the map near it releases it.
 A failure says something about the frontier only when the robot could move: after
 ``stuck_failures`` goals in a row were blacklisted with the robot never leaving ``stuck_radius_m``
 of where it stood, their blacklistings are taken back and exploration ends with the reason
@@ -103,6 +108,8 @@ class BlacklistEntry:
     window: Optional[np.ndarray]             # the map around it at the last failure
     failed_from: List[Tuple[float, float]] = field(default_factory=list)  # robot positions [m]
     released: bool = False                   # may be tried again: blocks nothing until it fails again
+    at_goal: bool = False                    # the last failure came with the robot at the goal:
+                                             # another side would bring it back there
     cells: Optional[np.ndarray] = None       # the failed blobs' frontier cells near their goals
                                              # (sorted map-cell keys, see Explorer._keys)
 
@@ -300,7 +307,10 @@ class Explorer:
         return int(np.count_nonzero(now != e.window))
 
     def _blacklist_add(self, x: float, y: float, why: str,
-                       keys: Optional[np.ndarray] = None) -> BlacklistEntry:
+                       keys: Optional[np.ndarray] = None, at_goal: Optional[bool] = None) -> BlacklistEntry:
+        """Count a failure of the goal (x, y) on its frontier's entry (a new one if none);
+        ``at_goal``: the robot stood at the goal (None: it did when it is within
+        ``blacklist_radius_m`` of it now)."""
         e = next((b for b in self.entries if self._same_frontier(b, (x, y), keys)), None)
         if e is None:
             e = BlacklistEntry(x=x, y=y, failures=0, window=None)
@@ -316,6 +326,8 @@ class Explorer:
         e.window = self._window(x, y)
         if self._robot is not None:
             e.failed_from.append(self._robot)
+        e.at_goal = bool(at_goal if at_goal is not None else
+                         self._robot is not None and self._near(self._robot, (x, y)))
         final = e.failures >= self.params.max_failures
         self._event(f"goal ({x:.2f}, {y:.2f}) blacklisted ({why}; failure {e.failures} of "
                     f"{self.params.max_failures}" + (": for good)" if final else
@@ -333,7 +345,7 @@ class Explorer:
         changed = self._changed_since(e) if p.retry_changed_cells > 0 else 0
         if p.retry_changed_cells > 0 and changed >= p.retry_changed_cells:
             why = f"{changed} cells near it changed"
-        elif (p.retry_distance_m > 0 and self._robot is not None and e.failed_from and
+        elif (p.retry_distance_m > 0 and not e.at_goal and self._robot is not None and e.failed_from and
               all(math.hypot(self._robot[0] - fx, self._robot[1] - fy) >= p.retry_distance_m
                   for fx, fy in e.failed_from)):
             why = "the robot can try from another side"
@@ -341,9 +353,9 @@ class Explorer:
             return True
         self._event(f"blacklisted goal ({e.x:.2f}, {e.y:.2f}) may be tried again: {why}")
         # Released until a goal here fails again (whenever the explorer gets to it; a
-        # nearer goal may come first): the next failure sets the window and the side anew.
+        # nearer goal may come first): the next failure sets the window anew and adds its
+        # side to the sides it failed from.
         e.released = True
-        e.failed_from = []
         self.goals_retried += 1
         return False
 
@@ -610,7 +622,7 @@ class Explorer:
         while ranked and reached and self._near(self._goal_point(ranked[0][1]), self._last_reached):
             gx, gy = self._goal_point(ranked[0][1])
             self._blacklist_add(gx, gy, "reached, but its frontier stays",
-                                self._keys(ranked[0][1], (gx, gy)))
+                                self._keys(ranked[0][1], (gx, gy)), at_goal=True)
             self.goals_unclearable += 1
             ranked.pop(0)
             gone = {id(b) for b in self.blobs if self._blacklisted(self._goal_point(b), self._keys(b))}
