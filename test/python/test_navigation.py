@@ -208,6 +208,20 @@ def test_collision_check_stops_the_robot_before_a_new_obstacle():
     assert out.blocked and out.v == 0.0
 
 
+@pytest.mark.parametrize("start", [(3.5, 1.5, 1.2), (3.9, 1.0, 1.57)])
+def test_a_goal_beside_a_wall_is_reached_head_on(start):
+    # A goal at the edge of the inscribed zone (0.33 m from the wall's cell centres) reached
+    # heading at the wall: the collision check ends where the robot stops. Checked 0.15 m
+    # along the arc whatever the path left, it saw the disc in the wall beyond the goal and
+    # stopped 0.13 m short, "no progress" (floor_d1's frontier goals failed so).
+    g = room_grid()
+    g[60:, :] = 100                               # a wall at y = 3.00 m
+    nav = Navigator()
+    status, pose, _, _ = drive(nav, costmap_of(g), start, (4.0, 2.699, 0.0), max_t=60.0)
+    assert status == NavStatus.SUCCEEDED, nav.reason
+    assert math.hypot(pose[0] - 4.0, pose[1] - 2.699) <= 0.1 and pose[1] < 3.0 - 0.25
+
+
 def test_replans_when_the_robot_is_pushed_off_the_path():
     costmap = costmap_of(room_grid(8.0, 6.0))
     nav = Navigator()

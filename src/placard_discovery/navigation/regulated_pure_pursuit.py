@@ -166,10 +166,12 @@ class RegulatedPurePursuit:
         candidates = [lookahead, 0.5 * lookahead, 0.15]
         for la in candidates:
             v, w = self._pursue(pose, idx, la, remaining, clearance, dt, v_now, w_now)
-            if self._motion_free(pose, v, w, obstacles, clearance):
+            # the robot stops at the goal: no farther than the path left and its braking
+            reach_m = remaining + v * v / (2.0 * p.max_linear_accel) + abs(v) * dt
+            if self._motion_free(pose, v, w, obstacles, clearance, reach_m):
                 # only for the motion taken: the unseen cells are looked up once per tick
                 unseen = costmap.unseen_near(x, y, reach) if p.look_before_sweep else np.zeros((0, 2))
-                bearing = self._unseen_swept(pose, v, w, unseen)
+                bearing = self._unseen_swept(pose, v, w, unseen, reach_m)
                 if bearing is not None:
                     return ControlOutput(_ramp(0.0, v_now, p.max_linear_accel * dt),
                                          self._rotation(bearing, w_now, dt), looking=True,
@@ -221,34 +223,36 @@ class RegulatedPurePursuit:
                   math.sqrt(2.0 * p.max_angular_accel * abs(err)))
         return _ramp(math.copysign(mag, err), w_now, p.max_angular_accel * dt)
 
-    def _swept_centres(self, pose, v, w) -> np.ndarray:
+    def _swept_centres(self, pose, v, w, reach_m: float = math.inf) -> np.ndarray:
         """The disc's centres along (v, w) over the collision horizon (at least
-        collision_min_dist_m along the arc)."""
+        collision_min_dist_m along the arc), no farther along it than ``reach_m`` (where the
+        robot stops: checking beyond the goal blocked the last 0.15 m to a goal beside a
+        wall, floor_d1's frontier goals ending "no progress")."""
         p = self.p
         horizon = p.collision_horizon_s
         if abs(v) > 1e-6:
-            horizon = max(horizon, p.collision_min_dist_m / abs(v))
+            horizon = min(max(horizon, p.collision_min_dist_m / abs(v)), reach_m / abs(v))
         n = max(1, int(math.ceil(horizon / p.collision_dt_s)))
         return np.asarray([integrate_unicycle(pose, v, w, p.collision_dt_s * (k + 1))[:2] for k in range(n)])
 
-    def _motion_free(self, pose, v, w, obstacles, clearance_now) -> bool:
-        """The disc swept along (v, w) for the horizon stays clear of every obstacle cell
-        (when already too close, it must not get closer)."""
+    def _motion_free(self, pose, v, w, obstacles, clearance_now, reach_m: float = math.inf) -> bool:
+        """The disc swept along (v, w) for the horizon (up to ``reach_m`` along it) stays
+        clear of every obstacle cell (when already too close, it must not get closer)."""
         p = self.p
         if len(obstacles) == 0 or (abs(v) < 1e-6 and abs(w) < 1e-6):
             return True
-        clear = LocalCostmap.clearance(self._swept_centres(pose, v, w), obstacles)
+        clear = LocalCostmap.clearance(self._swept_centres(pose, v, w, reach_m), obstacles)
         limit = min(p.robot_radius_m + p.collision_padding_m, clearance_now - 1e-3)
         return bool(np.all(clear >= limit))
 
-    def _unseen_swept(self, pose, v, w, unseen) -> Optional[float]:
+    def _unseen_swept(self, pose, v, w, unseen, reach_m: float = math.inf) -> Optional[float]:
         """The bearing [rad] from the robot's heading to the nearest unseen cell the
         (padded) disc swept along (v, w) would cover, or None. The cells under the robot's
         own footprint are not unseen (the navigator's known_free)."""
         if len(unseen) == 0 or abs(v) < 1e-6:
             return None
         r = self.p.robot_radius_m + self.p.collision_padding_m
-        covered = LocalCostmap.clearance(unseen, self._swept_centres(pose, v, w)) < r
+        covered = LocalCostmap.clearance(unseen, self._swept_centres(pose, v, w, reach_m)) < r
         if not covered.any():
             return None
         x, y, yaw = pose
