@@ -29,4 +29,3 @@ def test_a_recorded_drive_replays_to_the_same_figures(tmp_path):
     assert sparse["slam"]["keyframes"] < live["slam"]["keyframes"]
     with pytest.raises(SystemExit, match="no such SlamParams field"):
         bench.run(_args(tmp_path, param=["nope=1"]))
-
