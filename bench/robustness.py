@@ -76,6 +76,8 @@ def add_arguments(parser) -> None:
     parser.add_argument("--figure", default=None, metavar="PNG", help="also plot each metric per strength")
     parser.add_argument("--detector-weights", default=None, metavar="F",
                         help="the detector (default: models/detector.pt, with models/verifier.pt)")
+    parser.add_argument("--verifier", default="default", metavar="F",
+                        help="the detector's verifier (default: models/verifier.pt; 'none': the net alone)")
     parser.add_argument("--segmenter-weights", default=None, metavar="F",
                         help="the scan's segmenter (default: models/segmenter.pt)")
     parser.add_argument("--readers", default="tesseract,crnn",
@@ -84,7 +86,7 @@ def add_arguments(parser) -> None:
 
 def models(args) -> dict:
     from placard_discovery.evaluation.provenance import model_paths
-    return model_paths(args.detector_weights, "default", args.segmenter_weights)
+    return model_paths(args.detector_weights, args.verifier, args.segmenter_weights)
 
 
 class _Apply:
@@ -146,7 +148,7 @@ def run(args) -> dict:
 
     worlds = [w.strip() for w in args.worlds.split(",") if w.strip()]
     rng = np.random.default_rng(args.seed)
-    detector = Detector.load(args.detector_weights, threads=args.threads, verifier="default")
+    detector = Detector.load(args.detector_weights, threads=args.threads, verifier=args.verifier)
     scanner = Scanner(segmenter=Segmenter(args.segmenter_weights, threads=args.threads))
     variants = _variants()
     det_images = {i: [] for i in range(len(variants))}
