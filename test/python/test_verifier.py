@@ -93,3 +93,20 @@ def test_the_verifier_net_has_the_documented_shape():
     net = build_verifier(cfg)
     out = net(torch.zeros(2, 3, cfg["crop_px"], cfg["crop_px"]))
     assert tuple(out.shape) == (2, 5)
+
+
+def test_realistic_parts_render_through_a_realistic_camera_and_cache_per_detector(tmp_path):
+    from placard_discovery.training import verifier as tv
+    plist = tv.parts(40, 1, seed=1, realistic_looks=2, motion="turns")
+    real = [p for p in plist if p.get("realistic")]
+    assert [p["look"] for p in real] == [11, 12] and all(p["realistic"] == "turns" for p in real)
+    assert not any(p.get("realistic") for p in tv.parts(40, 1, seed=1))
+    part = dict(real[0], per=[2, 1])                          # 2 frames of one office, 1 of gdc_2
+    ideal = dict(part, realistic=None)
+    a, b = tv.load_parts([part, ideal], None, tmp_path, jobs=1)
+    names = sorted(p.name for p in tmp_path.iterdir())
+    assert len(names) == 2 and sum("_realistic_turns_" in n for n in names) == 1
+    assert all(n.endswith(".npz") and len(n.rsplit("_", 1)[1]) == len("0123456789ab.npz") for n in names)
+    assert len(a["crops"]) and len(b["crops"])
+    meta = __import__("json").loads(str(a["meta"]))
+    assert meta["part"]["realistic"] == "turns"

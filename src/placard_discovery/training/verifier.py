@@ -18,7 +18,15 @@ half visible) by IoU >= 0.5, *not a placard* when it overlaps no placard by IoU 
 (nor lies on a small or hidden one), and neither otherwise; crops whose box overlaps a
 target by IoU >= 0.3 also learn the box offsets to it. Frames of held-out worlds (every
 10th procedural world) and of gdc_2 in the last SLAM look are kept whole for validation:
-the operating threshold is the score of best F1 there, as for the detector.
+the operating threshold is the score of best F1 there, as for the detector. With
+``--realistic-looks N`` N more parts of half the frames see the procedural offices and
+gdc_2 through a realistic camera drawn per frame (motion blur, auto-exposure, gain noise,
+rectified distortion, JPEG; the robot's motion from ``--realistic-motion``'s mix, see
+:func:`~placard_discovery.training.frames.realistic_motion`), so that the second look
+learns a blurred placard as the net does.
+
+The parts are cached per detector (the first 12 hex digits of its file's sha256 in the
+name): its proposals are in them.
 """
 
 from __future__ import annotations
@@ -49,6 +57,11 @@ def add_arguments(p) -> None:
     p.add_argument("--worlds", type=int, default=40, help="procedural worlds (default: 40; + gdc_2)")
     p.add_argument("--detector", default=None, help="detector weights (default: models/detector.pt)")
     p.add_argument("--jobs", type=int, default=2, help="processes rendering the parts (default: 2)")
+    p.add_argument("--realistic-looks", type=int, default=0,
+                   help="more parts of frames/2 frames through a realistic camera drawn per "
+                        "frame, a look each (default: 0)")
+    p.add_argument("--realistic-motion", choices=("bench", "turns"), default="bench",
+                   help="the robot's motion in them (train detector --help; default: bench)")
     p.add_argument("--epochs", type=int, default=12, help="epochs (default: 12)")
     p.add_argument("--batch", type=int, default=128, help="batch size (default: 128)")
     p.add_argument("--lr", type=float, default=2e-3, help="peak learning rate, AdamW (default: 2e-3)")
@@ -102,10 +115,13 @@ def jittered(boxes: np.ndarray, rng: np.random.Generator, copies: int) -> np.nda
 
 
 # ---------------------------------------------------------------- data
-def parts(frames: int, worlds: int, seed: int) -> List[dict]:
+def parts(frames: int, worlds: int, seed: int, realistic_looks: int = 0,
+          motion: str = "bench") -> List[dict]:
     """The data's parts (cf. training.frames.training_set): look 0 over every training world
     (15 % gdc_2), looks 1-2 at half the frames (30 % gdc_2), six SLAM-building looks 3-8
-    at a quarter (gdc_2 alone; look 8 is held out), two ragged-office looks 9-10 at half."""
+    at a quarter (gdc_2 alone; look 8 is held out), two ragged-office looks 9-10 at half,
+    then ``realistic_looks`` looks from 11 at half (15 % gdc_2) through realistic cameras
+    moving as the mix ``motion`` draws."""
     from placard_discovery.training.frames import frames_per_world
     out = [dict(look=0, procedural=worlds, per=frames_per_world(frames, worlds, 0.15), ragged=False)]
     out += [dict(look=a, procedural=worlds, per=frames_per_world(frames // 2, worlds, 0.3), ragged=False)
@@ -117,6 +133,8 @@ def parts(frames: int, worlds: int, seed: int) -> List[dict]:
         per = [n // worlds] * worlds
         per[-1] += n - sum(per)
         out.append(dict(look=a, procedural=worlds, per=per, ragged=True))
+    out += [dict(look=11 + k, procedural=worlds, per=frames_per_world(frames // 2, worlds, 0.15),
+                 ragged=False, realistic=motion) for k in range(realistic_looks)]
     for p in out:
         p["seed"] = seed
     return out
@@ -145,7 +163,9 @@ def render_part(part: dict, detector_path: Optional[str], path: Optional[str], p
     total = int(sum(part["per"]))
     with tqdm(total=total, desc=f"render verifier data (look {part['look']})", unit="frame",
               dynamic_ncols=True, position=position) as bar:
-        for name, rgb, rows in iter_dataset(worlds, part["per"], part["seed"], appearance=part["look"]):
+        for name, rgb, rows in iter_dataset(worlds, part["per"], part["seed"], appearance=part["look"],
+                                            realistic=bool(part.get("realistic")),
+                                            motion=part.get("realistic") or "bench"):
             rows = np.array(rows, np.float32).reshape(-1, 8)
             rows = np.concatenate([np.zeros((len(rows), 1), np.float32), rows], 1)
             if name in val_worlds or part["look"] == VAL_LOOK:
@@ -184,8 +204,12 @@ def render_part(part: dict, detector_path: Optional[str], path: Optional[str], p
 
 def load_parts(plist: List[dict], detector_path: Optional[str], cache: Optional[Path], jobs: int):
     """The parts' arrays, rendered where not cached (in ``jobs`` processes)."""
-    paths = [None if cache is None else str(cache / f"verifier_{p['seed']}_look{p['look']}_"
-                                             f"{sum(p['per'])}_{p['procedural']}.npz") for p in plist]
+    from placard_discovery.evaluation.provenance import file_sha256
+    from placard_discovery.perception.detector import Detector
+    det = (file_sha256(detector_path or Detector.default_path()) or "none")[:12]
+    paths = [None if cache is None else str(cache / (
+        f"verifier_{p['seed']}_look{p['look']}_{sum(p['per'])}_{p['procedural']}"
+        + (f"_realistic_{p['realistic']}" if p.get("realistic") else "") + f"_{det}.npz")) for p in plist]
     todo_idx = [k for k, path in enumerate(paths) if path is None or not Path(path).is_file()]
     todo = [(plist[k], detector_path, paths[k], k % 8) for k in todo_idx]
     done = {todo_idx[j]: d for j, d in run_parts(render_part, todo, jobs if cache is not None else 1).items()}
@@ -278,7 +302,7 @@ def main(args) -> int:
         epochs = 2
         out = Path(args.out) if args.out else results / "quick" / "verifier.pt"
     else:
-        plist = parts(args.frames, args.worlds, args.seed)
+        plist = parts(args.frames, args.worlds, args.seed, args.realistic_looks, args.realistic_motion)
         epochs = args.epochs
         out = Path(args.out) if args.out else data_path("models", "verifier.pt")
     t0 = time.perf_counter()
