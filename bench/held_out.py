@@ -4,7 +4,7 @@
 in its ragged copies) and gdc_2 in its last SLAM look. This bench rebuilds the recipe's
 training set from the frame cache (``train detector``'s; the parts missing are rendered),
 takes those held-out frames and scores each detector named by ``--weights`` on them (with
-the shipped verifier), split into frames of a pinhole camera and frames through a
+the shipped verifier, or the one named after its weights), split into frames of a pinhole camera and frames through a
 realistic camera (the recipe's ``--realistic-looks`` parts): ap50, precision, recall,
 recall within 3 m and FP per 100 frames at each model's operating threshold
 (placard_discovery.evaluation.detector_metrics). It is how a trained candidate is compared
@@ -18,8 +18,10 @@ METRICS = ("ap50", "precision", "recall", "recall_within_3m", "fp_per_100_frames
 
 
 def add_arguments(parser) -> None:
-    parser.add_argument("--weights", action="append", default=None, metavar="NAME=F",
-                        help="a detector to score, named (repeat; default: shipped=models/detector.pt)")
+    parser.add_argument("--weights", action="append", default=None, metavar="NAME=F[,V]",
+                        help="a detector to score, named, with its verifier V (default: "
+                             "models/verifier.pt; 'none': the net alone); repeat (default: "
+                             "shipped=models/detector.pt)")
     parser.add_argument("--realistic-looks", type=int, default=2,
                         help="the recipe's realistic parts, whose held-out frames are the "
                              "realistic split (default: 2)")
@@ -31,22 +33,27 @@ def add_arguments(parser) -> None:
 
 
 def _named(args) -> dict:
+    """{name: (detector file, verifier file or "default" or "none")}."""
     from placard_discovery.cli import UsageError
     from placard_discovery.paths import data_path
     out = {}
     for item in args.weights or [f"shipped={data_path('models', 'detector.pt')}"]:
-        name, sep, path = item.partition("=")
+        name, sep, files = item.partition("=")
+        path, _, verifier = files.partition(",")
         if not sep or not name or not path:
-            raise UsageError(f"bench held_out: --weights wants NAME=FILE, got {item!r}")
-        out[name] = path
+            raise UsageError(f"bench held_out: --weights wants NAME=FILE[,VERIFIER], got {item!r}")
+        out[name] = (path, verifier or "default")
     return out
 
 
 def models(args) -> dict:
     from pathlib import Path
     from placard_discovery.evaluation.provenance import default_model
-    out = {f"detector.pt ({name})": Path(p) for name, p in _named(args).items()}
-    out["verifier.pt"] = default_model("verifier.pt")
+    out = {}
+    for name, (path, verifier) in _named(args).items():
+        out[f"detector.pt ({name})"] = Path(path)
+        if verifier != "none":
+            out[f"verifier.pt ({name})"] = default_model("verifier.pt") if verifier == "default" else Path(verifier)
     return out
 
 
@@ -71,9 +78,9 @@ def run(args) -> dict:
     del fs
     out = {"val_worlds": sorted(val_worlds), "realistic_motion": args.realistic_motion,
            "frames": {k: len(v) for k, v in splits.items()}, "models": {}}
-    for name, path in _named(args).items():
-        det = Detector.load(path, threads=args.threads, verifier="default")
-        row = {"threshold": det.score_threshold}
+    for name, (path, verifier) in _named(args).items():
+        det = Detector.load(path, threads=args.threads, verifier=verifier)
+        row = {"threshold": det.score_threshold, "verifier": verifier}
         for split, s in splits.items():
             if len(s) == 0:
                 continue
