@@ -25,7 +25,8 @@ def add_arguments(parser) -> None:
     parser.add_argument("--realistic-looks", type=int, default=2,
                         help="the recipe's realistic parts, whose held-out frames are the "
                              "realistic split (default: 2)")
-    parser.add_argument("--realistic-motion", choices=("bench", "turns"), default="bench",
+    from placard_discovery.training.frames import MOTION_MIXES
+    parser.add_argument("--realistic-motion", choices=tuple(MOTION_MIXES), default="bench",
                         help="their motion mix (default: bench)")
     parser.add_argument("--threads", type=int, default=2, help="torch threads (default: 2)")
     parser.add_argument("--cache", default=None,

@@ -8,7 +8,6 @@ from placard_discovery.benchmark import available, _load
 
 
 def test_held_out_bench_names_its_detectors():
-    import argparse
     from placard_discovery.cli import UsageError
     bench = _load(available()["held_out"])
     args = argparse.Namespace(weights=["T3=results/t2.pt,results/v3.pt", "shipped=models/detector.pt",

@@ -31,7 +31,7 @@ if TYPE_CHECKING:   # torch is imported where it is used (training only)
 
 from placard_discovery.perception.detector import (STRIDE, Detector, build_model, decode,
                                                    default_config, kmeans_anchors, save_checkpoint)
-from placard_discovery.training.frames import FrameSet
+from placard_discovery.training.frames import MOTION_MIXES, FrameSet
 
 
 def add_arguments(p) -> None:
@@ -54,7 +54,7 @@ def add_arguments(p) -> None:
                    help="more parts of frames/2 frames over the training worlds, each frame "
                         "through a realistic camera drawn per frame (motion blur, auto-exposure, "
                         "gain noise, rectified distortion, JPEG; default: 0)")
-    p.add_argument("--realistic-motion", choices=("bench", "turns"), default="bench",
+    p.add_argument("--realistic-motion", choices=tuple(MOTION_MIXES), default="bench",
                    help="the robot's motion in the realistic parts: 'bench' as the robustness "
                         "bench's realistic row (a third each still, driving, turning up to "
                         "0.8 rad/s), 'turns' two thirds turning at 0.3-1.2 rad/s (default: bench)")

@@ -40,7 +40,7 @@ from typing import List, Optional
 import numpy as np
 
 from placard_discovery.perception.detector import box_iou
-from placard_discovery.training.frames import run_parts
+from placard_discovery.training.frames import MOTION_MIXES, run_parts
 from placard_discovery.training.detector import warmup_cosine
 from placard_discovery.perception.verifier import (Verifier, build_verifier, crop_squares,
                                                    default_config, to_input)
@@ -60,7 +60,7 @@ def add_arguments(p) -> None:
     p.add_argument("--realistic-looks", type=int, default=0,
                    help="more parts of frames/2 frames through a realistic camera drawn per "
                         "frame, a look each (default: 0)")
-    p.add_argument("--realistic-motion", choices=("bench", "turns"), default="bench",
+    p.add_argument("--realistic-motion", choices=tuple(MOTION_MIXES), default="bench",
                    help="the robot's motion in them (train detector --help; default: bench)")
     p.add_argument("--epochs", type=int, default=12, help="epochs (default: 12)")
     p.add_argument("--batch", type=int, default=128, help="batch size (default: 128)")
