@@ -4,11 +4,12 @@
 in its ragged copies) and gdc_2 in its last SLAM look. This bench rebuilds the recipe's
 training set from the frame cache (``train detector``'s; the parts missing are rendered),
 takes those held-out frames and scores each detector named by ``--weights`` on them (with
-the shipped verifier, or the one named after its weights), split into frames of a pinhole camera and frames through a
-realistic camera (the recipe's ``--realistic-looks`` parts): ap50, precision, recall,
-recall within 3 m and FP per 100 frames at each model's operating threshold
-(placard_discovery.evaluation.detector_metrics). It is how a trained candidate is compared
-with the shipped detector on frames neither trained on (docs/detector.md, trials T1, T2).
+the shipped verifier, or the one named after its weights), split into frames of a pinhole
+camera and frames through a realistic camera (the recipe's ``--realistic-looks`` parts):
+ap50, precision, recall, recall within 3 m and FP per 100 frames at each model's operating
+threshold (placard_discovery.evaluation.detector_metrics). It is how a trained candidate is
+compared with the shipped detector on frames neither trained on (docs/detector.md, trials
+T1-T3).
 """
 
 from __future__ import annotations

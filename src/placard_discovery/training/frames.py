@@ -180,8 +180,8 @@ def iter_frames(sim, n: int, rng: np.random.Generator, spec: RenderSpec,
     pose) per frame. With ``camera_rng`` each frame is seen through a realistic camera
     and motion drawn from it (:func:`realistic_view`: blur from the motion, settled
     auto-exposure, gain noise, distortion rectified, JPEG; the motion from the mix
-    ``motion`` of :func:`realistic_motion`), at the poses ``rng`` gives without it; the labels are the pinhole frame's, which the rectified image (P = K)
-    shares."""
+    ``motion`` of :func:`realistic_motion`), at the poses ``rng`` gives without it; the
+    labels are the pinhole frame's, which the rectified image (P = K) shares."""
     uniform = free_poses_sampler(sim.world, spec.clearance_m)
     realistic = camera_rng is not None
     if realistic:
