@@ -60,21 +60,24 @@ def models(args) -> dict:
 
 
 def run(args) -> dict:
+    import argparse
     from placard_discovery.evaluation.detector_metrics import detections_at_floor, evaluate
     from placard_discovery.paths import SOURCE_ROOT
     from placard_discovery.perception.detector import Detector
+    from placard_discovery.training import detector as train_detector
     from placard_discovery.training import frames as dd
-    # the recipe's defaults (train detector --help) and the realistic parts asked for
-    looks, slam_looks, ragged_looks = 3, 6, 2
+    # the recipe: train detector's defaults, with the realistic parts asked for
+    recipe = argparse.ArgumentParser()
+    train_detector.add_arguments(recipe)
+    r = recipe.parse_args([])
     cache = args.cache or str(SOURCE_ROOT / "results" / "detector" / "cache")
-    fs = dd.training_set(4500, 40, 0, cache_dir=cache, looks=looks, jobs=1, slam_looks=slam_looks,
-                         slam_frames=1125, ragged_looks=ragged_looks,
+    fs = dd.training_set(r.frames, r.worlds, r.seed, cache_dir=cache, looks=r.looks, jobs=1,
+                         slam_looks=r.slam_looks, slam_frames=r.slam_frames, ragged_looks=r.ragged_looks,
                          realistic_looks=args.realistic_looks, realistic_motion_mix=args.realistic_motion)
-    names, frame_looks = fs.meta["frame_world"], fs.meta["frame_look"]
-    val_worlds = dd.held_out_worlds(fs.meta["worlds"])
-    val_look = dd.slam_look_ids(looks, slam_looks)[-1]
-    real = set(dd.realistic_look_ids(looks, slam_looks, ragged_looks, args.realistic_looks))
-    held = [i for i, n in enumerate(names) if n in val_worlds or frame_looks[i] == val_look]
+    held, val_worlds, _ = dd.held_out_split(fs, r.looks, r.slam_looks)
+    real = set(dd.realistic_look_ids(r.looks, r.slam_looks, r.ragged_looks, args.realistic_looks))
+    frame_looks = fs.meta["frame_look"]
+    held = [i for i, h in enumerate(held) if h]
     splits = {"pinhole": fs.subset([i for i in held if frame_looks[i] not in real]),
               "realistic": fs.subset([i for i in held if frame_looks[i] in real])}
     del fs

@@ -244,3 +244,17 @@ def test_committed_weights_detect_a_placard_in_a_fresh_frame(placard_view):
         dets = det.detect(rgb)
         assert dets, "no detection"
         assert box_iou(np.array([d.box for d in dets]), gt).max() >= 0.5
+
+
+def test_held_out_split_keeps_whole_worlds_and_the_last_slam_look():
+    from types import SimpleNamespace
+    from placard_discovery.training.frames import held_out_split
+    worlds = [f"office_{k}" for k in range(20)] + ["gdc_2"]
+    frames = [("office_0", 0), ("office_1", 0), ("office_10", 2), ("gdc_2", 3), ("gdc_2", 8), ("office_1", 11)]
+    fs = SimpleNamespace(meta={"worlds": worlds, "frame_world": [w for w, _ in frames],
+                               "frame_look": [a for _, a in frames]})
+    held, val_worlds, val_look = held_out_split(fs, looks=3, slam_looks=6)
+    assert val_worlds == {"office_0", "office_10"} and val_look == 8
+    assert held == [True, False, True, False, True, False]
+    held, _, val_look = held_out_split(fs, looks=3, slam_looks=1)   # one SLAM part: kept for training
+    assert val_look is None and held == [True, False, True, False, False, False]

@@ -330,14 +330,8 @@ def main(args) -> int:
                          slam_looks=slam_looks, slam_frames=args.slam_frames, ragged_looks=ragged_looks,
                          realistic_looks=realistic_looks, realistic_motion_mix=args.realistic_motion)
     render_s = time.perf_counter() - t0
-    # hold out whole worlds, every 10th procedural world (never fewer than one), and with
-    # two or more SLAM-building parts the last one: gdc_2 in a look training never saw
-    names = fs.meta["frame_world"]
+    held, val_worlds, val_look = dd.held_out_split(fs, looks, slam_looks)
     world_names = fs.meta["worlds"]
-    val_worlds = dd.held_out_worlds(world_names)
-    val_look = dd.slam_look_ids(looks, slam_looks)[-1] if slam_looks >= 2 else None
-    frame_look = fs.meta["frame_look"]
-    held = [n in val_worlds or frame_look[i] == val_look for i, n in enumerate(names)]
     val_idx = [i for i, h in enumerate(held) if h]
     train_idx = [i for i, h in enumerate(held) if not h]
     train_fs, val_fs = fs.subset(train_idx), fs.subset(val_idx)

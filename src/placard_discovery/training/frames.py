@@ -365,6 +365,17 @@ def concat_framesets(parts: Sequence[FrameSet]) -> FrameSet:
                     parts[0].source_size, meta)
 
 
+def held_out_split(fs: FrameSet, looks: int, slam_looks: int):
+    """The validation frames of a :func:`training_set` (``looks``, ``slam_looks`` as it
+    was built): (per frame, held out?; the held-out worlds; the held-out SLAM look or
+    None). Whole worlds are held out, the :func:`held_out_worlds` in every look, and with
+    two or more SLAM-building parts the last one: gdc_2 in a look training never saw."""
+    val_worlds = held_out_worlds(fs.meta["worlds"])
+    val_look = slam_look_ids(looks, slam_looks)[-1] if slam_looks >= 2 else None
+    held = [n in val_worlds or a == val_look for n, a in zip(fs.meta["frame_world"], fs.meta["frame_look"])]
+    return held, val_worlds, val_look
+
+
 def slam_look_ids(looks: int, slam_looks: int) -> List[int]:
     """Appearance ids of the SLAM-building-only parts of :func:`training_set`."""
     return list(range(looks, looks + slam_looks))

@@ -122,7 +122,7 @@ def parts(frames: int, worlds: int, seed: int, realistic_looks: int = 0,
     at a quarter (gdc_2 alone; look 8 is held out), two ragged-office looks 9-10 at half,
     then ``realistic_looks`` looks from 11 at half (15 % gdc_2) through realistic cameras
     moving as the mix ``motion`` draws."""
-    from placard_discovery.training.frames import frames_per_world
+    from placard_discovery.training.frames import frames_per_world, realistic_look_ids
     out = [dict(look=0, procedural=worlds, per=frames_per_world(frames, worlds, 0.15), ragged=False)]
     out += [dict(look=a, procedural=worlds, per=frames_per_world(frames // 2, worlds, 0.3), ragged=False)
             for a in (1, 2)]
@@ -133,8 +133,8 @@ def parts(frames: int, worlds: int, seed: int, realistic_looks: int = 0,
         per = [n // worlds] * worlds
         per[-1] += n - sum(per)
         out.append(dict(look=a, procedural=worlds, per=per, ragged=True))
-    out += [dict(look=11 + k, procedural=worlds, per=frames_per_world(frames // 2, worlds, 0.15),
-                 ragged=False, realistic=motion) for k in range(realistic_looks)]
+    out += [dict(look=a, procedural=worlds, per=frames_per_world(frames // 2, worlds, 0.15),
+                 ragged=False, realistic=motion) for a in realistic_look_ids(3, 6, 2, realistic_looks)]
     for p in out:
         p["seed"] = seed
     return out
