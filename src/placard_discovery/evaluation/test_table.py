@@ -61,6 +61,8 @@ def register_group(p) -> None:
     p.add_argument("--jobs", type=int, default=2, help="parallel worker processes (default: 2)")
     p.add_argument("--time-limit", type=float, default=None, metavar="S",
                    help="simulated seconds per trial (default: the runner's, 4 h)")
+    p.add_argument("--camera", choices=("ideal", "realistic"), default=None,
+                   help="the simulated camera of every trial (default: run's)")
     add_backend_arguments(p)
     p.add_argument("--allow-dirty", action="store_true",
                    help="run from a tree with uncommitted changes (the table says so)")
@@ -91,7 +93,7 @@ def _main(args) -> int:
                          "(commit first, or --allow-dirty)")
     table = run_table(worlds, strategies, args.trials, args.jobs, args.out,
                       time_limit_s=args.time_limit, progress=not args.no_progress,
-                      backend=args.backend, address=args.address)
+                      backend=args.backend, address=args.address, camera=args.camera)
     print(format_table(table))
     print(f"table: {os.path.join(args.out, 'table.md')}")
     return 0
@@ -99,7 +101,7 @@ def _main(args) -> int:
 
 def run_table(worlds: Sequence[str], strategies: Sequence[str], trials: int, jobs: int, out_dir: str,
               time_limit_s=None, progress: bool = True, rerun: bool = False, backend: str = "process",
-              address=None) -> Dict:
+              address=None, camera=None) -> Dict:
     """Run every (world, strategy, seed) trial in one pool; write each world's summary
     and report, then table.json and table.md; return the table."""
     from tqdm import tqdm
@@ -110,8 +112,9 @@ def run_table(worlds: Sequence[str], strategies: Sequence[str], trials: int, job
     from placard_discovery.world.io import load_world
 
     os.makedirs(out_dir, exist_ok=True)
+    camera = camera or RunConfig.camera
     configs = [RunConfig(world=w, strategy=s, seed=k, time_limit_s=time_limit_s, progress=False,
-                         out_dir=os.path.join(out_dir, w, s, f"seed_{k}"))
+                         camera=camera, out_dir=os.path.join(out_dir, w, s, f"seed_{k}"))
                for w in worlds for k in range(trials) for s in strategies]
     results: Dict[str, Dict[str, List[Dict]]] = {w: {s: [] for s in strategies} for w in worlds}
     t0 = time.perf_counter()
@@ -122,11 +125,11 @@ def run_table(worlds: Sequence[str], strategies: Sequence[str], trials: int, job
     for w in worlds:
         world = load_world(w)
         res = results[w]
-        write_summary(os.path.join(out_dir, w), world, RunConfig(world=w, time_limit_s=time_limit_s),
+        write_summary(os.path.join(out_dir, w), world, RunConfig(world=w, time_limit_s=time_limit_s, camera=camera),
                       list(strategies), trials, res)
         rows.append(world_row(world, res))
     from placard_discovery.evaluation.provenance import model_paths, provenance
-    table = {"worlds": rows, "strategies": list(strategies), "trials": trials,
+    table = {"worlds": rows, "strategies": list(strategies), "trials": trials, "camera": camera,
              "targets": {k: list(v) for k, v in TARGETS.items()},
              "wall_s": round(time.perf_counter() - t0, 1),
              "provenance": provenance(model_paths(None, "default", None))}
@@ -183,7 +186,8 @@ def _f(v, digits=2, pct=False):
 def table_markdown(table: Dict) -> str:
     from placard_discovery.evaluation.provenance import describe
     mark = lambda ok: "" if ok else " ✗"
-    L = [f"Produced by {describe(table.get('provenance'))}; {table['trials']} seeds per strategy; "
+    L = [f"Produced by {describe(table.get('provenance'))}; {table.get('camera', 'ideal')} camera; "
+         f"{table['trials']} seeds per strategy; "
          "means over IFE's seeds, collisions summed; ✗ marks a missed target "
          f"(floor seen ≥ 0.95, TPR ≥ 0.97, FP ≤ 0.1, misread ≤ 0.03, Δx ≤ 0.05 m, 0 collisions; "
          f"FE's floor seen within {FE_FLOOR_TOLERANCE} of IFE's).", "",

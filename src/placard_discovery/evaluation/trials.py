@@ -33,7 +33,12 @@ def _trial(job) -> Dict:
     metrics_path = os.path.join(cfg.out_dir, "metrics.json")
     if os.path.exists(metrics_path) and not rerun:
         with open(metrics_path) as f:   # done by an earlier, interrupted evaluate
-            return json.load(f)
+            m = json.load(f)
+        ran_with = (m.get("camera") or {}).get("model", "ideal")
+        if ran_with != cfg.camera:
+            raise ValueError(f"{metrics_path} was run with the {ran_with} camera, not the "
+                             f"{cfg.camera} one: give another output folder")
+        return m
     torch_threads(1)
     return Trial(cfg).run()
 
