@@ -3,6 +3,7 @@
        discovery strategy, semantic map. Copy and adjust: remap the camera topics to your
        robot's, pick the strategy, and edit config/*.yaml (every line is a default). Every
        name is relative: include it in a <group ns="robot1"> to run it in a namespace. -->
+  <env name="OPENBLAS_NUM_THREADS" value="$(optenv OPENBLAS_NUM_THREADS 1)"/>  <!-- numpy's BLAS threads stall on busy cores: placard_discovery/__init__.py -->
   <arg name="strategy" default="ife" doc="the discovery strategy: ife (interrupted frontier exploration), wd (wall following, the paper's baseline) or fe (frontier exploration alone)"/>
   <arg name="world" default="office_small" doc="the building's name; it only names the semantic map file"/>
   <arg name="rgb_topic" default="camera/rgb/image_raw" doc="the colour image (sensor_msgs/Image, bgr8 or rgb8)"/>

@@ -3,6 +3,7 @@
        (inflated here), follows the plan on /cmd_vel. A robot with a real move_base can
        start that one instead. Copy and adjust: remap the topics to your robot's and edit
        config/navigator.yaml (every line is a default with its unit). -->
+  <env name="OPENBLAS_NUM_THREADS" value="$(optenv OPENBLAS_NUM_THREADS 1)"/>  <!-- numpy's BLAS threads stall on busy cores: placard_discovery/__init__.py -->
   <arg name="map_topic" default="map" doc="the occupancy grid to plan on"/>
   <arg name="map_updates_topic" default="map_updates" doc="its partial updates"/>
   <arg name="cmd_vel_topic" default="cmd_vel" doc="the velocity commands to the base (geometry_msgs/Twist)"/>

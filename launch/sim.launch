@@ -2,6 +2,7 @@
   <!-- The MuJoCo simulator on the ROS graph: /clock, /odom, tf, RGB-D camera, /cmd_vel.
        Copy and adjust: pick the world and seed, edit config/sim.yaml (every line is a
        default). Every node of the graph must run with /use_sim_time true. -->
+  <env name="OPENBLAS_NUM_THREADS" value="$(optenv OPENBLAS_NUM_THREADS 1)"/>  <!-- numpy's BLAS threads stall on busy cores: placard_discovery/__init__.py -->
   <arg name="world" default="office_small" doc="a world of worlds/ by name, or a path to a world file"/>
   <arg name="seed" default="0" doc="picks the start pose and the per-seed variations (clutter, camera)"/>
   <arg name="real_time_factor" default="1.0" doc="simulated over wall seconds; 0: as fast as the CPU allows"/>

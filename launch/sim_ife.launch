@@ -1,6 +1,7 @@
 <launch>
   <!-- IFE in the simulator: sim + the whole stack + the evaluator; rviz:=true opens rviz.
        roslaunch placard_discovery sim_ife.launch world:=gdc_3ne seed:=0 -->
+  <env name="OPENBLAS_NUM_THREADS" value="$(optenv OPENBLAS_NUM_THREADS 1)"/>  <!-- numpy's BLAS threads stall on busy cores: placard_discovery/__init__.py -->
   <arg name="world" default="office_small" doc="a world of worlds/ by name, or a path to a world file"/>
   <arg name="seed" default="0" doc="picks the start pose and the per-seed variations"/>
   <arg name="strategy" default="ife" doc="ife, wd or fe"/>

@@ -42,3 +42,14 @@ def test_run_resume_on_a_bad_semantic_map_names_the_file(tmp_path):
             "--time-limit", "1", "--no-progress")
     assert r.returncode == 2, r.stderr
     assert "semantic_map.yaml: not a semantic map" in r.stderr and "Traceback" not in r.stderr
+
+
+def test_the_package_keeps_numpy_to_one_blas_thread_unless_told():
+    import os
+    code = "import placard_discovery, os; print(os.environ.get('OPENBLAS_NUM_THREADS'))"
+    env = {k: v for k, v in os.environ.items() if k != "OPENBLAS_NUM_THREADS"}
+    r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, env=env, timeout=60)
+    assert r.stdout.strip() == "1", r.stderr
+    r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
+                       env=dict(env, OPENBLAS_NUM_THREADS="3"), timeout=60)
+    assert r.stdout.strip() == "3"
