@@ -37,3 +37,13 @@ def test_evaluate_rejects_an_unknown_strategy(tmp_path):
     r = subprocess.run([sys.executable, "-m", "placard_discovery.cli", "evaluate", "--strategies", "ife,xx",
                         "--out", str(tmp_path)], capture_output=True, text=True, timeout=120)
     assert r.returncode == 2 and "xx" in r.stderr
+
+
+def test_evaluate_refuses_a_folder_of_another_cameras_trials(tmp_path, capsys):
+    from placard_discovery.cli import main
+    folder = tmp_path / "fe" / "seed_0"
+    folder.mkdir(parents=True)
+    (folder / "metrics.json").write_text(json.dumps({"seed": 0, "camera": {"model": "realistic"}}))
+    assert main(["evaluate", "--world", "office_small", "--strategies", "fe", "--trials", "1",
+                 "--out", str(tmp_path), "--no-progress"]) == 2
+    assert "realistic camera, not the ideal" in capsys.readouterr().err

@@ -49,14 +49,21 @@ def test_the_command_refuses_worlds_of_another_role(tmp_path):
     assert main(["test-table", "--out", str(tmp_path), "--strategies", "xx"]) == 2
 
 
-def test_a_finished_trial_is_reused_only_with_its_camera(tmp_path):
+def test_a_finished_trial_is_reused_only_with_its_camera(tmp_path, capsys):
     import json
 
+    from placard_discovery.cli import main
     from placard_discovery.discovery.run_config import RunConfig
-    from placard_discovery.evaluation.trials import _trial
-    (tmp_path / "metrics.json").write_text(json.dumps({"seed": 0, "tp": 3, "camera": {"model": "ideal"}}))
-    assert _trial((RunConfig(camera="ideal", out_dir=str(tmp_path)), False))["tp"] == 3
-    with pytest.raises(ValueError, match="ideal camera, not the realistic"):
-        _trial((RunConfig(camera="realistic", out_dir=str(tmp_path)), False))
+    from placard_discovery.evaluation.trials import TrialFolderError, _trial
+    folder = tmp_path / "floor_t1" / "ife" / "seed_0"
+    folder.mkdir(parents=True)
+    (folder / "metrics.json").write_text(json.dumps({"seed": 0, "tp": 3, "camera": {"model": "ideal"}}))
+    assert _trial((RunConfig(camera="ideal", out_dir=str(folder)), False))["tp"] == 3
+    with pytest.raises(TrialFolderError, match="ideal camera, not the realistic"):
+        _trial((RunConfig(camera="realistic", out_dir=str(folder)), False))
+    # the command refuses the folder before it runs any trial
+    assert main(["test-table", "--out", str(tmp_path), "--worlds", "floor_t1", "--camera", "realistic",
+                 "--allow-dirty", "--no-progress"]) == 2
+    assert "ideal camera, not the realistic" in capsys.readouterr().err
     md = tt.table_markdown({"worlds": [], "trials": 1, "camera": "realistic", "provenance": None})
     assert "realistic camera" in md

@@ -49,7 +49,7 @@ def trial_strategies(args) -> list:
 
 def _evaluate(args) -> int:
     from placard_discovery.discovery.runner import RunConfig
-    from placard_discovery.evaluation.trials import main_table, run_evaluation
+    from placard_discovery.evaluation.trials import TrialFolderError, main_table, run_evaluation
     from placard_discovery.world.io import WorldError, load_world
 
     strategies = trial_strategies(args)
@@ -63,9 +63,12 @@ def _evaluate(args) -> int:
         base.wd.wd_scan = args.wd_scan
     if args.address and args.backend != "ray":
         raise UsageError("--address needs --backend ray")
-    summary = run_evaluation(base, strategies, args.trials, args.jobs, args.out,
-                             progress=not args.no_progress, rerun=args.rerun,
-                             backend=args.backend, address=args.address)
+    try:
+        summary = run_evaluation(base, strategies, args.trials, args.jobs, args.out,
+                                 progress=not args.no_progress, rerun=args.rerun,
+                                 backend=args.backend, address=args.address)
+    except TrialFolderError as e:
+        raise UsageError(str(e)) from None
     print(main_table(summary))
     print(f"report: {os.path.join(args.out, 'report.md')}")
     return 0

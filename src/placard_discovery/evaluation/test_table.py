@@ -73,6 +73,7 @@ def register_group(p) -> None:
 def _main(args) -> int:
     from placard_discovery.evaluation.commands import trial_strategies
     from placard_discovery.evaluation.provenance import git_state
+    from placard_discovery.evaluation.trials import TrialFolderError
     from placard_discovery.world.io import WorldError, load_world
 
     strategies = trial_strategies(args)
@@ -91,9 +92,12 @@ def _main(args) -> int:
     if dirty and not args.allow_dirty:
         raise UsageError("the tree has uncommitted changes: the table is run on frozen code "
                          "(commit first, or --allow-dirty)")
-    table = run_table(worlds, strategies, args.trials, args.jobs, args.out,
-                      time_limit_s=args.time_limit, progress=not args.no_progress,
-                      backend=args.backend, address=args.address, camera=args.camera)
+    try:
+        table = run_table(worlds, strategies, args.trials, args.jobs, args.out,
+                          time_limit_s=args.time_limit, progress=not args.no_progress,
+                          backend=args.backend, address=args.address, camera=args.camera)
+    except TrialFolderError as e:
+        raise UsageError(str(e)) from None
     print(format_table(table))
     print(f"table: {os.path.join(args.out, 'table.md')}")
     return 0
@@ -108,7 +112,7 @@ def run_table(worlds: Sequence[str], strategies: Sequence[str], trials: int, job
 
     from placard_discovery.discovery.runner import RunConfig
     from placard_discovery.evaluation.backends import map_unordered
-    from placard_discovery.evaluation.trials import _trial, write_summary
+    from placard_discovery.evaluation.trials import _trial, finished_trial, write_summary
     from placard_discovery.world.io import load_world
 
     os.makedirs(out_dir, exist_ok=True)
@@ -116,6 +120,9 @@ def run_table(worlds: Sequence[str], strategies: Sequence[str], trials: int, job
     configs = [RunConfig(world=w, strategy=s, seed=k, time_limit_s=time_limit_s, progress=False,
                          camera=camera, out_dir=os.path.join(out_dir, w, s, f"seed_{k}"))
                for w in worlds for k in range(trials) for s in strategies]
+    if not rerun:
+        for c in configs:        # a folder of another camera's trials fails before any trial
+            finished_trial(c)
     results: Dict[str, Dict[str, List[Dict]]] = {w: {s: [] for s in strategies} for w in worlds}
     t0 = time.perf_counter()
     it = map_unordered(_trial, [(c, rerun) for c in configs], jobs, backend, address)

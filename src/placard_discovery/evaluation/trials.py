@@ -18,7 +18,7 @@ import math
 import os
 import time
 from dataclasses import replace
-from typing import Dict, List
+from typing import Dict, List, Optional
 
 import numpy as np
 
@@ -30,17 +30,31 @@ def _trial(job) -> Dict:
     from placard_discovery.discovery.runner import Trial
     cfg, rerun = job
     os.makedirs(cfg.out_dir, exist_ok=True)
-    metrics_path = os.path.join(cfg.out_dir, "metrics.json")
-    if os.path.exists(metrics_path) and not rerun:
-        with open(metrics_path) as f:   # done by an earlier, interrupted evaluate
-            m = json.load(f)
-        ran_with = (m.get("camera") or {}).get("model", "ideal")
-        if ran_with != cfg.camera:
-            raise ValueError(f"{metrics_path} was run with the {ran_with} camera, not the "
-                             f"{cfg.camera} one: give another output folder")
+    m = None if rerun else finished_trial(cfg)
+    if m is not None:
         return m
     torch_threads(1)
     return Trial(cfg).run()
+
+
+class TrialFolderError(ValueError):
+    """A trial's folder holds a finished trial of another configuration."""
+
+
+def finished_trial(cfg) -> Optional[Dict]:
+    """The metrics of the trial that ran in ``cfg.out_dir`` already (an earlier,
+    interrupted evaluate or test table), None when none did; TrialFolderError when it ran
+    with another camera (its figures would be mixed into the new ones)."""
+    metrics_path = os.path.join(cfg.out_dir, "metrics.json")
+    if not os.path.exists(metrics_path):
+        return None
+    with open(metrics_path) as f:
+        m = json.load(f)
+    ran_with = (m.get("camera") or {}).get("model", "ideal")
+    if ran_with != cfg.camera:
+        raise TrialFolderError(f"{metrics_path} was run with the {ran_with} camera, not the "
+                               f"{cfg.camera} one: give another output folder")
+    return m
 
 
 def torch_threads(n: int) -> None:
@@ -100,6 +114,9 @@ def run_evaluation(base, strategies: List[str], trials: int, jobs: int, out_dir:
     # longest first (WD explores fully, then visits every wall waypoint): the pool's last
     # trials are then short ones, and the whole evaluation ends sooner
     configs.sort(key=lambda c: c.strategy != "wd")
+    if not rerun:
+        for c in configs:        # a folder of another camera's trials fails before any trial
+            finished_trial(c)
     results: Dict[str, List[Dict]] = {s: [] for s in strategies}
     t0 = time.perf_counter()
     it = map_unordered(_trial, [(c, rerun) for c in configs], jobs, backend, address)
