@@ -111,8 +111,7 @@ def run_table(worlds: Sequence[str], strategies: Sequence[str], trials: int, job
     from tqdm import tqdm
 
     from placard_discovery.discovery.runner import RunConfig
-    from placard_discovery.evaluation.backends import map_unordered
-    from placard_discovery.evaluation.trials import _trial, finished_trial, write_summary
+    from placard_discovery.evaluation.trials import run_trials, write_summary
     from placard_discovery.world.io import load_world
 
     os.makedirs(out_dir, exist_ok=True)
@@ -120,12 +119,9 @@ def run_table(worlds: Sequence[str], strategies: Sequence[str], trials: int, job
     configs = [RunConfig(world=w, strategy=s, seed=k, time_limit_s=time_limit_s, progress=False,
                          camera=camera, out_dir=os.path.join(out_dir, w, s, f"seed_{k}"))
                for w in worlds for k in range(trials) for s in strategies]
-    if not rerun:
-        for c in configs:        # a folder of another camera's trials fails before any trial
-            finished_trial(c)
     results: Dict[str, Dict[str, List[Dict]]] = {w: {s: [] for s in strategies} for w in worlds}
     t0 = time.perf_counter()
-    it = map_unordered(_trial, [(c, rerun) for c in configs], jobs, backend, address)
+    it = run_trials(configs, rerun, jobs, backend, address)
     for m in tqdm(it, total=len(configs), desc="test table", unit="trial", disable=not progress):
         results[m["world"]][m["strategy"]].append(m)
     rows = []

@@ -57,6 +57,16 @@ def finished_trial(cfg) -> Optional[Dict]:
     return m
 
 
+def run_trials(configs, rerun: bool, jobs: int, backend: str, address):
+    """The trials' metrics as they finish, ``jobs`` workers of ``backend``; a folder
+    holding another camera's trial fails here (TrialFolderError), before any trial runs."""
+    from placard_discovery.evaluation.backends import map_unordered
+    if not rerun:
+        for c in configs:
+            finished_trial(c)
+    return map_unordered(_trial, [(c, rerun) for c in configs], jobs, backend, address)
+
+
 def torch_threads(n: int) -> None:
     try:
         import torch
@@ -103,8 +113,6 @@ def run_evaluation(base, strategies: List[str], trials: int, jobs: int, out_dir:
     whose folder has its metrics.json already is not run again (unless ``rerun``)."""
     from tqdm import tqdm
 
-    from placard_discovery.evaluation.backends import map_unordered
-
     from placard_discovery.world.io import load_world
 
     world = load_world(base.world)
@@ -114,12 +122,9 @@ def run_evaluation(base, strategies: List[str], trials: int, jobs: int, out_dir:
     # longest first (WD explores fully, then visits every wall waypoint): the pool's last
     # trials are then short ones, and the whole evaluation ends sooner
     configs.sort(key=lambda c: c.strategy != "wd")
-    if not rerun:
-        for c in configs:        # a folder of another camera's trials fails before any trial
-            finished_trial(c)
     results: Dict[str, List[Dict]] = {s: [] for s in strategies}
     t0 = time.perf_counter()
-    it = map_unordered(_trial, [(c, rerun) for c in configs], jobs, backend, address)
+    it = run_trials(configs, rerun, jobs, backend, address)
     for m in tqdm(it, total=len(configs), desc=f"evaluate {world.name}", unit="trial", disable=not progress):
         results[m["strategy"]].append(m)
     return write_summary(out_dir, world, base, strategies, trials, results,
